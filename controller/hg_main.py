@@ -1,0 +1,425 @@
+"""One controller period of the Hill-Geyer controller (the report's HG_main).
+
+Compiled API (all arguments flat float64 arrays, callable from other njit code):
+
+    reset(inputs, state, params, seed)   # initial muscle state, delay lines, RNG
+    step(inputs, state, params, out)     # one controller period; writes out[0:6]
+
+``inputs`` has the layout of ``controller.io`` (IN_*), ``out`` the OUT_* layout (paper
+convention torques), ``params`` comes from ``controller.params.build_params`` and
+``state`` is ``np.zeros(N_STATE)`` (layout S_* below). ``step`` allocates nothing.
+It must be called once per controller period params[P_DT]: delays and the noise hold
+count periods (the input time is only recorded in state[S_TIME]).
+
+Order of one period (report s.3.1.1 list, appendix A):
+ 1. l_mtu of the 14 muscles from the joint angles of this period;
+ 2. sensed MTU forces and CE lengths (from l_ce of the end of the previous period)
+    and the other sensors are written into the delay lines;
+ 3. stance / double-support flags from the current foot forces; delayed signals are
+    read; stimulations from the reflex rules (controller.reflexes);
+ 4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
+    held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
+ 5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
+    explicit Euler on l_ce with the activation of the start of the sub-step, then the
+    exact first-order update of the activation. Joint angles (hence l_mtu) and
+    stimulations are held over the period (zero-order hold, as [M]);
+ 6. joint torques from the MTU forces of the last sub-step, plus the joint soft-limit
+    torque low-pass filtered (report s.3.1.1: the raw limit torque varies too fast for
+    the CoMan torque loop; tau_f = 50 ms from [M]); optional saturation.
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from . import io as _io
+from .io import (IN_TIME, IN_Q, IN_QD, IN_GRF, IN_GRF_R, IN_GRF_L, IN_THETA, IN_DTHETA,
+                 N_IN, N_OUT, ControllerInputs, ControllerOutputs)
+from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S,
+                     P_F_STANCE, P_THETA_OFFSET, P_THETA_REF, P_NOISE_AMP, P_NOISE_HOLD,
+                     P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU, P_ANK_LOW, P_ANK_UP, P_KNEE_LOW,
+                     P_KNEE_UP, P_HIP_LOW, P_HIP_UP, P_TORQUE_LIMIT, P_PHI_KNEE_OFF,
+                     P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
+                     N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params)
+from .muscles import (ACT_MIN, f_se, euler_step, activation_step, clip_stim,
+                      equilibrium_l_ce)
+from .geometry import leg_lengths, leg_torques
+from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA, D_F_VAS,
+                       D_PHIK, D_DPHIK, D_F_HAM, D_F_GLU, D_L_HFL, D_L_HAM, D_GRF, D_THETA,
+                       D_DTHETA, delay_push, delay_read, delay_fill, phases,
+                       knee_overextension, leg_stimulation)
+
+_jit = numba.njit(cache=True)
+
+# ---- state layout -------------------------------------------------------------------
+S_K = 0            # number of completed periods since reset
+S_TIME = 1         # input time of the last period [s]
+S_RNG = 2          # xorshift32 state (integer in [1, 2^32), exact in float64)
+S_L_CE = 3         # 14 CE lengths [m], index leg*7 + muscle
+S_ACT = S_L_CE + N_MUSCLES        # activations [-]
+S_STIM = S_ACT + N_MUSCLES        # applied stimulations (after noise, clipped) [-]
+S_STIM_RAW = S_STIM + N_MUSCLES   # reflex output before noise and clip [-]
+S_NOISE = S_STIM_RAW + N_MUSCLES  # held relative noise per muscle [-]
+S_F_SENSE = S_NOISE + N_MUSCLES   # MTU forces at the start of the period (sensed) [N]
+S_F_MTU = S_F_SENSE + N_MUSCLES   # MTU forces at the end of the period (torques) [N]
+S_L_MTU = S_F_MTU + N_MUSCLES     # MTU lengths of this period [m]
+S_STANCE = S_L_MTU + N_MUSCLES    # stance flag per leg (0/1)
+S_DS = S_STANCE + 2               # finishing-stance-in-double-support flag per leg
+S_LEAN_TO = S_DS + 2              # held take-off theta - theta_ref per leg [rad]
+S_TAU_MUS = S_LEAN_TO + 2         # muscle torques, OUT layout [N m]
+S_TAU_SOFT = S_TAU_MUS + N_OUT    # raw soft-limit torques [N m]
+S_TAU_SOFT_F = S_TAU_SOFT + N_OUT  # filtered soft-limit torques [N m]
+S_DELAY = S_TAU_SOFT_F + N_OUT    # delay lines: N_DSIG x N_DELAY_BUF
+N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
+
+_U32 = 4294967296  # 2^32
+
+
+# ---- deterministic RNG (identical in Python and numba) --------------------------------
+@_jit
+def xorshift32(x):
+    """Marsaglia xorshift32 on an int in [1, 2^32); returns the next state."""
+    x ^= (x << 13) & 0xFFFFFFFF
+    x ^= x >> 17
+    x ^= (x << 5) & 0xFFFFFFFF
+    return x
+
+
+@_jit
+def rng_seed(seed):
+    """Non-zero 32-bit state from any integer seed (Knuth multiplicative hash)."""
+    x = ((seed % _U32) * 2654435761 + 0x9E3779B9) % _U32
+    if x == 0:
+        x = 1
+    for _ in range(4):
+        x = xorshift32(x)
+    return x
+
+
+@_jit
+def rng_uniform(state):
+    """Next uniform number in (-1, 1) from the RNG stored in state[S_RNG]."""
+    x = xorshift32(int(state[S_RNG]))
+    state[S_RNG] = float(x)
+    return 2.0 * (x / _U32) - 1.0
+
+
+# ---- helpers --------------------------------------------------------------------------
+@_jit
+def delay_samples(delay, dt):
+    """Delay in whole controller periods (rounded)."""
+    return int(delay / dt + 0.5)
+
+
+@_jit
+def soft_limit_torque(phi, dphi, low, up, c, omega):
+    """Geyer's joint soft limit [GM; SLX/NMC 'Joint Limits'] in paper convention [N m].
+
+    Beyond the upper limit: -c (phi - up)(1 + dphi/omega) while dphi > -omega; beyond
+    the lower limit: -c (phi - low)(1 - dphi/omega) while dphi < omega; 0 inside.
+    It never pulls the joint back into the limit.
+    """
+    if phi > up:
+        if dphi > -omega:
+            return -c * (phi - up) * (1.0 + dphi / omega)
+        return 0.0
+    if phi < low:
+        if dphi < omega:
+            return -c * (phi - low) * (1.0 - dphi / omega)
+        return 0.0
+    return 0.0
+
+
+@_jit
+def _lengths(inputs, state, params):
+    for leg in range(2):
+        j = IN_Q + 3 * leg
+        leg_lengths(inputs[j], inputs[j + 1], inputs[j + 2], params, state,
+                    S_L_MTU + N_MUSCLES_LEG * leg)
+
+
+@_jit
+def _sense(state, params):
+    """MTU forces from l_mtu and the current l_ce -> state[S_F_SENSE]."""
+    for i in range(N_MUSCLES):
+        b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
+        state[S_F_SENSE + i] = params[b + MD_FMAX] * f_se(
+            state[S_L_MTU + i] - state[S_L_CE + i], params[b + MD_LSLACK])
+
+
+@_jit
+def _write_delays(inputs, state, params, k, fill):
+    """Current sensor values into the delay lines (period k), or into all slots."""
+    for leg in range(2):
+        o = N_MUSCLES_LEG * leg
+        q = IN_Q + 3 * leg
+        for d in range(N_DSIG_LEG):
+            if d == D_F_SOL or d == D_F_GAS or d == D_F_VAS or d == D_F_HAM or d == D_F_GLU:
+                if d == D_F_SOL:
+                    m = SOL
+                elif d == D_F_GAS:
+                    m = GAS
+                elif d == D_F_VAS:
+                    m = VAS
+                elif d == D_F_HAM:
+                    m = HAM
+                else:
+                    m = GLU
+                v = state[S_F_SENSE + o + m] / params[P_MUSCLE + N_MD * m + MD_FMAX]
+            elif d == D_L_TA or d == D_L_HFL or d == D_L_HAM:
+                if d == D_L_TA:
+                    m = TA
+                elif d == D_L_HFL:
+                    m = HFL
+                else:
+                    m = HAM
+                v = state[S_L_CE + o + m] / params[P_MUSCLE + N_MD * m + MD_LOPT]
+            elif d == D_PHIK:
+                v = inputs[q + 1]
+            elif d == D_DPHIK:
+                v = inputs[IN_QD + 3 * leg + 1]
+            else:  # D_GRF
+                v = inputs[IN_GRF + leg]
+            sig = d + N_DSIG_LEG * leg
+            if fill:
+                delay_fill(state, S_DELAY, sig, v)
+            else:
+                delay_push(state, S_DELAY, sig, k, v)
+    th = inputs[IN_THETA] + params[P_THETA_OFFSET]
+    if fill:
+        delay_fill(state, S_DELAY, D_THETA, th)
+        delay_fill(state, S_DELAY, D_DTHETA, inputs[IN_DTHETA])
+    else:
+        delay_push(state, S_DELAY, D_THETA, k, th)
+        delay_push(state, S_DELAY, D_DTHETA, k, inputs[IN_DTHETA])
+
+
+# ---- reset and step ---------------------------------------------------------------------
+@_jit
+def reset(inputs, state, params, seed):
+    """Initialise ``state`` for the posture in ``inputs``.
+
+    l_ce: isometric equilibrium at the minimal activation 0.01 (muscles at rest, as the
+    report starts its muscles, s.7.1.1); activations and stimulations 0.01; delay lines
+    filled with the current sensor values (so no start-up step arrives through them);
+    soft-limit filter at 0; noise RNG seeded with ``seed`` (int).
+    """
+    for i in range(N_STATE):
+        state[i] = 0.0
+    state[S_TIME] = inputs[IN_TIME]
+    state[S_RNG] = float(rng_seed(seed))
+    _lengths(inputs, state, params)
+    for i in range(N_MUSCLES):
+        b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
+        state[S_L_CE + i] = equilibrium_l_ce(state[S_L_MTU + i], ACT_MIN,
+                                             params[b + MD_LOPT], params[b + MD_LSLACK])
+        state[S_ACT + i] = ACT_MIN
+        state[S_STIM + i] = ACT_MIN
+        state[S_STIM_RAW + i] = ACT_MIN
+    _sense(state, params)
+    for i in range(N_MUSCLES):
+        state[S_F_MTU + i] = state[S_F_SENSE + i]
+    _write_delays(inputs, state, params, 0, True)
+    th = inputs[IN_THETA] + params[P_THETA_OFFSET]
+    state[S_LEAN_TO] = th - params[P_THETA_REF]
+    state[S_LEAN_TO + 1] = th - params[P_THETA_REF]
+
+
+@_jit
+def step(inputs, state, params, out):
+    """One controller period. Reads inputs (N_IN), updates state (N_STATE), writes the
+    six torque references (paper convention) into out (N_OUT). No allocation."""
+    p = params
+    k = int(state[S_K])
+    dt = p[P_DT]
+    n_lower = int(p[P_N_LOWER])
+    h = dt / n_lower
+    state[S_TIME] = inputs[IN_TIME]
+
+    # 1-2. lengths, sensed forces, delay lines
+    _lengths(inputs, state, p)
+    _sense(state, p)
+    _write_delays(inputs, state, p, k, False)
+
+    # 3. phases and reflexes
+    st_r, st_l, ds_r, ds_l = phases(inputs[IN_GRF_R], inputs[IN_GRF_L], p[P_F_STANCE])
+    state[S_STANCE] = st_r
+    state[S_STANCE + 1] = st_l
+    state[S_DS] = ds_r
+    state[S_DS + 1] = ds_l
+    nL = delay_samples(p[P_DELAY_L], dt)
+    nM = delay_samples(p[P_DELAY_M], dt)
+    nS = delay_samples(p[P_DELAY_S], dt)
+    theta_d = delay_read(state, S_DELAY, D_THETA, k, nS)
+    dtheta_d = delay_read(state, S_DELAY, D_DTHETA, k, nS)
+    for leg in range(2):
+        o = N_MUSCLES_LEG * leg
+        b = N_DSIG_LEG * leg
+        bc = N_DSIG_LEG * (1 - leg)
+        stance = state[S_STANCE + leg]
+        if stance > 0.0:
+            state[S_LEAN_TO + leg] = theta_d - p[P_THETA_REF]
+        dphik = knee_overextension(delay_read(state, S_DELAY, b + D_PHIK, k, nM),
+                                   delay_read(state, S_DELAY, b + D_DPHIK, k, nM),
+                                   p[P_PHI_KNEE_OFF])
+        s = leg_stimulation(
+            stance, state[S_DS + leg],
+            delay_read(state, S_DELAY, b + D_F_SOL, k, nL),
+            delay_read(state, S_DELAY, b + D_F_GAS, k, nL),
+            delay_read(state, S_DELAY, b + D_L_TA, k, nL),
+            delay_read(state, S_DELAY, b + D_F_VAS, k, nM),
+            dphik,
+            delay_read(state, S_DELAY, b + D_F_HAM, k, nS),
+            delay_read(state, S_DELAY, b + D_F_GLU, k, nS),
+            delay_read(state, S_DELAY, b + D_L_HFL, k, nS),
+            delay_read(state, S_DELAY, b + D_L_HAM, k, nS),
+            delay_read(state, S_DELAY, b + D_GRF, k, nS),
+            delay_read(state, S_DELAY, bc + D_GRF, k, nS),
+            theta_d, dtheta_d, state[S_LEAN_TO + leg], p)
+        state[S_STIM_RAW + o + SOL] = s[0]
+        state[S_STIM_RAW + o + TA] = s[1]
+        state[S_STIM_RAW + o + GAS] = s[2]
+        state[S_STIM_RAW + o + VAS] = s[3]
+        state[S_STIM_RAW + o + HAM] = s[4]
+        state[S_STIM_RAW + o + GLU] = s[5]
+        state[S_STIM_RAW + o + HFL] = s[6]
+
+    # 4. noise, held for noise_hold, then clip
+    amp = p[P_NOISE_AMP]
+    if amp > 0.0:
+        n_hold = delay_samples(p[P_NOISE_HOLD], dt)
+        if n_hold < 1:
+            n_hold = 1
+        if k % n_hold == 0:
+            for i in range(N_MUSCLES):
+                state[S_NOISE + i] = amp * rng_uniform(state)
+    else:
+        for i in range(N_MUSCLES):
+            state[S_NOISE + i] = 0.0
+    for i in range(N_MUSCLES):
+        state[S_STIM + i] = clip_stim(state[S_STIM_RAW + i] * (1.0 + state[S_NOISE + i]))
+
+    # 5. lower steps (muscles are independent within a period: l_mtu and S held)
+    alpha = 1.0 - math.exp(-h / p[P_TAU_ACT])
+    for i in range(N_MUSCLES):
+        b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
+        f_max = p[b + MD_FMAX]
+        l_opt = p[b + MD_LOPT]
+        l_slack = p[b + MD_LSLACK]
+        v_max = p[b + MD_VMAX]
+        l_mtu = state[S_L_MTU + i]
+        stim = state[S_STIM + i]
+        a = state[S_ACT + i]
+        l_ce = state[S_L_CE + i]
+        for _ in range(n_lower):
+            l_ce = euler_step(l_ce, l_mtu, a, f_max, l_opt, l_slack, v_max, h)
+            a = activation_step(a, stim, alpha)
+        state[S_L_CE + i] = l_ce
+        state[S_ACT + i] = a
+        state[S_F_MTU + i] = f_max * f_se(l_mtu - l_ce, l_slack)
+
+    # 6. torques, soft limits, filter, saturation
+    c = p[P_SOFT_C]
+    om = p[P_SOFT_OMEGA]
+    beta = 1.0 - math.exp(-dt / p[P_SOFT_TAU])
+    lim = p[P_TORQUE_LIMIT]
+    for leg in range(2):
+        q = IN_Q + 3 * leg
+        qd = IN_QD + 3 * leg
+        th, tk, ta = leg_torques(inputs[q], inputs[q + 1], inputs[q + 2], state,
+                                 S_F_MTU + N_MUSCLES_LEG * leg, p)
+        j = 3 * leg
+        state[S_TAU_MUS + j] = th
+        state[S_TAU_MUS + j + 1] = tk
+        state[S_TAU_MUS + j + 2] = ta
+        state[S_TAU_SOFT + j] = soft_limit_torque(inputs[q], inputs[qd], p[P_HIP_LOW],
+                                                  p[P_HIP_UP], c, om)
+        state[S_TAU_SOFT + j + 1] = soft_limit_torque(inputs[q + 1], inputs[qd + 1],
+                                                      p[P_KNEE_LOW], p[P_KNEE_UP], c, om)
+        state[S_TAU_SOFT + j + 2] = soft_limit_torque(inputs[q + 2], inputs[qd + 2],
+                                                      p[P_ANK_LOW], p[P_ANK_UP], c, om)
+    for j in range(N_OUT):
+        f = state[S_TAU_SOFT_F + j]
+        f += (state[S_TAU_SOFT + j] - f) * beta
+        state[S_TAU_SOFT_F + j] = f
+        tau = state[S_TAU_MUS + j] + f
+        if lim > 0.0:
+            if tau > lim:
+                tau = lim
+            elif tau < -lim:
+                tau = -lim
+        out[j] = tau
+    state[S_K] = k + 1
+
+
+@_jit
+def run(inputs_seq, state, params, out_seq):
+    """Step through a (n, N_IN) input history, writing (n, N_OUT) torques; for tests
+    and batch use. Does not reset."""
+    for t in range(inputs_seq.shape[0]):
+        step(inputs_seq[t], state, params, out_seq[t])
+
+
+def new_state() -> np.ndarray:
+    return np.zeros(N_STATE)
+
+
+# ---- friendly Python wrapper -------------------------------------------------------------
+class Controller:
+    """Python wrapper around the compiled ``reset``/``step``.
+
+    >>> c = Controller()                      # Table 5.2 parameters, CoMan scaling
+    >>> c.reset(ControllerInputs(grf_r=139., grf_l=139.))
+    >>> tau = c.step(ControllerInputs(time=1e-3, grf_r=139., grf_l=139.))
+    """
+
+    def __init__(self, reflex: dict | None = None, config=None, seed: int = 0):
+        self.params = build_params(reflex, config)
+        self.state = new_state()
+        self.seed = int(seed)
+        self._in = np.zeros(N_IN)
+        self._out = np.zeros(N_OUT)
+
+    def _inputs(self, inputs) -> np.ndarray:
+        if isinstance(inputs, ControllerInputs):
+            return inputs.to_array(self._in)
+        a = np.asarray(inputs, dtype=np.float64)
+        if a.shape != (N_IN,):
+            raise ValueError(f"inputs must have shape ({N_IN},), got {a.shape}")
+        return a
+
+    def reset(self, inputs, seed: int | None = None) -> None:
+        if seed is not None:
+            self.seed = int(seed)
+        reset(self._inputs(inputs), self.state, self.params, self.seed)
+
+    def step(self, inputs) -> ControllerOutputs:
+        step(self._inputs(inputs), self.state, self.params, self._out)
+        return ControllerOutputs.from_array(self._out)
+
+    # views of the state
+    @property
+    def l_ce(self):
+        return self.state[S_L_CE:S_L_CE + N_MUSCLES].reshape(2, N_MUSCLES_LEG)
+
+    @property
+    def act(self):
+        return self.state[S_ACT:S_ACT + N_MUSCLES].reshape(2, N_MUSCLES_LEG)
+
+    @property
+    def stim(self):
+        return self.state[S_STIM:S_STIM + N_MUSCLES].reshape(2, N_MUSCLES_LEG)
+
+    @property
+    def f_mtu(self):
+        return self.state[S_F_MTU:S_F_MTU + N_MUSCLES].reshape(2, N_MUSCLES_LEG)
+
+    @property
+    def stance(self):
+        return self.state[S_STANCE:S_STANCE + 2]
+
+    @property
+    def ds(self):
+        return self.state[S_DS:S_DS + 2]

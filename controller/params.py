@@ -1,0 +1,386 @@
+"""Parameters of the Hill-Geyer controller.
+
+Three groups of numbers live here:
+
+1. The 27 optimised reflex parameters of the report (Table 3.1 layout), with the
+   report's search bounds and its optimised values (Table 5.2) as the default set.
+   They are exchanged as a flat ``{name: value}`` dict, saved/loaded as JSON with
+   strict validation.
+2. Non-optimised controller settings (:class:`ControllerConfig`): controller period,
+   number of muscle sub-steps, neural delays, stance threshold, soft limits, noise,
+   virtual-trunk offset, torque saturation, scaling ratios.
+3. Muscle and geometry data of Geyer's 80 kg model, and the dynamic scaling to the
+   CoMan (length ratio 0.427, mass ratio 0.354, report section 6.1).
+
+:func:`build_params` turns (1)+(2)+(3) into the flat float64 ``params`` array read
+by the compiled controller; its index layout is given by the ``P_*`` constants.
+
+Sources (keys of ``/work/shared/spec/geyer_reflex.md``): [GM] Geyer's 2006 mechanics
+init script, [GC] Geyer's control init, [SLX] the GH2010 Simulink model, [CO] the
+C++ CoMan muscle layer; "report" is the 2013 CoMan report (seed 000).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field, fields, asdict
+from pathlib import Path
+
+import numpy as np
+
+# --------------------------------------------------------------------------------------
+# Muscles and legs
+# --------------------------------------------------------------------------------------
+MUSCLE_NAMES = ("SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL")
+SOL, TA, GAS, VAS, HAM, GLU, HFL = range(7)
+N_MUSCLES_LEG = 7
+N_LEGS = 2
+N_MUSCLES = N_LEGS * N_MUSCLES_LEG  # 14, index = leg * 7 + muscle (leg 0 right, 1 left)
+LEG_R, LEG_L = 0, 1
+
+# Geyer's 80 kg muscle table [GM] (= [TH] = [CO] before scaling), geyer_reflex.md s.2.
+# columns: F_max [N], l_opt [m], l_slack [m], v_max [l_opt/s]
+MUSCLE_DATA_80KG = np.array(
+    [
+        [4000.0, 0.04, 0.26, 6.0],   # SOL
+        [800.0, 0.06, 0.24, 12.0],   # TA
+        [1500.0, 0.05, 0.40, 12.0],  # GAS
+        [6000.0, 0.08, 0.23, 12.0],  # VAS
+        [3000.0, 0.10, 0.31, 12.0],  # HAM
+        [1500.0, 0.11, 0.13, 12.0],  # GLU
+        [2000.0, 0.11, 0.10, 12.0],  # HFL
+    ]
+)
+MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX = range(4)
+N_MD = 4
+
+# Muscle-joint pairs (geometry), geyer_reflex.md s.3 [GM]. Joint: 0 hip, 1 knee, 2 ankle.
+JOINT_HIP, JOINT_KNEE, JOINT_ANKLE = 0, 1, 2
+PAIR_NAMES = ("SOL@ankle", "TA@ankle", "GAS@ankle", "GAS@knee", "VAS@knee",
+              "HAM@knee", "HAM@hip", "GLU@hip", "HFL@hip")
+N_PAIRS = 9
+PAIR_MUSCLE = np.array([SOL, TA, GAS, GAS, VAS, HAM, HAM, GLU, HFL], dtype=np.int64)
+PAIR_JOINT = np.array([JOINT_ANKLE, JOINT_ANKLE, JOINT_ANKLE, JOINT_KNEE, JOINT_KNEE,
+                       JOINT_KNEE, JOINT_HIP, JOINT_HIP, JOINT_HIP], dtype=np.int64)
+# s = -1 extensor at that joint, +1 flexor (length grows when the paper angle grows).
+PAIR_SIGN = np.array([-1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0, -1.0, 1.0])
+_D = math.pi / 180.0
+# columns: r0 [m], phi_max [rad] (unused at the hip: constant arm), phi_ref [rad], rho [-]
+GEOMETRY_80KG = np.array(
+    [
+        [0.05, 110 * _D, 80 * _D, 0.5],   # SOL@ankle
+        [0.04, 80 * _D, 110 * _D, 0.7],   # TA@ankle
+        [0.05, 110 * _D, 80 * _D, 0.7],   # GAS@ankle
+        [0.05, 140 * _D, 165 * _D, 0.7],  # GAS@knee
+        [0.06, 165 * _D, 125 * _D, 0.7],  # VAS@knee
+        [0.05, 180 * _D, 180 * _D, 0.7],  # HAM@knee
+        [0.08, 0.0, 155 * _D, 0.7],       # HAM@hip
+        [0.10, 0.0, 150 * _D, 0.5],       # GLU@hip
+        [0.10, 0.0, 180 * _D, 0.5],       # HFL@hip
+    ]
+)
+G_R0, G_PHIMAX, G_PHIREF, G_RHO = range(4)
+N_G = 4
+
+# --------------------------------------------------------------------------------------
+# The 27 reflex parameters: report Table 3.1 (layout) and Table 5.2 (values, bounds)
+# --------------------------------------------------------------------------------------
+# name: (Table 5.2 value, min, max)
+_TABLE_5_2 = (
+    ("S0_SOL", 0.0133, 0.01, 0.02),
+    ("S0_TA", 0.0129, 0.01, 0.02),
+    ("S0_GAS", 0.0145, 0.01, 0.02),
+    ("S0_VAS", 0.2692, 0.03, 0.95),
+    ("S0_HAM", 0.0299, 0.01, 0.5),
+    ("S0_GLU", 0.0408, 0.01, 0.5),
+    ("S0_HFL", 0.4058, 0.01, 0.5),
+    ("G_SOL", 0.7345, 0.7, 3.0),
+    ("G_TA", 2.1304, 0.4, 4.0),
+    ("G_SOL_TA", 0.0608, 0.0, 0.6),
+    ("G_GAS", 0.6655, 0.0, 2.0),
+    ("G_VAS", 1.9257, 0.6, 15.0),
+    ("G_HAM", 0.6357, 0.0, 0.9),
+    ("G_GLU", 0.3454, 0.0, 0.7),
+    ("G_HFL", 0.6969, 0.1, 4.0),
+    ("G_HAM_HFL", 85.8509, 0.0, 150.0),
+    ("l_off_TA", 0.5227, 0.5, 0.95),
+    ("phi_knee_off", 2.8271, 2.5, 3.14),  # rad, absolute Geyer knee angle (162 deg)
+    ("l_off_HFL", 0.4414, 0.0, 0.8),
+    ("l_off_HAM", 1.7233, 0.75, 2.0),
+    ("k_phi", 1.5097, 0.0, 5.0),          # 1/rad
+    ("k_bw", 2.5897, 0.05, 6.0),          # per body weight
+    ("k_p", 5.4631, 1.4, 24.0),           # 1/rad
+    ("k_d", 0.6500, 0.05, 1.0),           # s/rad
+    ("k_lean", 2.6112, 0.5, 6.5),         # 1/rad
+    ("delta_S", 0.8862, 0.1, 1.4),
+    ("theta_ref", 0.0492, 0.017, 0.11),   # rad
+)
+REFLEX_PARAM_NAMES = tuple(r[0] for r in _TABLE_5_2)
+N_REFLEX = len(REFLEX_PARAM_NAMES)
+assert N_REFLEX == 27
+REFLEX_DEFAULTS = {r[0]: r[1] for r in _TABLE_5_2}
+REFLEX_BOUNDS = {r[0]: (r[2], r[3]) for r in _TABLE_5_2}
+
+(P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
+ P_G_SOL, P_G_TA, P_G_SOL_TA, P_G_GAS, P_G_VAS, P_G_HAM, P_G_GLU, P_G_HFL, P_G_HAM_HFL,
+ P_L_OFF_TA, P_PHI_KNEE_OFF, P_L_OFF_HFL, P_L_OFF_HAM,
+ P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN,
+ P_DELTA_S, P_THETA_REF) = range(27)
+# S0 of muscle m is params[P_S0_SOL + m] (same order as MUSCLE_NAMES).
+
+# Non-optimised settings, after the 27 reflex parameters.
+_CFG_NAMES = (
+    "dt",             # controller period [s]
+    "n_lower",        # muscle sub-steps per period [-]
+    "tau_act",        # excitation-contraction time constant [s]
+    "delay_long",     # [s]
+    "delay_medium",   # [s]
+    "delay_short",    # [s]
+    "f_stance",       # foot force threshold for stance [N]
+    "body_weight",    # load normaliser m*g [N]
+    "k_glu",          # stance GLU factor [-]
+    "theta_offset",   # virtual-trunk correction added to the measured pitch [rad]
+    "noise_amp",      # relative stimulation-noise amplitude [-]
+    "noise_hold",     # noise hold time [s]
+    "soft_c",         # soft-limit stiffness [N m/rad]
+    "soft_omega",     # soft-limit relaxation speed [rad/s]
+    "soft_tau",       # soft-limit torque low-pass time constant [s]
+    "ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up",  # [rad]
+    "torque_limit",   # |torque reference| bound [N m]; <= 0 disables
+)
+(P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S, P_F_STANCE, P_BODY_WEIGHT,
+ P_K_GLU, P_THETA_OFFSET, P_NOISE_AMP, P_NOISE_HOLD, P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU,
+ P_ANK_LOW, P_ANK_UP, P_KNEE_LOW, P_KNEE_UP, P_HIP_LOW, P_HIP_UP,
+ P_TORQUE_LIMIT) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
+P_MUSCLE = N_REFLEX + len(_CFG_NAMES)          # muscle block: params[P_MUSCLE + 4*m + MD_*]
+P_GEOM = P_MUSCLE + N_MUSCLES_LEG * N_MD        # geometry block: params[P_GEOM + 4*pair + G_*]
+N_PARAMS = P_GEOM + N_PAIRS * N_G
+
+
+class ParameterError(ValueError):
+    """Invalid reflex parameter set (unknown, missing, non-finite or out of bounds)."""
+
+
+# --------------------------------------------------------------------------------------
+# Dynamic scaling (report s.6.1; derivation in geyer_reflex.md s.8)
+# --------------------------------------------------------------------------------------
+# Dimensions (mass, length, time exponents) of every scaled quantity.
+DIMENSIONS = {
+    "force": (1, 1, -2),            # F_max [N]
+    "length": (0, 1, 0),            # l_opt, l_slack, r0 [m]
+    "rate": (0, 0, -1),             # v_max in l_opt/s, angular speed [1/s]
+    "torque_per_rad": (1, 2, -2),   # soft-limit stiffness [N m/rad]
+    "time": (0, 0, 1),              # delays, tau [s]
+    "acceleration": (0, 1, -2),     # gravity: must be unchanged
+    "weight": (1, 1, -2),           # body weight [N]
+}
+
+
+def scale_factor(dim: tuple[int, int, int], lambda_L: float, lambda_M: float) -> float:
+    """Factor of a quantity of dimension M^a L^b T^c under dynamic (Froude) similarity.
+
+    g is kept, so the time ratio is lambda_T = sqrt(lambda_L) (g ~ L T^-2 unchanged).
+    """
+    a, b, c = dim
+    lambda_T = math.sqrt(lambda_L)
+    return lambda_M ** a * lambda_L ** b * lambda_T ** c
+
+
+def scaled_muscle_data(lambda_L: float, lambda_M: float) -> np.ndarray:
+    """Geyer's 80 kg muscle table scaled: F_max x lambda_M, lengths x lambda_L,
+    v_max [l_opt/s] x 1/sqrt(lambda_L). Shape (7, 4), columns MD_*."""
+    md = MUSCLE_DATA_80KG.copy()
+    md[:, MD_FMAX] *= scale_factor(DIMENSIONS["force"], lambda_L, lambda_M)
+    md[:, MD_LOPT] *= scale_factor(DIMENSIONS["length"], lambda_L, lambda_M)
+    md[:, MD_LSLACK] *= scale_factor(DIMENSIONS["length"], lambda_L, lambda_M)
+    md[:, MD_VMAX] *= scale_factor(DIMENSIONS["rate"], lambda_L, lambda_M)
+    return md
+
+
+def scaled_geometry(lambda_L: float, lambda_M: float) -> np.ndarray:
+    """Moment arms r0 x lambda_L; angles and rho unchanged. Shape (9, 4), columns G_*."""
+    g = GEOMETRY_80KG.copy()
+    g[:, G_R0] *= scale_factor(DIMENSIONS["length"], lambda_L, lambda_M)
+    return g
+
+
+# --------------------------------------------------------------------------------------
+# Non-optimised configuration
+# --------------------------------------------------------------------------------------
+@dataclass
+class ControllerConfig:
+    """Settings not optimised by the PSO. Defaults: the CoMan of the report.
+
+    Scaling: ``lambda_L``/``lambda_M`` scale muscle data, moment arms, the soft-limit
+    stiffness and the body weight. Following the report (s.6.1 lists lengths,
+    velocities, maximal forces, anchor points and the soft-limit torque), times
+    (delays, tau_act) are NOT scaled by default; ``scale_time=True`` applies the
+    fully similar lambda_T = sqrt(lambda_L) to tau_act, delays, soft_omega, soft_tau.
+    """
+    lambda_L: float = 0.427   # report s.6.1: (20.1 + 22.6) cm / 100 cm
+    lambda_M: float = 0.354   # report s.6.1: 28.3 kg / 80 kg
+    scale_time: bool = False
+    dt: float = 1e-3          # report s.3.1.1 / App. A: 1 ms controller period
+    n_lower: int = 20         # report s.3.1.1: 0.05 ms muscle steps -> 20 per period
+    tau_act: float = 0.01     # [GM, GC, TH, CO] 10 ms
+    delay_long: float = 0.020   # [GC] 20 ms (SOL, TA, GAS)
+    delay_medium: float = 0.010  # [GC] 10 ms (VAS, knee)
+    delay_short: float = 0.005   # [GC] 5 ms (HAM, GLU, HFL, trunk, load)
+    # [M] SwingStanceState: 20 N after the first strike (CoMan force sensors). The
+    # report only says "a fixed threshold".
+    f_stance: float = 20.0
+    g: float = 9.81           # [GM]
+    body_mass_80kg: float = 80.0  # body weight normaliser = lambda_M * 80 kg * g
+    # [SLX]/[TH] Kglu = 0.7 on the stance GLU term (not in Table 3.1).
+    k_glu: float = 0.7
+    # Report s.6.2: the virtual trunk (hip -> trunk CoM) differs from the IMU pitch by a
+    # constant 3.77 deg. Sign: the CoMan torso sits ~2 cm in front of the hip axis
+    # (coman_params.json: torso origin x = +0.0053..0.020 m in Waist), so the virtual
+    # trunk leans further forward: theta_used = theta_measured + theta_offset.
+    theta_offset: float = 3.77 * _D
+    noise_amp: float = 0.05   # report s.3.1.2: max 5 % at full stimulation
+    noise_hold: float = 0.1   # report s.3.1.2: noise changed every 0.1 s
+    # [GM] c = 0.3 N m/deg, scaled x lambda_M*lambda_L (report: soft-limit torque scaled).
+    soft_c_80kg: float = 0.3 / _D
+    soft_omega: float = 1.0 * _D   # [GM] 1 deg/s
+    soft_tau: float = 0.05         # [M] Articulation: 50 ms low-pass on the limit torque
+    # [GM] ankle 70..130 deg, knee upper 175 deg, hip upper 230 deg (paper angles).
+    ank_low: float = 70 * _D
+    ank_up: float = 130 * _D
+    knee_low: float = -math.inf
+    knee_up: float = 175 * _D
+    hip_low: float = -math.inf
+    hip_up: float = 230 * _D
+    torque_limit: float = 0.0      # off by default; the CoMan actuators stop at 50 N m
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ControllerConfig":
+        names = {f.name for f in fields(cls)}
+        unknown = set(d) - names
+        if unknown:
+            raise ParameterError(f"unknown controller config keys: {sorted(unknown)}")
+        return cls(**d)
+
+
+def validate_reflex_params(d: dict) -> dict:
+    """Check a {name: value} dict of the 27 reflex parameters; return a clean copy.
+
+    Raises ParameterError naming every unknown, missing, non-numeric, non-finite or
+    out-of-bounds entry (bounds: report Table 5.2, inclusive).
+    """
+    if not isinstance(d, dict):
+        raise ParameterError(f"reflex parameters must be a dict, got {type(d).__name__}")
+    errors = []
+    unknown = sorted(set(d) - set(REFLEX_PARAM_NAMES))
+    missing = [n for n in REFLEX_PARAM_NAMES if n not in d]
+    if unknown:
+        errors.append(f"unknown parameters: {unknown}")
+    if missing:
+        errors.append(f"missing parameters: {missing}")
+    out = {}
+    for n in REFLEX_PARAM_NAMES:
+        if n not in d:
+            continue
+        v = d[n]
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+            errors.append(f"{n}: not a number ({v!r})")
+            continue
+        v = float(v)
+        lo, hi = REFLEX_BOUNDS[n]
+        if not math.isfinite(v):
+            errors.append(f"{n}: not finite ({v})")
+        elif v < lo or v > hi:
+            errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
+        out[n] = v
+    if errors:
+        raise ParameterError("; ".join(errors))
+    return out
+
+
+def default_reflex_params() -> dict:
+    """The report's optimised set (Table 5.2)."""
+    return dict(REFLEX_DEFAULTS)
+
+
+def save_reflex_params(path, d: dict) -> None:
+    """Validate and write the 27 parameters as a JSON object {name: value}."""
+    clean = validate_reflex_params(d)
+    Path(path).write_text(json.dumps(clean, indent=2) + "\n")
+
+
+def load_reflex_params(path) -> dict:
+    """Read and validate a JSON object of the 27 parameters."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except json.JSONDecodeError as e:
+        raise ParameterError(f"{path}: invalid JSON: {e}") from e
+    return validate_reflex_params(d)
+
+
+def reflex_vector(d: dict) -> np.ndarray:
+    """27-vector in Table 3.1 order from a validated dict."""
+    clean = validate_reflex_params(d)
+    return np.array([clean[n] for n in REFLEX_PARAM_NAMES])
+
+
+def reflex_dict(vec) -> dict:
+    vec = np.asarray(vec, dtype=float)
+    if vec.shape != (N_REFLEX,):
+        raise ParameterError(f"expected {N_REFLEX} values, got shape {vec.shape}")
+    return validate_reflex_params({n: float(v) for n, v in zip(REFLEX_PARAM_NAMES, vec)})
+
+
+def build_params(reflex: dict | None = None, config: ControllerConfig | None = None) -> np.ndarray:
+    """Flat float64 array (length N_PARAMS) read by the compiled controller.
+
+    reflex: the 27 parameters (default: Table 5.2); config: ControllerConfig
+    (default: CoMan). Muscle data and geometry are Geyer's 80 kg values scaled with
+    config.lambda_L / lambda_M.
+    """
+    if reflex is None:
+        reflex = default_reflex_params()
+    if config is None:
+        config = ControllerConfig()
+    c = config
+    if c.dt <= 0 or int(c.n_lower) < 1 or c.tau_act <= 0:
+        raise ParameterError("dt, tau_act must be > 0 and n_lower >= 1")
+    p = np.zeros(N_PARAMS)
+    p[:N_REFLEX] = reflex_vector(reflex)
+    lL, lM = c.lambda_L, c.lambda_M
+    t_fac = scale_factor(DIMENSIONS["time"], lL, lM) if c.scale_time else 1.0
+    p[P_DT] = c.dt
+    p[P_N_LOWER] = int(c.n_lower)
+    p[P_TAU_ACT] = c.tau_act * t_fac
+    p[P_DELAY_L] = c.delay_long * t_fac
+    p[P_DELAY_M] = c.delay_medium * t_fac
+    p[P_DELAY_S] = c.delay_short * t_fac
+    from .reflexes import N_DELAY_BUF  # local import: avoids a cycle at module load
+    for i in (P_DELAY_L, P_DELAY_M, P_DELAY_S):
+        n = int(round(p[i] / c.dt))
+        if n < 0 or n >= N_DELAY_BUF:
+            raise ParameterError(
+                f"delay {p[i]} s = {n} samples: must be in [0, {N_DELAY_BUF - 1}] samples")
+    p[P_F_STANCE] = c.f_stance
+    p[P_BODY_WEIGHT] = c.body_mass_80kg * c.g * scale_factor((1, 0, 0), lL, lM)
+    p[P_K_GLU] = c.k_glu
+    p[P_THETA_OFFSET] = c.theta_offset
+    p[P_NOISE_AMP] = c.noise_amp
+    p[P_NOISE_HOLD] = c.noise_hold
+    p[P_SOFT_C] = c.soft_c_80kg * scale_factor(DIMENSIONS["torque_per_rad"], lL, lM)
+    p[P_SOFT_OMEGA] = c.soft_omega / t_fac
+    p[P_SOFT_TAU] = c.soft_tau * t_fac
+    p[P_ANK_LOW], p[P_ANK_UP] = c.ank_low, c.ank_up
+    p[P_KNEE_LOW], p[P_KNEE_UP] = c.knee_low, c.knee_up
+    p[P_HIP_LOW], p[P_HIP_UP] = c.hip_low, c.hip_up
+    p[P_TORQUE_LIMIT] = c.torque_limit
+    p[P_MUSCLE:P_GEOM] = scaled_muscle_data(lL, lM).ravel()
+    p[P_GEOM:N_PARAMS] = scaled_geometry(lL, lM).ravel()
+    return p
+
+
+def unscaled_config() -> ControllerConfig:
+    """Geyer's 80 kg model (no scaling), e.g. for checks against the original model."""
+    return ControllerConfig(lambda_L=1.0, lambda_M=1.0)
