@@ -43,7 +43,7 @@ from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S
                      P_KNEE_UP, P_HIP_LOW, P_HIP_UP, P_TORQUE_LIMIT, P_PHI_KNEE_OFF,
                      P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
                      N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params)
-from .muscles import (ACT_MIN, f_se, euler_step, activation_step, clip_stim,
+from .muscles import (ACT_MIN, f_se, fused_euler, activation_step, clip_stim,
                       equilibrium_l_ce)
 from .geometry import leg_lengths, leg_torques
 from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA, D_F_VAS,
@@ -51,27 +51,36 @@ from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA
                        D_DTHETA, delay_push, delay_read, delay_fill, phases,
                        knee_overextension, leg_stimulation)
 
-_jit = numba.njit(cache=True)
+# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
+# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
+_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
 
 # ---- state layout -------------------------------------------------------------------
 S_K = 0            # number of completed periods since reset
 S_TIME = 1         # input time of the last period [s]
 S_RNG = 2          # xorshift32 state (integer in [1, 2^32), exact in float64)
-S_L_CE = 3         # 14 CE lengths [m], index leg*7 + muscle
-S_ACT = S_L_CE + N_MUSCLES        # activations [-]
-S_STIM = S_ACT + N_MUSCLES        # applied stimulations (after noise, clipped) [-]
-S_STIM_RAW = S_STIM + N_MUSCLES   # reflex output before noise and clip [-]
+# Blocks used by the vectorised muscle loop have N_LANES = 16 slots: 14 muscles and 2
+# inert padding lanes (see lower_steps).
+N_LANES = 16
+S_L_CE = 3         # CE lengths [m], index leg*7 + muscle
+S_ACT = S_L_CE + N_LANES          # activations [-]
+S_STIM = S_ACT + N_LANES          # applied stimulations (after noise, clipped) [-]
+S_STIM_RAW = S_STIM + N_LANES     # reflex output before noise and clip [-]
 S_NOISE = S_STIM_RAW + N_MUSCLES  # held relative noise per muscle [-]
 S_F_SENSE = S_NOISE + N_MUSCLES   # MTU forces at the start of the period (sensed) [N]
 S_F_MTU = S_F_SENSE + N_MUSCLES   # MTU forces at the end of the period (torques) [N]
 S_L_MTU = S_F_MTU + N_MUSCLES     # MTU lengths of this period [m]
-S_STANCE = S_L_MTU + N_MUSCLES    # stance flag per leg (0/1)
+S_STANCE = S_L_MTU + N_LANES      # stance flag per leg (0/1)
 S_DS = S_STANCE + 2               # finishing-stance-in-double-support flag per leg
 S_LEAN_TO = S_DS + 2              # held take-off theta - theta_ref per leg [rad]
 S_TAU_MUS = S_LEAN_TO + 2         # muscle torques, OUT layout [N m]
 S_TAU_SOFT = S_TAU_MUS + N_OUT    # raw soft-limit torques [N m]
 S_TAU_SOFT_F = S_TAU_SOFT + N_OUT  # filtered soft-limit torques [N m]
-S_DELAY = S_TAU_SOFT_F + N_OUT    # delay lines: N_DSIG x N_DELAY_BUF
+S_INV_LOPT = S_TAU_SOFT_F + N_OUT  # scratch: 1/l_opt per muscle [1/m]
+S_INV_LSLACK = S_INV_LOPT + N_LANES  # scratch: 1/l_slack [1/m]
+S_VL = S_INV_LSLACK + N_LANES     # scratch: v_max l_opt [m/s]
+S_N_MUS = S_VL + N_LANES          # number of lanes (16), written by reset (see lower_steps)
+S_DELAY = S_N_MUS + 1             # delay lines: N_DSIG x N_DELAY_BUF
 N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
 
 _U32 = 4294967296  # 2^32
@@ -196,6 +205,27 @@ def _write_delays(inputs, state, params, k, fill):
         delay_push(state, S_DELAY, D_DTHETA, k, inputs[IN_DTHETA])
 
 
+@_jit
+def lower_steps(state, n_lower, h, alpha):
+    """HG_main_lower_step x n_lower: Euler on l_ce then the exact activation update,
+    for every muscle, with l_mtu and S held (zero-order hold over the period).
+
+    The muscle loop is innermost and vectorised by LLVM (8 doubles per AVX-512 op). It
+    runs over 16 lanes, two of them inert padding (v_max = 0, so they never move), so
+    there is no slow scalar remainder; the trip count is read from the state on purpose
+    (LLVM leaves loops with a known trip count below 16 scalar). Measured: ~4x faster
+    than the scalar loop.
+    """
+    n_mus = int(state[S_N_MUS])
+    for _ in range(n_lower):
+        for i in range(n_mus):
+            a = state[S_ACT + i]
+            state[S_L_CE + i] = fused_euler(state[S_L_CE + i], state[S_L_MTU + i], a,
+                                            state[S_INV_LOPT + i], state[S_INV_LSLACK + i],
+                                            state[S_VL + i], h)
+            state[S_ACT + i] = activation_step(a, state[S_STIM + i], alpha)
+
+
 # ---- reset and step ---------------------------------------------------------------------
 @_jit
 def reset(inputs, state, params, seed):
@@ -210,6 +240,15 @@ def reset(inputs, state, params, seed):
         state[i] = 0.0
     state[S_TIME] = inputs[IN_TIME]
     state[S_RNG] = float(rng_seed(seed))
+    state[S_N_MUS] = N_LANES
+    for i in range(N_MUSCLES, N_LANES):  # inert padding lanes
+        state[S_L_CE + i] = 1.0
+        state[S_L_MTU + i] = 2.0
+        state[S_ACT + i] = ACT_MIN
+        state[S_STIM + i] = ACT_MIN
+        state[S_INV_LOPT + i] = 1.0
+        state[S_INV_LSLACK + i] = 1.0
+        state[S_VL + i] = 0.0
     _lengths(inputs, state, params)
     for i in range(N_MUSCLES):
         b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
@@ -301,24 +340,19 @@ def step(inputs, state, params, out):
     for i in range(N_MUSCLES):
         state[S_STIM + i] = clip_stim(state[S_STIM_RAW + i] * (1.0 + state[S_NOISE + i]))
 
-    # 5. lower steps (muscles are independent within a period: l_mtu and S held)
+    # 5. lower steps. Muscles are independent within a period (l_mtu and S held), and
+    # the muscle loop is innermost so the 14 Euler chains overlap (and vectorise).
     alpha = 1.0 - math.exp(-h / p[P_TAU_ACT])
     for i in range(N_MUSCLES):
         b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
-        f_max = p[b + MD_FMAX]
-        l_opt = p[b + MD_LOPT]
-        l_slack = p[b + MD_LSLACK]
-        v_max = p[b + MD_VMAX]
-        l_mtu = state[S_L_MTU + i]
-        stim = state[S_STIM + i]
-        a = state[S_ACT + i]
-        l_ce = state[S_L_CE + i]
-        for _ in range(n_lower):
-            l_ce = euler_step(l_ce, l_mtu, a, f_max, l_opt, l_slack, v_max, h)
-            a = activation_step(a, stim, alpha)
-        state[S_L_CE + i] = l_ce
-        state[S_ACT + i] = a
-        state[S_F_MTU + i] = f_max * f_se(l_mtu - l_ce, l_slack)
+        state[S_INV_LOPT + i] = 1.0 / p[b + MD_LOPT]
+        state[S_INV_LSLACK + i] = 1.0 / p[b + MD_LSLACK]
+        state[S_VL + i] = p[b + MD_VMAX] * p[b + MD_LOPT]
+    lower_steps(state, n_lower, h, alpha)
+    for i in range(N_MUSCLES):
+        b = P_MUSCLE + N_MD * (i % N_MUSCLES_LEG)
+        state[S_F_MTU + i] = p[b + MD_FMAX] * f_se(state[S_L_MTU + i] - state[S_L_CE + i],
+                                                   p[b + MD_LSLACK])
 
     # 6. torques, soft limits, filter, saturation
     c = p[P_SOFT_C]

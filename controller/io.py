@@ -49,7 +49,9 @@ N_OUT = 6         # OUT index = 3*leg + joint
 # robot joint order used by the mapping helpers
 ROBOT_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")
 
-_jit = numba.njit(cache=True)
+# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
+# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
+_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
 
 
 @_jit

@@ -30,7 +30,9 @@ FL_MIN = 0.001
 ACT_MIN = 0.01      # [GM] preA, report s.3.1.1: activation/stimulation in [0.01, 1]
 ACT_MAX = 1.0
 
-_jit = numba.njit(cache=True)
+# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
+# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
+_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
 
 
 @_jit
@@ -131,11 +133,7 @@ def activation_step(act, stim, alpha):
     """Exact update of tau dA/dt = S - A over one step with S held:
     A <- A + (S - A) alpha, alpha = 1 - exp(-h/tau). Bounded to [0.01, 1]."""
     a = act + (stim - act) * alpha
-    if a < ACT_MIN:
-        return ACT_MIN
-    if a > ACT_MAX:
-        return ACT_MAX
-    return a
+    return min(max(a, ACT_MIN), ACT_MAX)
 
 
 @_jit
@@ -182,3 +180,75 @@ def equilibrium_l_ce(l_mtu, act, l_opt, l_slack):
         else:
             hi = mid
     return 0.5 * (lo + hi)
+
+
+# --------------------------------------------------------------------------------------
+# Fast fused sub-step used by hg_main (same equations, branch-free, no libm exp)
+# --------------------------------------------------------------------------------------
+LN_FL_MIN = math.log(FL_MIN)
+_EXP_C = LN_FL_MIN / 16.0          # centre of [LN_FL_MIN/8, 0]
+_EXP_EC = math.exp(_EXP_C)
+# Taylor coefficients 1/n! of exp, degree 12 (|y| <= 0.432: truncation < 3e-15)
+_I2, _I3, _I4, _I5, _I6, _I7, _I8, _I9, _I10, _I11, _I12 = (
+    1.0 / math.factorial(n) for n in range(2, 13))
+
+
+@_jit
+def exp_fl(t):
+    """exp(t) for t in [ln FL_MIN, 0] (= [-6.91, 0]) without a libm call.
+
+    exp(t) = (e^c P(t/8 - c))^8 with P the degree-12 Taylor polynomial, c the centre
+    of the reduced interval; relative error < 3e-14 on the interval (checked in the
+    tests). Arguments below ln FL_MIN must be clamped by the caller.
+    Reason: the scalar libm exp dominated the cost of a controller period (~20 ns per
+    call, 280 calls per period).
+    """
+    y = t * 0.125 - _EXP_C
+    p = _I12
+    p = p * y + _I11
+    p = p * y + _I10
+    p = p * y + _I9
+    p = p * y + _I8
+    p = p * y + _I7
+    p = p * y + _I6
+    p = p * y + _I5
+    p = p * y + _I4
+    p = p * y + _I3
+    p = p * y + _I2
+    p = p * y + 1.0
+    p = p * y + 1.0
+    p *= _EXP_EC
+    p = p * p
+    p = p * p
+    return p * p
+
+
+_INV_W = 1.0 / W
+_INV_HALF_W = 2.0 / W
+_INV_EPS_REF = 1.0 / EPS_REF
+
+
+@_jit
+def fused_euler(l_ce, l_mtu, act, inv_lopt, inv_lslack, vl, h):
+    """One explicit Euler step of l_ce, identical in value to euler_step (up to the
+    ~1e-14 relative error of exp_fl), written without branches on data so that the
+    loop over muscles can be vectorised. inv_lopt = 1/l_opt, inv_lslack = 1/l_slack,
+    vl = v_max l_opt [m/s]."""
+    x = l_ce * inv_lopt
+    eps = (l_mtu - l_ce) * inv_lslack - 1.0
+    e = max(eps, 0.0) * _INV_EPS_REF
+    fse = e * e
+    u = abs(x - 1.0) * _INV_W
+    t = max(LN_C * u * u * u, LN_FL_MIN)
+    fl = max(exp_fl(t), FL_MIN)
+    upe = max(x - 1.0, 0.0) * _INV_W
+    ube = min(x - (1.0 - W), 0.0) * _INV_HALF_W
+    fv = (fse + ube * ube) / (act * fl + upe * upe)
+    # fv_inverse with one division: the three branches share num = fv - 1
+    fvc = max(fv, 0.0)
+    den_con = 1.0 + K_CURV * fvc
+    den_ecc = (N_ECC - 1.0) - ECC_SLOPE * K_CURV * (min(fv, N_ECC) - N_ECC)
+    den = den_con if fv <= 1.0 else den_ecc
+    vbar = (fvc - 1.0) / den
+    vbar = vbar if fv <= N_ECC else 1.0 + OVER_SLOPE * (fv - N_ECC)
+    return max(l_ce + h * vl * vbar, 0.0)

@@ -61,7 +61,9 @@ from .params import (P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, 
                      P_L_OFF_HAM, P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN, P_DELTA_S,
                      P_THETA_REF, P_K_GLU, P_BODY_WEIGHT, P_F_STANCE)
 
-_jit = numba.njit(cache=True)
+# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
+# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
+_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
 
 # ---- delay lines --------------------------------------------------------------------
 N_DELAY_BUF = 64   # slots per signal: delays up to 63 controller periods
