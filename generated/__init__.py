@@ -1,0 +1,1 @@
+"""Machine-written equations (python -m mbs.generate). Do not edit."""

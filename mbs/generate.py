@@ -1,0 +1,99 @@
+"""`python -m mbs.generate`: regenerate the equations of registered models into generated/.
+
+Models are registered in pyproject.toml under [tool.mbs.models] (name = "module:function").
+"""
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+from .loader import build_registered, project_root, registry
+from .model import Model, ModelError
+from .symbolic import generate
+
+
+def _diff(files: dict, folder: Path) -> list[str]:
+    """Names of files that differ from (or are missing in, or extra in) folder."""
+    bad = [n for n, text in files.items()
+           if not (folder / n).exists() or (folder / n).read_text() != text]
+    if folder.exists():
+        bad += [p.name for p in folder.glob("*.py") if p.name not in files]
+        bad += [p.name for p in folder.glob("*.json") if p.name not in files]
+    return sorted(set(bad))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m mbs.generate", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("names", nargs="*", help="models to generate (default: all registered)")
+    ap.add_argument("--check", action="store_true",
+                    help="write nothing; exit 1 and list files if generated/ is out of date")
+    ap.add_argument("--list", action="store_true", help="list registered models and exit")
+    ap.add_argument("--urdf", metavar="FILE", help="generate from a URDF file instead (needs --name)")
+    ap.add_argument("--json", metavar="FILE", help="generate from a saved Model JSON (needs --name)")
+    ap.add_argument("--name", help="model name for --urdf/--json")
+    ap.add_argument("--out", metavar="DIR", help="output folder (default: <project>/generated)")
+    ap.add_argument("-q", "--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    root = project_root()
+    out_root = Path(args.out) if args.out else root / "generated"
+    if args.list:
+        for name, target in sorted(registry().items()):
+            print(f"{name:28s} {target}")
+        return 0
+    try:
+        if args.urdf or args.json:
+            if not args.name:
+                ap.error("--urdf/--json need --name")
+            if args.urdf:
+                from .urdf import read_urdf
+                model = read_urdf(args.urdf, name=args.name)
+            else:
+                model = Model.load(args.json)
+                model.name = args.name
+            models = [model]
+        else:
+            names = args.names or sorted(registry())
+            models = [build_registered(n) for n in names]
+    except ModelError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    stale = []
+    for model in models:
+        folder = out_root / model.name
+        if args.check:
+            files = generate(model, None)
+            bad = _diff(files, folder)
+            stale += [f"generated/{model.name}/{b}" for b in bad]
+        else:
+            tmp = Path(tempfile.mkdtemp())
+            files = generate(model, tmp / model.name, verbose=not args.quiet)
+            bad = _diff(files, folder)
+            if bad:
+                if folder.exists():
+                    for old in list(folder.glob("*.py")) + list(folder.glob("*.json")):
+                        old.unlink()
+                folder.mkdir(parents=True, exist_ok=True)
+                for name, text in files.items():
+                    (folder / name).write_text(text)
+            shutil.rmtree(tmp, ignore_errors=True)
+            if not args.quiet:
+                print(f"  -> {folder} ({'updated: ' + ', '.join(bad) if bad else 'unchanged'})")
+    init = out_root / "__init__.py"
+    if not args.check and not init.exists():
+        init.write_text('"""Machine-written equations (python -m mbs.generate). Do not edit."""\n')
+    if stale:
+        print("generated/ is out of date; run `python -m mbs.generate`. Stale files:")
+        for s in stale:
+            print("  " + s)
+        return 1
+    if args.check and not args.quiet:
+        print(f"generated/ is up to date ({len(models)} models)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,402 @@
+"""Constant description of a tree-structured multibody system (Robotran's .mbs in Python).
+
+A :class:`Model` holds bodies, each hung from its parent (or the ground) through a
+chain of elementary joints ``T1 T2 T3 R1 R2 R3`` (translations along / rotations about
+the x, y, z axes of the preceding frame, Robotran's convention), starting at an anchor
+point given in the parent body frame. The body frame is the frame after the last
+joint of its chain. Named points live on bodies (or on the ground), links join two
+points, and constraints close loops.
+
+Units are SI: m, kg, kg m^2, rad. Indices are 0-based (Robotran is 1-based).
+
+This module only describes and validates; :mod:`mbs.symbolic` turns a Model into
+equations, :mod:`mbs.data` holds run data.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+JOINT_TYPES = ("T1", "T2", "T3", "R1", "R2", "R3")
+JOINT_NATURES = ("independent", "locked", "driven")
+GROUND = "ground"
+CONSTRAINT_KINDS = ("distance", "fixed")
+
+
+class ModelError(ValueError):
+    """An invalid model description. The message names the offending item."""
+
+
+def _vec(value, n, what):
+    arr = np.array(value, dtype=float).reshape(-1)
+    if arr.size != n:
+        raise ModelError(f"{what}: expected {n} numbers, got {arr.size}")
+    return arr
+
+
+@dataclass
+class Joint:
+    """One elementary joint of a body's chain.
+
+    name: unique joint name; type: one of T1 T2 T3 R1 R2 R3;
+    nature: 'independent', 'locked' (held at q0) or 'driven' (q(t) imposed by a hook);
+    q0, qd0: initial position [m or rad] and velocity (locked value for locked joints).
+    """
+    name: str
+    type: str
+    nature: str = "independent"
+    q0: float = 0.0
+    qd0: float = 0.0
+
+    @property
+    def is_rotation(self) -> bool:
+        return self.type.startswith("R")
+
+    @property
+    def axis(self) -> int:
+        """0, 1 or 2: the axis of the preceding frame the joint moves along/about."""
+        return int(self.type[1]) - 1
+
+
+@dataclass
+class Body:
+    """A rigid body.
+
+    parent: parent body name or 'ground'; anchor: origin of the joint chain in the
+    parent body frame [m]; joints: elementary joints from parent to body;
+    mass [kg]; com: centre of mass in the body frame [m]; inertia: 3x3 tensor about
+    the centre of mass in the body frame [kg m^2].
+    """
+    name: str
+    parent: str = GROUND
+    anchor: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    joints: list = field(default_factory=list)
+    mass: float = 0.0
+    com: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+
+    def __post_init__(self):
+        self.anchor = _vec(self.anchor, 3, f"body '{self.name}' anchor")
+        self.com = _vec(self.com, 3, f"body '{self.name}' com")
+        inertia = np.array(self.inertia, dtype=float)
+        if inertia.size == 6:  # ixx ixy ixz iyy iyz izz (URDF order)
+            xx, xy, xz, yy, yz, zz = inertia.reshape(-1)
+            inertia = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+        if inertia.shape != (3, 3):
+            raise ModelError(f"body '{self.name}' inertia: expected a 3x3 tensor or 6 numbers")
+        self.inertia = inertia
+        self.mass = float(self.mass)
+        self.joints = [j if isinstance(j, Joint) else Joint(**j) for j in self.joints]
+
+
+@dataclass
+class Point:
+    """A named point fixed on a body (or on the ground), position in the body frame [m]."""
+    name: str
+    body: str
+    position: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def __post_init__(self):
+        self.position = _vec(self.position, 3, f"point '{self.name}' position")
+
+
+@dataclass
+class Link:
+    """A pair of points; a link force acts along the line between them (positive = tension)."""
+    name: str
+    point1: str
+    point2: str
+
+
+@dataclass
+class Constraint:
+    """A loop-closing constraint.
+
+    kind 'distance': |P2 - P1| = length (one equation, written 0.5 (|d|^2 - length^2));
+    kind 'fixed': point1 stays at `position` in the inertial frame (three equations).
+    """
+    name: str
+    kind: str
+    point1: str
+    point2: str | None = None
+    length: float = 0.0
+    position: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def __post_init__(self):
+        self.position = _vec(self.position, 3, f"constraint '{self.name}' position")
+        self.length = float(self.length)
+
+    @property
+    def n_equations(self) -> int:
+        return 1 if self.kind == "distance" else 3
+
+
+@dataclass
+class Model:
+    """A tree-structured multibody system. Call :meth:`validate` (done by the generator).
+
+    freeze_locked: when True the generator replaces locked joints by their constant
+    value q0, giving a smaller model without those coordinates.
+    """
+    name: str
+    bodies: list = field(default_factory=list)
+    points: list = field(default_factory=list)
+    links: list = field(default_factory=list)
+    constraints: list = field(default_factory=list)
+    gravity: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, -9.81]))
+    freeze_locked: bool = False
+
+    def __post_init__(self):
+        self.gravity = _vec(self.gravity, 3, f"model '{self.name}' gravity")
+
+    # ---- building -------------------------------------------------------------
+    def add_body(self, name, parent=GROUND, joints=(), anchor=(0, 0, 0), mass=0.0,
+                 com=(0, 0, 0), inertia=np.zeros((3, 3))) -> Body:
+        """Add a body; `joints` is a list of Joint or (name, type) pairs or dicts."""
+        js = []
+        for j in joints:
+            if isinstance(j, Joint):
+                js.append(j)
+            elif isinstance(j, dict):
+                js.append(Joint(**j))
+            else:
+                js.append(Joint(*j))
+        body = Body(name, parent, anchor, js, mass, com, inertia)
+        self.bodies.append(body)
+        return body
+
+    def add_point(self, name, body, position=(0, 0, 0)) -> Point:
+        point = Point(name, body, position)
+        self.points.append(point)
+        return point
+
+    def add_link(self, name, point1, point2) -> Link:
+        link = Link(name, point1, point2)
+        self.links.append(link)
+        return link
+
+    def add_constraint(self, name, kind, point1, point2=None, length=0.0,
+                       position=(0, 0, 0)) -> Constraint:
+        con = Constraint(name, kind, point1, point2, length, position)
+        self.constraints.append(con)
+        return con
+
+    # ---- queries --------------------------------------------------------------
+    def body(self, name) -> Body:
+        for b in self.bodies:
+            if b.name == name:
+                return b
+        raise ModelError(f"unknown body '{name}'")
+
+    def joint(self, name) -> Joint:
+        for b in self.bodies:
+            for j in b.joints:
+                if j.name == name:
+                    return j
+        raise ModelError(f"unknown joint '{name}'")
+
+    def point(self, name) -> Point:
+        for p in self.points:
+            if p.name == name:
+                return p
+        raise ModelError(f"unknown point '{name}'")
+
+    def ordered_bodies(self) -> list:
+        """Bodies with every parent before its children (stable w.r.t. given order)."""
+        self.validate_tree()
+        placed, out = {GROUND}, []
+        pending = list(self.bodies)
+        while pending:
+            rest = []
+            for b in pending:
+                if b.parent in placed:
+                    out.append(b)
+                    placed.add(b.name)
+                else:
+                    rest.append(b)
+            pending = rest
+        return out
+
+    def is_frozen(self, joint: Joint) -> bool:
+        return self.freeze_locked and joint.nature == "locked"
+
+    def coordinates(self) -> list:
+        """The joints that are generalised coordinates q, in q order."""
+        return [j for b in self.ordered_bodies() for j in b.joints if not self.is_frozen(j)]
+
+    @property
+    def total_mass(self) -> float:
+        return float(sum(b.mass for b in self.bodies))
+
+    # ---- validation -----------------------------------------------------------
+    def validate_tree(self):
+        names = {}
+        for b in self.bodies:
+            if b.name == GROUND:
+                raise ModelError(f"body name '{GROUND}' is reserved")
+            if b.name in names:
+                raise ModelError(f"duplicate body name '{b.name}'")
+            names[b.name] = b
+        for b in self.bodies:
+            if b.parent != GROUND and b.parent not in names:
+                raise ModelError(f"body '{b.name}' has unknown parent '{b.parent}'")
+        for b in self.bodies:  # walk to the ground; a revisit means a cycle
+            seen, cur = {b.name}, b
+            while cur.parent != GROUND:
+                if cur.parent in seen:
+                    raise ModelError(f"body '{b.name}' is part of a cycle through '{cur.parent}'")
+                seen.add(cur.parent)
+                cur = names[cur.parent]
+
+    def validate(self):
+        """Raise ModelError naming the first offending item, or return self."""
+        self.validate_tree()
+        self._validate_numbers()
+        self._validate_joints()
+        self._validate_inertia()
+        self._validate_masses()
+        self._validate_points()
+        return self
+
+    def _validate_numbers(self):
+        for b in self.bodies:
+            for what, value in (("mass", b.mass), ("anchor", b.anchor), ("com", b.com),
+                                ("inertia", b.inertia)):
+                if not np.all(np.isfinite(value)):
+                    raise ModelError(f"body '{b.name}' {what} is not finite: {value}")
+            for j in b.joints:
+                if not (math.isfinite(j.q0) and math.isfinite(j.qd0)):
+                    raise ModelError(f"joint '{j.name}' initial value is not finite")
+        for p in self.points:
+            if not np.all(np.isfinite(p.position)):
+                raise ModelError(f"point '{p.name}' position is not finite")
+        for c in self.constraints:
+            if not (np.all(np.isfinite(c.position)) and math.isfinite(c.length)):
+                raise ModelError(f"constraint '{c.name}' has a non-finite number")
+        if not np.all(np.isfinite(self.gravity)):
+            raise ModelError("model gravity is not finite")
+
+    def _validate_joints(self):
+        seen = set()
+        for b in self.bodies:
+            for j in b.joints:
+                if j.type not in JOINT_TYPES:
+                    raise ModelError(f"joint '{j.name}' of body '{b.name}' has unknown type "
+                                     f"'{j.type}' (expected one of {' '.join(JOINT_TYPES)})")
+                if j.nature not in JOINT_NATURES:
+                    raise ModelError(f"joint '{j.name}' has unknown nature '{j.nature}'")
+                if j.name in seen:
+                    raise ModelError(f"duplicate joint name '{j.name}'")
+                seen.add(j.name)
+
+    def _validate_inertia(self):
+        for b in self.bodies:
+            inertia = b.inertia
+            scale = max(1e-300, float(np.abs(inertia).max()))
+            if not np.allclose(inertia, inertia.T, rtol=0, atol=1e-12 * scale):
+                raise ModelError(f"body '{b.name}' inertia is not symmetric")
+            eig = np.linalg.eigvalsh(0.5 * (inertia + inertia.T))
+            tol = 1e-12 * scale
+            if eig.min() < -tol:
+                raise ModelError(f"body '{b.name}' inertia is not positive semi-definite "
+                                 f"(eigenvalues {eig})")
+            a, bb, c = eig
+            if a + bb < c - tol:
+                raise ModelError(f"body '{b.name}' inertia violates the triangle inequality "
+                                 f"(principal moments {eig})")
+            if b.mass < 0:
+                raise ModelError(f"body '{b.name}' has negative mass {b.mass}")
+
+    def _validate_masses(self):
+        """Every moving joint must carry positive mass, else M is singular."""
+        children = {}
+        for b in self.bodies:
+            children.setdefault(b.parent, []).append(b)
+
+        def subtree_mass(body):
+            return body.mass + sum(subtree_mass(c) for c in children.get(body.name, []))
+
+        for b in self.bodies:
+            moving = [j for j in b.joints if not self.is_frozen(j)]
+            if moving and subtree_mass(b) <= 0:
+                raise ModelError(f"body '{b.name}' ends a moving chain (joint '{moving[-1].name}') "
+                                 f"with zero or negative total mass {subtree_mass(b)}")
+
+    def _validate_points(self):
+        bodies = {b.name for b in self.bodies} | {GROUND}
+        names = set()
+        for p in self.points:
+            if p.name in names:
+                raise ModelError(f"duplicate point name '{p.name}'")
+            names.add(p.name)
+            if p.body not in bodies:
+                raise ModelError(f"point '{p.name}' is on unknown body '{p.body}'")
+        for group, label in ((self.links, "link"), (self.constraints, "constraint")):
+            seen = set()
+            for item in group:
+                if item.name in seen:
+                    raise ModelError(f"duplicate {label} name '{item.name}'")
+                seen.add(item.name)
+                ends = [item.point1] + ([item.point2] if (label == "link" or item.kind == "distance") else [])
+                for pn in ends:
+                    if pn not in names:
+                        raise ModelError(f"{label} '{item.name}' uses unknown point '{pn}'")
+        for c in self.constraints:
+            if c.kind not in CONSTRAINT_KINDS:
+                raise ModelError(f"constraint '{c.name}' has unknown kind '{c.kind}'")
+
+    # ---- persistence ----------------------------------------------------------
+    def to_dict(self) -> dict:
+        def arr(x):
+            return [float(v) for v in np.asarray(x).reshape(-1)]
+        return {
+            "name": self.name,
+            "gravity": arr(self.gravity),
+            "freeze_locked": self.freeze_locked,
+            "bodies": [{
+                "name": b.name, "parent": b.parent, "anchor": arr(b.anchor),
+                "joints": [{"name": j.name, "type": j.type, "nature": j.nature,
+                            "q0": float(j.q0), "qd0": float(j.qd0)} for j in b.joints],
+                "mass": float(b.mass), "com": arr(b.com),
+                "inertia": [arr(row) for row in b.inertia]} for b in self.bodies],
+            "points": [{"name": p.name, "body": p.body, "position": arr(p.position)}
+                       for p in self.points],
+            "links": [{"name": l.name, "point1": l.point1, "point2": l.point2} for l in self.links],
+            "constraints": [{"name": c.name, "kind": c.kind, "point1": c.point1,
+                             "point2": c.point2, "length": c.length,
+                             "position": arr(c.position)} for c in self.constraints],
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Model":
+        try:
+            return cls(
+                name=d["name"], gravity=d.get("gravity", [0, 0, -9.81]),
+                freeze_locked=d.get("freeze_locked", False),
+                bodies=[Body(**b) for b in d.get("bodies", [])],
+                points=[Point(**p) for p in d.get("points", [])],
+                links=[Link(**l) for l in d.get("links", [])],
+                constraints=[Constraint(**c) for c in d.get("constraints", [])])
+        except (KeyError, TypeError) as exc:
+            raise ModelError(f"malformed model description: {exc}") from exc
+
+    def save(self, path):
+        Path(path).write_text(json.dumps(self.to_dict(), indent=1) + "\n")
+
+    @classmethod
+    def load(cls, path) -> "Model":
+        try:
+            data = json.loads(Path(path).read_text())
+        except json.JSONDecodeError as exc:
+            raise ModelError(f"{path}: not valid JSON ({exc})") from exc
+        return cls.from_dict(data)
+
+    def description_hash(self) -> str:
+        """SHA-256 of the canonical JSON description (what the generated code was made from)."""
+        text = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()

@@ -1,0 +1,142 @@
+"""Write recorded assignments as numba-compiled, allocation-free Python functions.
+
+numba's compile time grows faster than linearly with the length of one function
+(measured here: 500 lines 6 s, 3000 lines 88 s), so a long function is emitted as
+several chunk functions of bounded size. Values that cross a chunk boundary are passed
+as a tuple; array reads, sin and cos are re-read in each chunk that needs them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .expressions import Recorder, count_ops, is_trivial, to_code
+
+CHUNK_LINES = 250
+
+
+@dataclass
+class Function:
+    """One generated function: arguments, stores into output arrays, extra lines."""
+    name: str
+    args: list
+    doc: str
+    rec: Recorder
+    stores: list = field(default_factory=list)    # (target text, expr)
+    prelude: list = field(default_factory=list)   # lines before the chunks
+    postlude: list = field(default_factory=list)  # lines after the chunks
+    ops: dict = field(default_factory=dict)
+
+    def store(self, target: str, expr):
+        expr = sp.sympify(expr)
+        self.stores.append((target, expr))
+
+
+def _needed(fn: Function):
+    """Assignments reachable from the stores, in recording order (dead code removed)."""
+    needed = set()
+    for _, expr in fn.stores:
+        needed |= expr.free_symbols
+    kept = []
+    for sym, expr in reversed(fn.rec.assignments):
+        if sym in needed:
+            kept.append((sym, expr))
+            needed |= expr.free_symbols
+    kept.reverse()
+    return kept
+
+
+def emit(fn: Function) -> str:
+    """Source text of the function and its chunks."""
+    rec = fn.rec
+    body = _needed(fn)
+    counts = {"mul": 0, "add": 0, "call": 0}
+    for _, expr in body:
+        count_ops(expr, counts)
+    for _, expr in fn.stores:
+        count_ops(expr, counts)
+    counts["call"] += sum(1 for s in _used_inputs(rec, body, fn.stores) if "(" in rec.inputs[s])
+    fn.ops = counts
+    chunks = [body[i:i + CHUNK_LINES] for i in range(0, len(body), CHUNK_LINES)] or [[]]
+    defined_in = {}
+    for k, chunk in enumerate(chunks):
+        for sym, _ in chunk:
+            defined_in[sym] = k
+    stores_in = [[] for _ in chunks]
+    for target, expr in fn.stores:
+        ks = [defined_in[s] for s in expr.free_symbols if s in defined_in]
+        stores_in[max(ks) if ks else 0].append((target, expr))
+    # liveness: symbols defined in chunk <= k and used in a chunk > k
+    used_in = [set() for _ in chunks]
+    for k, chunk in enumerate(chunks):
+        for _, expr in chunk:
+            used_in[k] |= expr.free_symbols
+        for _, expr in stores_in[k]:
+            used_in[k] |= expr.free_symbols
+    order = {sym: i for i, (sym, _) in enumerate(body)}
+    live_out = []
+    for k in range(len(chunks)):
+        used_after = set().union(*used_in[k + 1:]) if k + 1 < len(chunks) else set()
+        live_out.append(sorted((s for s in used_after if defined_in.get(s, k + 1) <= k),
+                               key=order.get))
+    args = ", ".join(fn.args)
+    lines = []
+    names = []
+    for k, chunk in enumerate(chunks):
+        cname = f"_{fn.name}_{k + 1}"
+        names.append(cname)
+        live_in = live_out[k - 1] if k > 0 else []
+        # pass through everything that is live after this chunk
+        sig = args + (", live" if live_in else "")
+        lines.append("@njit(cache=True)")
+        lines.append(f"def {cname}({sig}):")
+        if live_in:
+            lines.append(f"    {_tuple_target(live_in)} = live")
+        inputs = _used_inputs(rec, chunk, stores_in[k])
+        for sym in inputs:
+            lines.append(f"    {sym.name} = {rec.inputs[sym]}")
+        for sym, expr in chunk:
+            lines.append(f"    {sym.name} = {to_code(expr)}")
+        for target, expr in stores_in[k]:
+            lines.append(f"    {target} = {to_code(expr)}")
+        if k < len(chunks) - 1 and live_out[k]:
+            lines.append(f"    return {_tuple_value(live_out[k])}")
+        elif not (chunk or stores_in[k] or inputs):
+            lines.append("    pass")
+        lines.append("")
+        lines.append("")
+    lines.append("@njit(cache=True)")
+    lines.append(f"def {fn.name}({args}):")
+    lines.append(f'    """{fn.doc}')
+    lines.append("")
+    lines.append(f"    Operations: {counts['mul']} multiplications, {counts['add']} additions, "
+                 f"{counts['call']} function calls.")
+    lines.append('    """')
+    lines.extend("    " + line for line in fn.prelude)
+    for k, cname in enumerate(names):
+        call = f"{cname}({args}" + (", live" if k > 0 and live_out[k - 1] else "") + ")"
+        if k < len(names) - 1 and live_out[k]:
+            lines.append(f"    live = {call}")
+        else:
+            lines.append(f"    {call}")
+    lines.extend("    " + line for line in fn.postlude)
+    return "\n".join(lines) + "\n"
+
+
+def _used_inputs(rec, chunk, stores):
+    used = set()
+    for _, expr in chunk:
+        used |= expr.free_symbols
+    for _, expr in stores:
+        used |= expr.free_symbols
+    return sorted((s for s in used if s in rec.inputs), key=lambda s: s.name)
+
+
+def _tuple_target(syms):
+    names = ", ".join(s.name for s in syms)
+    return names + ("," if len(syms) == 1 else "")
+
+
+def _tuple_value(syms):
+    return "(" + _tuple_target(syms) + ")"

@@ -1,0 +1,176 @@
+"""Straight-line symbolic code: a recorder of named intermediates, a printer, op counts.
+
+Every non-trivial scalar built by the recursions is assigned to a fresh symbol at once
+(Robotran's "one named scalar per component and per body"), so no expression ever
+grows beyond a handful of terms. sympy prunes products with 0 and 1 as they are built.
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+ZERO = sp.Integer(0)
+
+
+def is_trivial(expr) -> bool:
+    """Symbols, numbers and negated symbols are used in place, never assigned."""
+    if expr.is_Symbol or expr.is_Number:
+        return True
+    if expr.is_Mul and len(expr.args) == 2:
+        a, b = expr.args
+        return a == -1 and b.is_Symbol
+    return False
+
+
+class Recorder:
+    """Ordered list of assignments ``symbol = expression`` with unique names."""
+
+    def __init__(self):
+        self.assignments: list[tuple[sp.Symbol, sp.Expr]] = []
+        self._names: set[str] = set()
+        self.inputs: dict[sp.Symbol, str] = {}  # symbol -> source text, e.g. "q[3]"
+
+    def _fresh(self, name: str) -> sp.Symbol:
+        base, k = name, 1
+        while name in self._names:
+            k += 1
+            name = f"{base}_{k}"
+        self._names.add(name)
+        return sp.Symbol(name, real=True)
+
+    def input(self, name: str, source: str) -> sp.Symbol:
+        """A symbol read from an input array (loaded where needed)."""
+        sym = self._fresh(name)
+        self.inputs[sym] = source
+        return sym
+
+    def __call__(self, expr, name: str):
+        expr = sp.sympify(expr)
+        if is_trivial(expr):
+            return expr
+        sym = self._fresh(name)
+        self.assignments.append((sym, expr))
+        return sym
+
+    def vec(self, exprs, name: str, suffixes="xyz"):
+        return [self(e, f"{name}_{s}") for e, s in zip(exprs, suffixes)]
+
+
+# ---- vector helpers on lists of sympy scalars ---------------------------------------
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def dot(a, b):
+    return sum((x * y for x, y in zip(a, b)), ZERO)
+
+
+def add(*vs):
+    return [sum(c, ZERO) for c in zip(*vs)]
+
+
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def scale(s, a):
+    return [s * x for x in a]
+
+
+def matvec(m, v):
+    return [sum((m[i][j] * v[j] for j in range(3)), ZERO) for i in range(3)]
+
+
+def mat_t_vec(m, v):
+    return [sum((m[j][i] * v[j] for j in range(3)), ZERO) for i in range(3)]
+
+
+# ---- printing ------------------------------------------------------------------------
+def _num(x) -> str:
+    value = float(x)
+    text = repr(value)
+    return text
+
+
+def to_code(expr) -> str:
+    """Python/numba source text for one small expression."""
+    if expr.is_Symbol:
+        return expr.name
+    if expr.is_Number:
+        return _num(expr)
+    if expr.is_Add:
+        terms = list(expr.args)
+        # numbers last, then print with explicit signs
+        terms.sort(key=lambda t: 1 if t.is_Number else 0)
+        out = ""
+        for i, term in enumerate(terms):
+            neg, body = _split_sign(term)
+            if i == 0:
+                out = ("-" if neg else "") + body
+            else:
+                out += (" - " if neg else " + ") + body
+        return out
+    if expr.is_Mul:
+        neg, body = _split_sign(expr)
+        return ("-" if neg else "") + body
+    if expr.is_Pow:
+        return _pow(expr)
+    if isinstance(expr, sp.Function):
+        name = type(expr).__name__
+        return f"{name}({to_code(expr.args[0])})"
+    raise TypeError(f"cannot print {expr!r}")
+
+
+def _factor(f) -> str:
+    text = to_code(f)
+    if f.is_Add or (f.is_Number and float(f) < 0):
+        return f"({text})"
+    return text
+
+
+def _split_sign(term):
+    """(negative?, text of |term|) for a product or atom."""
+    if term.is_Number:
+        v = float(term)
+        return v < 0, _num(abs(v))
+    if not term.is_Mul:
+        return False, _factor(term) if term.is_Add else to_code(term)
+    coeff, rest = term.as_coeff_Mul()
+    neg = coeff < 0
+    factors = list(sp.Mul.make_args(rest))
+    parts = [] if abs(coeff) == 1 else [_num(abs(coeff))]
+    parts += [_factor(f) for f in factors]
+    return neg, "*".join(parts)
+
+
+def _pow(expr) -> str:
+    base, exp = expr.args
+    b = _factor(base)
+    if exp.is_Integer and 1 < int(exp) <= 4:
+        return "*".join([b] * int(exp))
+    if exp == -1:
+        return f"1.0/{b}"
+    if exp == sp.Rational(1, 2):
+        return f"sqrt({to_code(base)})"
+    if exp == sp.Rational(-1, 2):
+        return f"1.0/sqrt({to_code(base)})"
+    return f"{b}**{_num(exp)}"
+
+
+# ---- operation counts ------------------------------------------------------------------
+def count_ops(expr, counts: dict):
+    """Add multiplications, additions and function calls of `expr` into `counts`."""
+    if expr.is_Atom:
+        return
+    if expr.is_Add:
+        counts["add"] += len(expr.args) - 1
+    elif expr.is_Mul:
+        coeff, rest = expr.as_coeff_Mul()
+        n = len(sp.Mul.make_args(rest))
+        counts["mul"] += n - 1 + (0 if abs(coeff) == 1 else 1)
+    elif expr.is_Pow:
+        exp = expr.args[1]
+        counts["mul"] += int(exp) - 1 if exp.is_Integer and exp > 0 else 1
+    else:
+        counts["call"] += 1
+    for a in expr.args:
+        count_ops(a, counts)

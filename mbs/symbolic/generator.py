@@ -1,0 +1,263 @@
+"""Model -> generated Python package of numba functions + metadata.json."""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import sympy as sp
+
+from ..model import Model
+from .codegen import Function, emit
+from .dynamics import Builder
+from .expressions import ZERO, Recorder, dot, sub
+from .tree import Tree, identifier
+
+FORMAT_VERSION = 1
+XYZ = "xyz"
+
+
+def _builder(tree):
+    rec = Recorder()
+    return Builder(tree, rec), rec
+
+
+def _velocity_inputs(b, tree, array="qd"):
+    return [b.array_input(array, i, f"{array}_{b.nid(i)}") for i in range(tree.nq)]
+
+
+def mass_matrix(tree: Tree) -> Function:
+    b, rec = _builder(tree)
+    fn = Function("mass_matrix", ["q", "params", "M"],
+                  "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
+    fn.prelude.append("M[:, :] = 0.0")
+    for (i, j), expr in b.crba().items():
+        sym = rec(expr, f"M_{i}_{j}")
+        if sym != ZERO:
+            fn.store(f"M[{i}, {j}]", sym)
+    fn.postlude += ["for i in range(M.shape[0]):",
+                    "    for j in range(i):",
+                    "        M[j, i] = M[i, j]"]
+    return fn
+
+
+def nonlinear_terms(tree: Tree) -> Function:
+    b, rec = _builder(tree)
+    fn = Function("nonlinear_terms", ["q", "qd", "frc", "trq", "params", "c"],
+                  "Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.\n\n"
+                  "    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.", rec)
+    for i, expr in enumerate(b.rnea(_velocity_inputs(b, tree), None)):
+        fn.store(f"c[{i}]", rec(expr, f"c_{i}"))
+    return fn
+
+
+def inverse_dynamics(tree: Tree) -> Function:
+    b, rec = _builder(tree)
+    fn = Function("inverse_dynamics", ["q", "qd", "qdd", "frc", "trq", "params", "Q"],
+                  "Inverse dynamics Q = M(q) qdd + c(q, qd, frc, trq, g), recursive Newton-Euler.", rec)
+    Q = b.rnea(_velocity_inputs(b, tree), _velocity_inputs(b, tree, "qdd"))
+    for i, expr in enumerate(Q):
+        fn.store(f"Q[{i}]", rec(expr, f"Q_{i}"))
+    return fn
+
+
+def _store_vec(fn, target, vec):
+    for k, expr in enumerate(vec):
+        sym = fn.rec(expr, f"{target.split('[')[0]}_{k}")
+        fn.store(f"{target}{k}]", sym)
+
+
+def sensors(tree: Tree, jacobian=True) -> Function:
+    b, rec = _builder(tree)
+    if jacobian:
+        fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
+                      "Kinematics of every named point, inertial frame.\n\n"
+                      "    P, V, OM: (npt, 3) position, velocity, angular velocity; R: (npt, 3, 3) body axes\n"
+                      "    (x_inertial = R x_body, the transpose of Robotran's R); J: (npt, 6, nq) with\n"
+                      "    (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).", rec)
+        fn.prelude += ["J[:, :, :] = 0.0"]
+    else:
+        fn = Function("point_kinematics", ["q", "qd", "params", "P", "R", "V", "OM"],
+                      "Position, orientation, velocity and angular velocity of every named point\n"
+                      "    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.", rec)
+    pts = b.point_kinematics(_velocity_inputs(b, tree), jacobian=jacobian, accelerations=jacobian)
+    for k, pt in enumerate(pts):
+        _store_vec(fn, f"P[{k}, ", pt["P"])
+        _store_vec(fn, f"V[{k}, ", pt["V"])
+        _store_vec(fn, f"OM[{k}, ", pt["OM"])
+        for a in range(3):
+            _store_vec(fn, f"R[{k}, {a}, ", pt["R"][a])
+        if jacobian:
+            _store_vec(fn, f"JdQd[{k}, ", pt["JdQd"])
+            for col, entries in sorted(pt["J"].items()):
+                for row, expr in enumerate(entries):
+                    sym = rec(expr, f"J_{k}_{row}_{col}")
+                    if sym != ZERO:
+                        fn.store(f"J[{k}, {row}, {col}]", sym)
+    return fn
+
+
+def _point_pairs(b, tree, names):
+    """Point kinematics (with Jacobian) of the given points, by name."""
+    pts = {p["name"]: p for p in b.point_kinematics(_velocity_inputs(b, tree))}
+    return [pts[n] for n in names]
+
+
+def _jv(pt, nq):
+    return [[pt["J"].get(c, [ZERO] * 6)[r] for c in range(nq)] for r in range(3)]
+
+
+def link_kinematics(tree: Tree) -> Function:
+    b, rec = _builder(tree)
+    fn = Function("link_kinematics", ["q", "qd", "params", "Z", "Zd", "JZ"],
+                  "Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2).", rec)
+    fn.prelude.append("JZ[:, :] = 0.0")
+    links = tree.model.links
+    pts = _point_pairs(b, tree, [n for l in links for n in (l.point1, l.point2)])
+    for k, link in enumerate(links):
+        p1, p2 = pts[2 * k], pts[2 * k + 1]
+        ln = identifier(link.name)
+        dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{ln}")
+        dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{ln}")
+        Z = rec(sp.sqrt(dot(dx, dx)), f"Z_{ln}")
+        inv = rec(1 / Z, f"IZ_{ln}")
+        u = rec.vec([x * inv for x in dx], f"U_{ln}")
+        fn.store(f"Z[{k}]", Z)
+        fn.store(f"Zd[{k}]", rec(dot(u, dv), f"Zd_{ln}"))
+        J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
+        for c in range(tree.nq):
+            e = rec(sum((u[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO), f"JZ_{ln}_{c}")
+            if e != ZERO:
+                fn.store(f"JZ[{k}, {c}]", e)
+    return fn
+
+
+def constraints(tree: Tree) -> Function:
+    b, rec = _builder(tree)
+    fn = Function("constraints", ["q", "qd", "params", "h", "Jh", "jdqd"],
+                  "Constraint residuals h(q), Jacobian Jh (nh, nq) and Jdot*qd (nh).\n\n"
+                  "    distance: h = (|P2 - P1|^2 - length^2) / 2; fixed: h = P1 - position.", rec)
+    fn.prelude.append("Jh[:, :] = 0.0")
+    cons = tree.model.constraints
+    names = [n for c in cons for n in ((c.point1, c.point2) if c.kind == "distance" else (c.point1,))]
+    pts = iter(_point_pairs(b, tree, names))
+    row = 0
+    for c, cpar in zip(cons, tree.constraint_params):
+        cn = identifier(c.name)
+        if c.kind == "distance":
+            p1, p2 = next(pts), next(pts)
+            dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{cn}")
+            dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{cn}")
+            da = sub(p2["JdQd"][:3], p1["JdQd"][:3])
+            L = cpar[0]
+            J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
+            jrow = [sum((dx[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO)
+                    for c in range(tree.nq)]
+            rows = [((dot(dx, dx) - L * L) / 2, jrow, dot(dv, dv) + dot(dx, da))]
+        else:
+            p1 = next(pts)
+            Jv = _jv(p1, tree.nq)
+            rows = [(p1["P"][a] - cpar[a], Jv[a], p1["JdQd"][a]) for a in range(3)]
+        for h, jrow, jd in rows:
+            fn.store(f"h[{row}]", rec(h, f"h_{row}"))
+            fn.store(f"jdqd[{row}]", rec(jd, f"jdqd_{row}"))
+            for col, e in enumerate(jrow):
+                e = rec(e, f"Jh_{row}_{col}")
+                if e != ZERO:
+                    fn.store(f"Jh[{row}, {col}]", e)
+            row += 1
+    return fn
+
+
+FUNCTIONS = {
+    "mass_matrix": mass_matrix,
+    "nonlinear_terms": nonlinear_terms,
+    "inverse_dynamics": inverse_dynamics,
+    "sensors": lambda t: sensors(t, True),
+    "point_kinematics": lambda t: sensors(t, False),
+    "link_kinematics": link_kinematics,
+    "constraints": constraints,
+}
+
+
+def metadata(model: Model, tree: Tree, ops: dict) -> dict:
+    coords = [model.joint(n.name) for n in tree.nodes]
+    body_index = {b.name: i for i, b in enumerate(tree.bodies)}
+    pindex = {n: i for i, n in enumerate(tree.params.names)}
+    return {
+        "format": FORMAT_VERSION,
+        "name": model.name,
+        "description_hash": model.description_hash(),
+        "nq": tree.nq,
+        "joints": [n.name for n in tree.nodes],
+        "joint_types": [n.type for n in tree.nodes],
+        "joint_natures": [j.nature for j in coords],
+        "q0": [j.q0 for j in coords],
+        "qd0": [j.qd0 for j in coords],
+        "parent": tree.parent_coords(),
+        "frozen_joints": {j.name: j.q0 for b in model.bodies for j in b.joints if model.is_frozen(j)},
+        "bodies": [b.name for b in tree.bodies],
+        "body_node": [b.node for b in tree.bodies],
+        "body_com_params": [[pindex[f"l_{b.name}_{k}"] for k in XYZ] for b in tree.bodies],
+        "body_mass_params": [pindex[f"m_{b.name}"] for b in tree.bodies],
+        "points": [p.name for p in tree.points],
+        "point_body": [p.body for p in tree.points],
+        "point_params": [[pindex[f"dpt_{p.name}_{k}"] for k in XYZ] for p in tree.points],
+        "links": [[l.name, l.point1, l.point2] for l in model.links],
+        "constraints": [[c.name, c.kind, c.n_equations] for c in model.constraints],
+        "nh": sum(c.n_equations for c in model.constraints),
+        "params": tree.params.names,
+        "param_values": tree.params.values,
+        "structural_zeros": tree.params.structural_zeros,
+        "operations": ops,
+    }
+
+
+HEADER = '''"""{title}
+
+Generated by `python -m mbs.generate` (mbs.symbolic, format {fmt}) from model '{name}',
+description sha256 {hash}. Do not edit: regenerate instead.
+"""
+from math import cos, sin, sqrt  # noqa: F401
+
+from numba import njit
+
+'''
+
+
+def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
+    """Write the package for `model` into out_dir; return {file name: text}."""
+    t0 = time.perf_counter()
+    tree = Tree(model)
+    files, ops, timings = {}, {}, {}
+    for name, build in FUNCTIONS.items():
+        if name == "link_kinematics" and not model.links:
+            continue
+        if name == "constraints" and not model.constraints:
+            continue
+        t = time.perf_counter()
+        fn = build(tree)
+        text = emit(fn)
+        ops[name] = fn.ops
+        header = HEADER.format(title=f"{name} of '{model.name}'", fmt=FORMAT_VERSION,
+                               name=model.name, hash=model.description_hash())
+        files[f"{name}.py"] = header + "\n" + text
+        timings[name] = time.perf_counter() - t
+    names = sorted(ops)
+    init = HEADER.format(title=f"Generated equations of '{model.name}'", fmt=FORMAT_VERSION,
+                         name=model.name, hash=model.description_hash()).split("from math")[0]
+    init += "".join(f"from .{n} import {n}  # noqa: F401\n" for n in names)
+    init += f"\nDESCRIPTION_HASH = {model.description_hash()!r}\nFUNCTIONS = {tuple(names)!r}\n"
+    files["__init__.py"] = init
+    files["metadata.json"] = json.dumps(metadata(model, tree, ops), indent=1) + "\n"
+    files["model.json"] = json.dumps(model.to_dict(), indent=1) + "\n"
+    if out_dir is not None:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        for fname, text in files.items():
+            (out / fname).write_text(text)
+    if verbose:
+        total = time.perf_counter() - t0
+        print(f"{model.name}: {tree.nq} coordinates, generated in {total:.2f} s "
+              + ", ".join(f"{k} {v:.2f}s" for k, v in timings.items()))
+    return files
