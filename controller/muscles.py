@@ -188,23 +188,24 @@ def equilibrium_l_ce(l_mtu, act, l_opt, l_slack):
 LN_FL_MIN = math.log(FL_MIN)
 _EXP_C = LN_FL_MIN / 16.0          # centre of [LN_FL_MIN/8, 0]
 _EXP_EC = math.exp(_EXP_C)
-# Taylor coefficients 1/n! of exp, degree 12 (|y| <= 0.432: truncation < 3e-15)
-_I2, _I3, _I4, _I5, _I6, _I7, _I8, _I9, _I10, _I11, _I12 = (
-    1.0 / math.factorial(n) for n in range(2, 13))
+# Taylor coefficients 1/n! of exp, degree 13 (|y| <= 0.432: truncation < 1e-16)
+_I2, _I3, _I4, _I5, _I6, _I7, _I8, _I9, _I10, _I11, _I12, _I13 = (
+    1.0 / math.factorial(n) for n in range(2, 14))
 
 
 @_jit
 def exp_fl(t):
     """exp(t) for t in [ln FL_MIN, 0] (= [-6.91, 0]) without a libm call.
 
-    exp(t) = (e^c P(t/8 - c))^8 with P the degree-12 Taylor polynomial, c the centre
-    of the reduced interval; relative error < 3e-14 on the interval (checked in the
-    tests). Arguments below ln FL_MIN must be clamped by the caller.
+    exp(t) = (e^c P(t/8 - c))^8 with P the degree-13 Taylor polynomial, c the centre
+    of the reduced interval; relative error < 2e-14 on the interval (rounding of the
+    polynomial amplified 8x by the three squarings; checked in the tests). Arguments below ln FL_MIN must be clamped by the caller.
     Reason: the scalar libm exp dominated the cost of a controller period (~20 ns per
     call, 280 calls per period).
     """
     y = t * 0.125 - _EXP_C
-    p = _I12
+    p = _I13
+    p = p * y + _I12
     p = p * y + _I11
     p = p * y + _I10
     p = p * y + _I9
@@ -231,7 +232,7 @@ _INV_EPS_REF = 1.0 / EPS_REF
 @_jit
 def fused_euler(l_ce, l_mtu, act, inv_lopt, inv_lslack, vl, h):
     """One explicit Euler step of l_ce, identical in value to euler_step (up to the
-    ~1e-14 relative error of exp_fl), written without branches on data so that the
+    2e-14 relative error of exp_fl), written without branches on data so that the
     loop over muscles can be vectorised. inv_lopt = 1/l_opt, inv_lslack = 1/l_slack,
     vl = v_max l_opt [m/s]."""
     x = l_ce * inv_lopt
@@ -252,3 +253,12 @@ def fused_euler(l_ce, l_mtu, act, inv_lopt, inv_lslack, vl, h):
     vbar = (fvc - 1.0) / den
     vbar = vbar if fv <= N_ECC else 1.0 + OVER_SLOPE * (fv - N_ECC)
     return max(l_ce + h * vl * vbar, 0.0)
+
+
+@_jit
+def integrate_fixed(l_ce, l_mtu, act, f_max, l_opt, l_slack, v_max, h, n):
+    """n explicit Euler steps of l_ce at constant l_mtu and activation (the reference
+    euler_step); returns l_ce. For checks of convergence and steady state."""
+    for _ in range(n):
+        l_ce = euler_step(l_ce, l_mtu, act, f_max, l_opt, l_slack, v_max, h)
+    return l_ce
