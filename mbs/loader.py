@@ -53,7 +53,9 @@ def build_registered(name: str) -> Model:
     return model
 
 
-def _import_package(folder: Path, modname: str):
+def _import_package(folder: Path, modname: str, jit=True):
+    if not jit:
+        return _import_interpreted(folder, modname)
     spec = importlib.util.spec_from_file_location(
         modname, folder / "__init__.py", submodule_search_locations=[str(folder)])
     module = importlib.util.module_from_spec(spec)
@@ -62,12 +64,31 @@ def _import_package(folder: Path, modname: str):
     return module
 
 
-def load(model, check=True, folder=None) -> "GeneratedModel":
+def _import_interpreted(folder: Path, modname: str):
+    """The generated functions as plain Python (no numba compile: slow calls, instant start).
+
+    For tests of the generated mathematics on many models; numerically the same code.
+    """
+    import types
+    module = types.ModuleType(modname)
+    module.__file__ = str(folder / "__init__.py")
+    namespace = {}
+    for path in sorted(folder.glob("*.py")):
+        if path.name == "__init__.py":
+            continue
+        text = path.read_text().replace("from numba import njit", "njit = lambda **kw: (lambda f: f)")
+        exec(compile(text, str(path), "exec"), namespace)
+        setattr(module, path.stem, namespace[path.stem])
+    return module
+
+
+def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
     """Generated equations of a registered model name, or of a Model object.
 
     A Model not registered is generated into `folder` (a temporary folder by default)
     and compiled there; a name is read from generated/<name>/ and, with check=True,
-    verified against the current description.
+    verified against the current description. jit=False runs the generated code as
+    plain Python (no compile wait; for tests on many models).
     """
     if isinstance(model, Model):
         from .symbolic import generate
@@ -75,14 +96,15 @@ def load(model, check=True, folder=None) -> "GeneratedModel":
         folder = Path(folder or tempfile.mkdtemp(prefix=f"mbs_{model.name}_"))
         pkg = folder / model.name
         generate(model, pkg)
-        module = _import_package(pkg, f"_mbs_generated_{model.name}_{abs(hash(str(pkg)))}")
+        module = _import_package(pkg, f"_mbs_generated_{model.name}_{abs(hash(str(pkg)))}", jit)
         return GeneratedModel(module, pkg)
     name = str(model)
     pkg = project_root() / "generated" / name
     if not (pkg / "metadata.json").exists():
         raise StaleEquationsError(f"no generated equations for '{name}' in {pkg}: "
                                   f"run `python -m mbs.generate {name}`")
-    module = importlib.import_module(f"generated.{name}")
+    module = (importlib.import_module(f"generated.{name}") if jit
+              else _import_interpreted(pkg, f"_mbs_interpreted_{name}"))
     eq = GeneratedModel(module, pkg)
     if check:
         current = build_registered(name).description_hash()

@@ -34,17 +34,28 @@ class Function:
 
 
 def _needed(fn: Function):
-    """Assignments reachable from the stores, in recording order (dead code removed)."""
-    needed = set()
+    """Assignments reachable from the stores (dead code removed), in demand order.
+
+    A depth-first walk from the stores places each assignment just before its first
+    use, which keeps live ranges short: few values cross a chunk boundary.
+    """
+    defs = dict(fn.rec.assignments)
+    rank = {sym: i for i, (sym, _) in enumerate(fn.rec.assignments)}
+    done, order = set(), []
     for _, expr in fn.stores:
-        needed |= expr.free_symbols
-    kept = []
-    for sym, expr in reversed(fn.rec.assignments):
-        if sym in needed:
-            kept.append((sym, expr))
-            needed |= expr.free_symbols
-    kept.reverse()
-    return kept
+        stack = [(s, False) for s in sorted(expr.free_symbols & defs.keys(), key=rank.get, reverse=True)]
+        while stack:
+            sym, expanded = stack.pop()
+            if sym in done:
+                continue
+            if expanded:
+                done.add(sym)
+                order.append((sym, defs[sym]))
+                continue
+            stack.append((sym, True))
+            deps = [s for s in defs[sym].free_symbols if s in defs and s not in done]
+            stack += [(s, False) for s in sorted(deps, key=rank.get, reverse=True)]
+    return order
 
 
 def emit(fn: Function) -> str:
