@@ -206,24 +206,32 @@ def _write_delays(inputs, state, params, k, fill):
 
 
 @_jit
-def lower_steps(state, n_lower, h, alpha):
-    """HG_main_lower_step x n_lower: Euler on l_ce then the exact activation update,
-    for every muscle, with l_mtu and S held (zero-order hold over the period).
-
-    The muscle loop is innermost and vectorised by LLVM (8 doubles per AVX-512 op). It
-    runs over 16 lanes, two of them inert padding (v_max = 0, so they never move), so
-    there is no slow scalar remainder; the trip count is read from the state on purpose
-    (LLVM leaves loops with a known trip count below 16 scalar). Measured: ~4x faster
-    than the scalar loop.
-    """
+def hg_main_lower_step(state, h, alpha):
+    """One muscle sub-step of all lanes (appendix A's HG_main_lower_step): explicit
+    Euler on l_ce with the activation at the start of the sub-step, then the exact
+    activation update; l_mtu and S held (zero-order hold over the period)."""
     n_mus = int(state[S_N_MUS])
+    for i in range(n_mus):
+        a = state[S_ACT + i]
+        state[S_L_CE + i] = fused_euler(state[S_L_CE + i], state[S_L_MTU + i], a,
+                                        state[S_INV_LOPT + i], state[S_INV_LSLACK + i],
+                                        state[S_VL + i], h)
+        state[S_ACT + i] = activation_step(a, state[S_STIM + i], alpha)
+
+
+@_jit
+def lower_steps(state, n_lower, h, alpha):
+    """n_lower calls of hg_main_lower_step.
+
+    Performance notes (measured, numba 0.68 / LLVM): the loop over muscles is
+    vectorised by LLVM only when (a) its trip count is not a compile-time constant
+    below 16 (hence n_mus read from the state), (b) divisions do not raise
+    (error_model='numpy'), and (c) it is a separate function called inside this outer
+    loop (written inline, the same loop stays scalar). 16 lanes = 14 muscles + 2 inert
+    padding lanes (v_max = 0) avoid a scalar remainder.
+    """
     for _ in range(n_lower):
-        for i in range(n_mus):
-            a = state[S_ACT + i]
-            state[S_L_CE + i] = fused_euler(state[S_L_CE + i], state[S_L_MTU + i], a,
-                                            state[S_INV_LOPT + i], state[S_INV_LSLACK + i],
-                                            state[S_VL + i], h)
-            state[S_ACT + i] = activation_step(a, state[S_STIM + i], alpha)
+        hg_main_lower_step(state, h, alpha)
 
 
 # ---- reset and step ---------------------------------------------------------------------
