@@ -3,7 +3,44 @@
 Modules: io (input/output layouts and robot mapping), muscles (Hill MTU), geometry
 (moment arms), reflexes (Geyer-Herr rules, delays), hg_main (one controller period),
 params (27 reflex parameters, configuration, dynamic scaling).
+
+Numba caching: ``cache=True`` keys each cached function on its own source file only,
+so after an edit of, say, muscles.py the cached ``hg_main.step`` (which inlines the
+muscle code) would be stale. ``_drop_stale_numba_cache`` below removes the package's
+numba cache files whenever any controller source changed since they were written.
 """
+import hashlib as _hashlib
+from pathlib import Path as _Path
+
+
+def _drop_stale_numba_cache() -> None:
+    here = _Path(__file__).resolve().parent
+    h = _hashlib.sha256()
+    for f in sorted(here.glob("*.py")):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    digest = h.hexdigest()
+    cache = here / "__pycache__"
+    stamp = cache / "controller_sources.sha256"
+    try:
+        if stamp.read_text().strip() == digest:
+            return
+    except OSError:
+        pass
+    try:
+        cache.mkdir(exist_ok=True)
+        for f in list(cache.glob("*.nbi")) + list(cache.glob("*.nbc")):
+            try:
+                f.unlink()
+            except OSError:
+                pass
+        stamp.write_text(digest + "\n")
+    except OSError:  # read-only install: nothing to invalidate
+        pass
+
+
+_drop_stale_numba_cache()
+
 from .io import ControllerInputs, ControllerOutputs, N_IN, N_OUT
 from .params import (ControllerConfig, build_params, default_reflex_params,
                      load_reflex_params, save_reflex_params, validate_reflex_params,

@@ -51,7 +51,8 @@ def make_inputs(n: int, dt: float) -> np.ndarray:
     return x
 
 
-@numba.njit(cache=True)
+# not cached: a cached caller would keep a stale copy of the controller code
+@numba.njit
 def _loop(inputs_seq, state, params, out):
     for t in range(inputs_seq.shape[0]):
         step(inputs_seq[t], state, params, out)

@@ -170,7 +170,8 @@ def test_standing_open_loop_gives_bounded_torques():
     assert np.ptp(outs[-1000:], axis=0).max() < 5.0
 
 
-@numba.njit(cache=True)
+# not cached: a cached caller would keep stale copies of the controller code
+@numba.njit
 def _loop_in_njit(x, state, params, out_seq):
     for k in range(x.shape[0]):
         hm.step(x[k], state, params, out_seq[k])
