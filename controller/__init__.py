@@ -4,6 +4,22 @@ Modules: io (input/output layouts and robot mapping), muscles (Hill MTU), geomet
 (moment arms), reflexes (Geyer-Herr rules, delays), hg_main (one controller period),
 params (27 reflex parameters, configuration, dynamic scaling).
 
+Use from Python::
+
+    from controller import Controller, ControllerInputs
+    c = Controller()                    # Table 5.2 parameters, CoMan scaling, seed 0
+    c.reset(ControllerInputs(...))      # initial posture
+    tau = c.step(ControllerInputs(...)) # every 1 ms -> ControllerOutputs (paper convention)
+
+Use from compiled code (simulator RK4 loop, robot loop)::
+
+    params = controller.build_params(reflex_dict, ControllerConfig(...))  # float64[N_PARAMS]
+    state = np.zeros(controller.N_STATE)
+    controller.reset(inputs, state, params, seed)      # inputs: float64[N_IN], io.IN_*
+    controller.step(inputs, state, params, out)        # out: float64[6], io.OUT_*
+    # both are numba.njit functions: call them from inside other njit code.
+    # io.robot_to_inputs / io.outputs_to_robot map CoMan joint angles and torques.
+
 Numba caching: ``cache=True`` keys each cached function on its own source file only,
 so after an edit of, say, muscles.py the cached ``hg_main.step`` (which inlines the
 muscle code) would be stale. ``_drop_stale_numba_cache`` below removes the package's

@@ -263,3 +263,40 @@ def test_compiled_step_allocates_nothing():
     probe, allocs, frees = map(int, r.stdout.split())
     assert probe == 4990       # the same measurement sees one allocation per iteration
     assert allocs == 0 and frees == 0
+
+
+def test_poor_initial_l_ce_converges_within_half_a_second_in_the_controller():
+    """Report s.3.1.1: start the full controller (fused sub-steps, geometry, reflexes)
+    from a poor l_CE guess (slack tendons, [SLX]'s initial condition) at constant joint
+    angles; after 0.5 s it matches the run started from the equilibrium guess."""
+    from controller.params import P_MUSCLE, N_MD, MD_LOPT, MD_LSLACK
+    p = build_params(config=ControllerConfig(noise_amp=0.0))
+    x = posture(500, grf=(0.0, 0.0))   # both legs in swing: hanging robot
+    st_good, st_poor = hm.new_state(), hm.new_state()
+    hm.reset(x[0], st_good, p, 0)
+    hm.reset(x[0], st_poor, p, 0)
+    lopt = np.array([p[P_MUSCLE + N_MD * (i % 7) + MD_LOPT] for i in range(14)])
+    lslack = np.array([p[P_MUSCLE + N_MD * (i % 7) + MD_LSLACK] for i in range(14)])
+    lmtu = st_poor[hm.S_L_MTU:hm.S_L_MTU + 14]
+    st_poor[hm.S_L_CE:hm.S_L_CE + 14] = lmtu - lslack
+    assert np.abs(st_poor[hm.S_L_CE:hm.S_L_CE + 14] - st_good[hm.S_L_CE:hm.S_L_CE + 14]).max() \
+        > 0.02 * lopt.min()
+    out = np.zeros(N_OUT)
+    for k in range(500):
+        hm.step(x[k], st_good, p, out)
+        hm.step(x[k], st_poor, p, out)
+    diff = np.abs(st_poor[hm.S_L_CE:hm.S_L_CE + 14] - st_good[hm.S_L_CE:hm.S_L_CE + 14])
+    assert np.all(diff < 1e-3 * lopt)
+
+
+def test_virtual_trunk_offset_is_added_to_measured_pitch():
+    """theta_used = theta_measured + theta_offset (report s.6.2, 3.77 deg)."""
+    d = 3.77 * D
+    assert ControllerConfig().theta_offset == pytest.approx(d)
+    p0 = build_params(config=ControllerConfig(noise_amp=0.0, theta_offset=0.0))
+    p1 = build_params(config=ControllerConfig(noise_amp=0.0))
+    a = run(posture(40, theta=0.02 + d), p0)[0]
+    b = run(posture(40, theta=0.02), p1)[0]
+    assert np.allclose(a, b, rtol=1e-12, atol=1e-12)
+    c = run(posture(40, theta=0.02), p0)[0]
+    assert not np.allclose(b, c)
