@@ -340,11 +340,16 @@ def build_coman(name="coman", forearms="none", waist_links="robotran", home=None
     add("Waist", GROUND, (0, 0, 0),
         [Joint(n, t, nature(n), q_home[n]) for n, t in FLOATING_BASE])
     for jname, parent, child, xyz, axis, _lo, _hi in JOINTS:
-        if jname == "WaistLat":
+        if jname == "WaistLat" and (jname in free or q_home[jname] != 0.0):
             # R2(-20 deg) turns x onto (cos20, 0, sin20); R2(+20 deg) turns the frame back.
+            # (Frozen at 0 the three rotations are the identity, and a single R1 is used:
+            # mbs does not round the product R2(-a) R2(a) back to exactly I, which would
+            # leave 1e-17 / 1.0000000000000002 coefficients in the generated code.)
             joints = [Joint("WaistLat_tilt_in", "R2", "locked", -WAIST_LAT_TILT),
                       Joint("WaistLat", "R1", nature(jname), q_home[jname]),
                       Joint("WaistLat_tilt_out", "R2", "locked", WAIST_LAT_TILT)]
+        elif jname == "WaistLat":  # locked at 0: the tilted axis does not matter
+            joints = [Joint(jname, "R1", nature(jname), 0.0)]
         else:
             joints = [_axis_joint(jname, axis, q_home[jname], nature(jname))]
         add(child, parent, xyz, joints)

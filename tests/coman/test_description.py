@@ -206,7 +206,18 @@ def test_groundwalker_frozen_joints_at_home():
     for name in ["FB_T2", "FB_R1", "FB_R3", "RHipLat", "RHipYaw", "RAnkLat", "LHipLat",
                  "LHipYaw", "LAnkLat", "WaistLat", "WaistSag", "WaistYaw", "RShSag", "LElbj"]:
         assert frozen[name] == D.HOME.get(name, 0.0)
-    assert frozen["WaistLat_tilt_in"] == pytest.approx(-math.radians(20))
+    # frozen at 0, WaistLat needs no tilt helpers; the 3D model keeps them (frozen)
+    assert "WaistLat_tilt_in" not in frozen
+    frozen3d = mbs.load("coman", jit=False).meta["frozen_joints"]
+    assert frozen3d["WaistLat_tilt_in"] == pytest.approx(-math.radians(20), abs=1e-10)
+    assert frozen3d["WaistLat_tilt_out"] == pytest.approx(math.radians(20), abs=1e-10)
+    assert set(frozen3d) == {"WaistLat_tilt_in", "WaistLat_tilt_out", "imu_rz", "imu_rx"}
+
+
+def test_groundwalker_compiled_mass_matrix_matches_interpreted(eqgw):
+    eq = mbs.load("coman_groundwalker")  # numba (small model: fine to compile)
+    q = eqgw.q0 + np.linspace(-0.3, 0.3, eqgw.nq)
+    np.testing.assert_allclose(eq.mass_matrix(q), eqgw.mass_matrix(q), rtol=1e-12, atol=1e-14)
 
 
 def test_groundwalker_M_equals_3d_M_restricted(eq3d, eqgw):
