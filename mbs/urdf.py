@@ -1,0 +1,684 @@
+"""URDF exchange: export any Model to URDF (and MJCF), import URDF trees as Models.
+
+Export (:func:`write_urdf`)
+    Every *coordinate* (every elementary joint that is not a frozen locked joint) becomes
+    one URDF joint of the same name: ``T1 T2 T3`` -> ``prismatic``, ``R1 R2 R3`` ->
+    ``revolute`` with axis ``1 0 0`` / ``0 1 0`` / ``0 0 1`` and wide limits (+-1e6).
+    ``continuous`` is deliberately not used: Pinocchio represents it with two
+    configuration variables (cos, sin), which would break the one-to-one coordinate map.
+    The floating base of a model is whatever elementary joints it has (e.g.
+    ``T1 T2 T3 R3 R2 R1``), so other tools load exactly our coordinates.
+    A body with several joints gets massless intermediate links named
+    ``<body>__<joint>`` (no ``<inertial>`` element; every Model body's link has one, even
+    with zero mass, which is how the importer tells them apart). Pinocchio accepts
+    zero-mass links;
+    pass ``tiny_mass`` for tools that do not, which perturbs the dynamics by that mass).
+    Frozen locked joints (``freeze_locked``) and anchors fold into the ``<origin xyz rpy>``
+    of the next URDF joint; a body with no moving joint hangs from a ``fixed`` joint
+    ``<body>__fixed``. The root link is ``world`` (massless). Named points become massless
+    links of the point's name on ``fixed`` joints ``<point>__fixed`` (``points=False``
+    leaves them out). The gravity vector is kept in a non-standard top-level element
+    ``<mbs_model name=... gravity="x y z"/>`` that URDF parsers ignore.
+    Coordinate *order*: URDF tools number joints depth-first; ours is the Model's
+    topological body order. The coordinates are the same, possibly permuted: map them by
+    joint name (see :func:`coordinate_permutation` style code in tools/bench_peers.py).
+
+Import (:func:`read_urdf`)
+    ``revolute``, ``continuous`` (one angle, no limits) and ``prismatic`` joints become
+    coordinates (independent, q0 = 0) with the URDF joint's name and sign; ``fixed``
+    joints add no coordinate. ``floating``/``planar`` joints, ``<mimic>``, loops,
+    several roots and unknown links raise :class:`~mbs.model.ModelError` naming the item
+    (``floating='elementary'`` maps a floating joint to ``T1 T2 T3 R3 R2 R1``).
+    Constant frames are written with frozen locked joints (the imported model has
+    ``freeze_locked=True``): a joint origin ``xyz rpy`` becomes the body anchor (first
+    joint of a body) or frozen ``T1 T2 T3`` joints (``<joint>__ox/oy/oz``), and frozen
+    ``R3(yaw) R2(pitch) R1(roll)`` joints (``<joint>__yaw/pitch/roll``; URDF's
+    ``R = Rz(yaw) Ry(pitch) Rx(roll)``). Axes: ``+e_k`` maps to ``R_k``/``T_k``; a
+    negative axis ``-e_k`` keeps the URDF coordinate and sign through an intermediate
+    frame: frozen ``R_m(pi)``, the joint ``R_k``/``T_k``, frozen ``R_m(-pi)`` with
+    ``m = k+1 mod 3`` (``<joint>__flip``/``__unflip``), since
+    ``Rm(pi) Rk(q) Rm(pi)^T = Rot(-e_k, q)``; any other unit axis ``a`` uses frozen
+    ``R3(phi) R2(theta)`` before and ``R2(-theta) R3(-phi)`` after an ``R3``/``T3`` joint,
+    with ``theta = acos(a_z)``, ``phi = atan2(a_y, a_x)`` (``<joint>__ax*``).
+    Link ``<inertial>`` origins (``xyz rpy``) give the CoM and rotate the tensor into the
+    link frame. A massless link with one child joint and no points is merged into its
+    child's body (so our own exports come back with the same bodies); a massless leaf on a
+    ``fixed`` joint becomes a named Point (with a massless body if its frame is rotated).
+    A massless root link is the ground; a root with mass is a body welded to the ground.
+    ``<dynamics damping/friction>`` is ignored with a warning; geometry is ignored.
+
+MJCF (:func:`write_mjcf`)
+    MuJoCo bodies carry several joints, so each Model body is one MJCF body holding its
+    chain: constant transforms between joints are absorbed by conjugation (a joint after
+    constant C moves about axis ``R_C e`` through point ``p_C``), the MJCF body frame
+    being our body frame times the inverse of the chain's constants; inertia, children
+    and sites are expressed in it. No massless intermediate bodies are needed.
+
+CLI: ``python -m mbs.urdf export NAME -o FILE`` / ``python -m mbs.urdf import FILE --name
+NAME -o model.json`` (``--help``).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import re
+import sys
+import warnings
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from .model import GROUND, Joint, Model, ModelError
+
+WIDE_LIMIT = 1e6
+_TOL = 1e-12
+
+
+# ---- small rigid-transform helpers -------------------------------------------------
+def _rot(axis: int, angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    if axis == 0:
+        return np.array([[1.0, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == 1:
+        return np.array([[c, 0, s], [0, 1.0, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+def rpy_to_matrix(rpy) -> np.ndarray:
+    """URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    r, p, y = (float(v) for v in rpy)
+    return _rot(2, y) @ _rot(1, p) @ _rot(0, r)
+
+
+def matrix_to_rpy(R) -> np.ndarray:
+    """Inverse of :func:`rpy_to_matrix` (roll set to 0 at gimbal lock)."""
+    R = np.asarray(R, float)
+    cp = math.hypot(R[0, 0], R[1, 0])
+    pitch = math.atan2(-R[2, 0], cp)
+    if cp > 1e-12:
+        roll = math.atan2(R[2, 1], R[2, 2])
+        yaw = math.atan2(R[1, 0], R[0, 0])
+    else:
+        roll = 0.0
+        yaw = math.atan2(-R[0, 1], R[1, 1])
+    return np.array([roll, pitch, yaw])
+
+
+def matrix_to_quat(R) -> np.ndarray:
+    """Unit quaternion (w, x, y, z) of a rotation matrix."""
+    R = np.asarray(R, float)
+    tr = np.trace(R)
+    if tr > 0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
+    else:
+        i = int(np.argmax(np.diag(R)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = 2.0 * math.sqrt(max(0.0, 1.0 + R[i, i] - R[j, j] - R[k, k]))
+        q = [0.0] * 4
+        q[0] = (R[k, j] - R[j, k]) / s
+        q[1 + i] = 0.25 * s
+        q[1 + j] = (R[j, i] + R[i, j]) / s
+        q[1 + k] = (R[k, i] + R[i, k]) / s
+    q = np.array(q)
+    return q / np.linalg.norm(q)
+
+
+def _elementary(jtype: str, value: float):
+    """(R, p) of an elementary joint at `value`."""
+    axis = int(jtype[1]) - 1
+    if jtype[0] == "R":
+        return _rot(axis, value), np.zeros(3)
+    p = np.zeros(3)
+    p[axis] = value
+    return np.eye(3), p
+
+
+def _compose(a, b):
+    (Ra, pa), (Rb, pb) = a, b
+    return Ra @ Rb, pa + Ra @ pb
+
+
+def _is_identity(T) -> bool:
+    R, p = T
+    return bool(np.allclose(R, np.eye(3), rtol=0, atol=1e-15) and np.all(p == 0.0))
+
+
+def _fmt(values) -> str:
+    return " ".join(repr(float(v)) if float(v) != 0.0 else "0" for v in np.ravel(values))
+
+
+class _Names:
+    """Unique names in one namespace (suffix _1, _2, ... on collision)."""
+
+    def __init__(self, taken=()):
+        self.taken = set(taken)
+
+    def __call__(self, name: str) -> str:
+        out, k = name, 0
+        while out in self.taken:
+            k += 1
+            out = f"{name}_{k}"
+        self.taken.add(out)
+        return out
+
+
+# ---- export ------------------------------------------------------------------------
+def _origin(parent, T):
+    R, p = T
+    el = ET.SubElement(parent, "origin")
+    el.set("xyz", _fmt(p))
+    el.set("rpy", _fmt(matrix_to_rpy(R)))
+    return el
+
+
+def _inertial(link, mass, com, inertia):
+    el = ET.SubElement(link, "inertial")
+    o = ET.SubElement(el, "origin")
+    o.set("xyz", _fmt(com))
+    o.set("rpy", "0 0 0")
+    ET.SubElement(el, "mass").set("value", repr(float(mass)))
+    I = np.asarray(inertia, float)
+    ine = ET.SubElement(el, "inertia")
+    for key, (i, k) in (("ixx", (0, 0)), ("ixy", (0, 1)), ("ixz", (0, 2)),
+                        ("iyy", (1, 1)), ("iyz", (1, 2)), ("izz", (2, 2))):
+        ine.set(key, repr(float(I[i, k])))
+
+
+def _indent(elem, level=0):
+    pad = "\n" + "  " * level
+    if len(elem):
+        if not (elem.text or "").strip():
+            elem.text = pad + "  "
+        for child in elem:
+            _indent(child, level + 1)
+        if not (child.tail or "").strip():
+            child.tail = pad
+    if level and not (elem.tail or "").strip():
+        elem.tail = pad
+
+
+def write_urdf(model: Model, path=None, points: bool = True, tiny_mass: float = 0.0,
+               root: str = "world") -> str:
+    """URDF text of `model` (written to `path` unless None). See the module docstring.
+
+    tiny_mass > 0 gives every massless link that mass and an inertia tiny_mass * 1e-2 * I
+    (for tools that reject massless moving links; it perturbs the dynamics).
+    """
+    model.validate()
+    robot = ET.Element("robot", name=model.name)
+    ET.SubElement(robot, "mbs_model", name=model.name, gravity=_fmt(model.gravity),
+                  freeze_locked=str(bool(model.freeze_locked)).lower())
+    link_names = _Names([b.name for b in model.bodies] + [p.name for p in model.points])
+    joint_names = _Names(j.name for b in model.bodies for j in b.joints)
+    root = link_names(root)
+    link_of = {GROUND: root}
+    links, joints = [], []
+
+    def new_link(name, mass=0.0, com=None, inertia=None):
+        el = ET.Element("link", name=name)
+        if inertia is not None:   # a Model body: always an <inertial>, even if massless
+            if mass == 0.0 and tiny_mass > 0:
+                mass, com, inertia = tiny_mass, np.zeros(3), tiny_mass * 1e-2 * np.eye(3)
+            _inertial(el, mass, com, inertia)
+        elif tiny_mass > 0:
+            _inertial(el, tiny_mass, np.zeros(3), tiny_mass * 1e-2 * np.eye(3))
+        links.append(el)
+        return name
+
+    def new_joint(name, jtype, parent, child, T, axis=None):
+        el = ET.Element("joint", name=name, type=jtype)
+        _origin(el, T)
+        ET.SubElement(el, "parent", link=parent)
+        ET.SubElement(el, "child", link=child)
+        if axis is not None:
+            e = np.zeros(3)
+            e[axis] = 1.0
+            ET.SubElement(el, "axis", xyz=_fmt(e))
+            ET.SubElement(el, "limit", lower=repr(-WIDE_LIMIT), upper=repr(WIDE_LIMIT),
+                          effort=repr(WIDE_LIMIT), velocity=repr(WIDE_LIMIT))
+        joints.append(el)
+
+    links.append(ET.Element("link", name=root))   # massless root = the ground (never tiny_mass)
+    for b in model.ordered_bodies():
+        current = link_of[b.parent]
+        T = (np.eye(3), b.anchor.copy())            # constant transform before the next joint
+        moving = [k for k, j in enumerate(b.joints) if not model.is_frozen(j)]
+        last = moving[-1] if moving else -1
+        trailing = (np.eye(3), np.zeros(3))          # frozen joints after the last moving one
+        for j in b.joints[last + 1:]:
+            trailing = _compose(trailing, _elementary(j.type, j.q0))
+        for k, j in enumerate(b.joints[:last + 1]):
+            if model.is_frozen(j):
+                T = _compose(T, _elementary(j.type, j.q0))
+                continue
+            if k == last and _is_identity(trailing):
+                child = b.name
+                new_link(child, b.mass, b.com, b.inertia)
+            else:
+                child = new_link(link_names(f"{b.name}__{j.name}"))
+            new_joint(j.name, "revolute" if j.is_rotation else "prismatic", current, child, T, j.axis)
+            current, T = child, (np.eye(3), np.zeros(3))
+        if current != b.name:
+            new_link(b.name, b.mass, b.com, b.inertia)
+            new_joint(joint_names(f"{b.name}__fixed"), "fixed", current, b.name,
+                      _compose(T, trailing))
+        link_of[b.name] = b.name
+    if points:
+        bodies = {b.name for b in model.bodies}
+        for p in model.points:
+            pl = new_link(link_names(f"{p.name}__point") if p.name in bodies else p.name)
+            new_joint(joint_names(f"{p.name}__fixed"), "fixed", link_of[p.body], pl,
+                      (np.eye(3), p.position))
+    robot.extend(links)
+    robot.extend(joints)
+    _indent(robot)
+    text = ('<?xml version="1.0"?>\n'
+            f"<!-- Written by mbs.urdf.write_urdf from model '{model.name}': one URDF joint per "
+            "coordinate, massless intermediate links. -->\n" + ET.tostring(robot, encoding="unicode") + "\n")
+    if path is not None:
+        Path(path).write_text(text)
+    return text
+
+
+# ---- MJCF export -------------------------------------------------------------------
+def write_mjcf(model: Model, path=None, timestep: float = 5e-4, integrator: str = "RK4",
+               sites: bool = True) -> str:
+    """MuJoCo MJCF text of `model`: one MJCF body per Model body carrying its joint chain.
+
+    No geoms (no contacts), no damping/armature/limits; `timestep`, `integrator` and the
+    gravity go to <option>. Joint and site names are ours; MuJoCo numbers joints in
+    depth-first body order (map by name).
+    """
+    model.validate()
+    mj = ET.Element("mujoco", model=model.name)
+    ET.SubElement(mj, "compiler", angle="radian", inertiafromgeom="false", autolimits="true")
+    opt = ET.SubElement(mj, "option", timestep=repr(float(timestep)), integrator=integrator,
+                        gravity=_fmt(model.gravity))
+    ET.SubElement(opt, "flag", contact="disable")
+    world = ET.SubElement(mj, "worldbody")
+    children = {}
+    for b in model.ordered_bodies():
+        children.setdefault(b.parent, []).append(b)
+    pts = {}
+    for p in model.points:
+        pts.setdefault(p.body, []).append(p)
+    ident = (np.eye(3), np.zeros(3))
+
+    def add_sites(el, bname, C):
+        if not sites:
+            return
+        for p in pts.get(bname, []):
+            Rs, ps = _compose(C, (np.eye(3), p.position))
+            ET.SubElement(el, "site", name=p.name, pos=_fmt(ps), quat=_fmt(matrix_to_quat(Rs)))
+
+    def add(parent_el, b, Cp):
+        # A0: parent's chain constants, anchor, frozen joints before the first moving joint
+        A = _compose(Cp, (np.eye(3), b.anchor))
+        js = list(b.joints)
+        while js and model.is_frozen(js[0]):
+            A = _compose(A, _elementary(js[0].type, js[0].q0))
+            js.pop(0)
+        el = ET.SubElement(parent_el, "body", name=b.name, pos=_fmt(A[1]),
+                           quat=_fmt(matrix_to_quat(A[0])))
+        C = ident
+        for j in js:
+            if model.is_frozen(j):
+                C = _compose(C, _elementary(j.type, j.q0))
+                continue
+            e = np.zeros(3)
+            e[j.axis] = 1.0
+            ET.SubElement(el, "joint", name=j.name, type="hinge" if j.is_rotation else "slide",
+                          pos=_fmt(C[1]), axis=_fmt(C[0] @ e), limited="false")
+        Rc, pc = C
+        if b.mass > 0:
+            I = Rc @ b.inertia @ Rc.T
+            ET.SubElement(el, "inertial", pos=_fmt(pc + Rc @ b.com), mass=repr(float(b.mass)),
+                          fullinertia=_fmt([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]))
+        add_sites(el, b.name, C)
+        for c in children.get(b.name, []):
+            add(el, c, C)
+
+    add_sites(world, GROUND, ident)
+    for b in children.get(GROUND, []):
+        add(world, b, ident)
+    _indent(mj)
+    text = ET.tostring(mj, encoding="unicode") + "\n"
+    if path is not None:
+        Path(path).write_text(text)
+    return text
+
+
+# ---- import ------------------------------------------------------------------------
+def _floats(text, n, what, default=None):
+    if text is None:
+        if default is None:
+            raise ModelError(f"{what}: missing")
+        return np.array(default, float)
+    try:
+        vals = np.array([float(v) for v in text.split()], float)
+    except ValueError:
+        raise ModelError(f"{what}: not numbers: '{text}'") from None
+    if vals.size != n:
+        raise ModelError(f"{what}: expected {n} numbers, got '{text}'")
+    return vals
+
+
+def _parse_origin(el, what):
+    o = el.find("origin")
+    if o is None:
+        return np.zeros(3), np.zeros(3)
+    return (_floats(o.get("xyz"), 3, f"{what} origin xyz", (0, 0, 0)),
+            _floats(o.get("rpy"), 3, f"{what} origin rpy", (0, 0, 0)))
+
+
+def _parse_link(el):
+    name = el.get("name")
+    inertial = el.find("inertial")
+    if inertial is None:
+        return name, None, np.zeros(3), np.zeros((3, 3))
+    xyz, rpy = _parse_origin(inertial, f"link '{name}' inertial")
+    m = inertial.find("mass")
+    mass = float(m.get("value")) if m is not None and m.get("value") is not None else 0.0
+    I = np.zeros((3, 3))
+    ine = inertial.find("inertia")
+    if ine is not None:
+        v = {k: float(ine.get(k, 0.0)) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+        I = np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
+                      [v["ixz"], v["iyz"], v["izz"]]])
+    if np.any(rpy != 0):
+        R = rpy_to_matrix(rpy)
+        I = R @ I @ R.T
+        I = 0.5 * (I + I.T)
+    return name, mass, xyz, I
+
+
+class _Urdf:
+    def __init__(self, root, source):
+        self.source = source
+        if root.tag != "robot":
+            raise ModelError(f"{source}: root element is <{root.tag}>, expected <robot>")
+        self.robot_name = root.get("name") or "robot"
+        self.links = {}
+        for el in root.findall("link"):
+            name, mass, com, I = _parse_link(el)
+            if not name:
+                raise ModelError(f"{source}: a <link> has no name")
+            if name in self.links:
+                raise ModelError(f"{source}: duplicate link '{name}'")
+            self.links[name] = (mass, com, I)
+        self.joints = []
+        seen = set()
+        for el in root.findall("joint"):
+            name = el.get("name")
+            if not name:
+                raise ModelError(f"{source}: a <joint> has no name")
+            if name in seen:
+                raise ModelError(f"{source}: duplicate joint '{name}'")
+            seen.add(name)
+            self.joints.append(self._parse_joint(el, name))
+        self.gravity = None
+        ext = root.find("mbs_model")
+        if ext is not None and ext.get("gravity"):
+            self.gravity = _floats(ext.get("gravity"), 3, "mbs_model gravity")
+
+    def _parse_joint(self, el, name):
+        src = self.source
+        jtype = el.get("type")
+        what = f"{src}: joint '{name}'"
+        if el.find("mimic") is not None:
+            raise ModelError(f"{what}: <mimic> joints are not supported (a mimic joint is a "
+                             "constraint between coordinates; model it with a driven joint)")
+        if jtype in ("floating", "planar"):
+            pass
+        elif jtype not in ("revolute", "continuous", "prismatic", "fixed"):
+            raise ModelError(f"{what}: unsupported joint type '{jtype}' "
+                             "(supported: revolute, continuous, prismatic, fixed)")
+        parent, child = el.find("parent"), el.find("child")
+        if parent is None or child is None or not parent.get("link") or not child.get("link"):
+            raise ModelError(f"{what}: needs <parent link=...> and <child link=...>")
+        parent, child = parent.get("link"), child.get("link")
+        for ln in (parent, child):
+            if ln not in self.links:
+                raise ModelError(f"{what}: unknown link '{ln}'")
+        if parent == child:
+            raise ModelError(f"{what}: parent and child are the same link '{parent}'")
+        xyz, rpy = _parse_origin(el, what)
+        ax = el.find("axis")
+        axis = _floats(ax.get("xyz") if ax is not None else None, 3, f"{what} axis", (1, 0, 0))
+        if jtype in ("revolute", "continuous", "prismatic"):
+            n = float(np.linalg.norm(axis))
+            if not n > 0 or not np.isfinite(n):
+                raise ModelError(f"{what}: axis {axis} has zero length")
+            axis = axis / n
+        dyn = el.find("dynamics")
+        if dyn is not None and any(float(dyn.get(k, 0) or 0) != 0 for k in ("damping", "friction")):
+            warnings.warn(f"{what}: <dynamics damping/friction> ignored (the Model has none)")
+        return dict(name=name, type=jtype, parent=parent, child=child, xyz=xyz, rpy=rpy, axis=axis)
+
+
+def read_urdf(path, name=None, floating: str = "error", points: bool = True,
+              merge_massless: bool = True) -> Model:
+    """Import a URDF file (or a string starting with '<') as a Model. See the module docstring.
+
+    name: model name (default: the robot's name, made an identifier). floating: 'error'
+    (default) or 'elementary' (a floating joint becomes T1 T2 T3 R3 R2 R1). points: turn
+    massless leaf links on fixed joints into Points. merge_massless: fold massless links
+    with one child joint into the child body's joint chain.
+    """
+    text = str(path)
+    if text.lstrip().startswith("<"):
+        source, data = "<urdf string>", text
+    else:
+        source = str(path)
+        try:
+            data = Path(path).read_text()
+        except OSError as exc:
+            raise ModelError(f"{path}: cannot read ({exc})") from exc
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError as exc:
+        raise ModelError(f"{source}: not valid XML ({exc})") from exc
+    u = _Urdf(root, source)
+    mname = name or re.sub(r"\W", "_", u.robot_name)
+    if floating not in ("error", "elementary"):
+        raise ModelError(f"floating must be 'error' or 'elementary', not '{floating}'")
+
+    # tree structure
+    incoming, outgoing = {}, {}
+    for j in u.joints:
+        if j["child"] in incoming:
+            raise ModelError(f"{source}: link '{j['child']}' has two parent joints "
+                             f"('{incoming[j['child']]['name']}', '{j['name']}'): URDF must be a tree")
+        incoming[j["child"]] = j
+        outgoing.setdefault(j["parent"], []).append(j)
+    roots = [ln for ln in u.links if ln not in incoming]
+    if len(roots) != 1:
+        raise ModelError(f"{source}: expected exactly one root link, found "
+                         f"{len(roots)}: {', '.join(roots) or '(none: the joints form a loop)'}")
+    root_link = roots[0]
+    reach, stack = set(), [root_link]
+    while stack:
+        ln = stack.pop()
+        reach.add(ln)
+        stack += [j["child"] for j in outgoing.get(ln, [])]
+    if len(reach) != len(u.links):
+        loose = sorted(set(u.links) - reach)
+        raise ModelError(f"{source}: links not connected to root '{root_link}' (a loop?): "
+                         f"{', '.join(loose)}")
+
+    def massless(ln):
+        """No <inertial> element (a link with an explicit zero mass is kept as a body)."""
+        return u.links[ln][0] is None
+
+    # massless leaves on fixed joints -> points
+    point_joints = set()
+    if points:
+        for j in u.joints:
+            if (j["type"] == "fixed" and massless(j["child"]) and not outgoing.get(j["child"])):
+                point_joints.add(j["name"])
+    has_points = {j["parent"] for j in u.joints if j["name"] in point_joints}
+    real_out = {ln: [j for j in js if j["name"] not in point_joints] for ln, js in outgoing.items()}
+
+    def merged(ln):
+        return (merge_massless and ln != root_link and massless(ln) and ln not in has_points
+                and len(real_out.get(ln, [])) == 1)
+
+    ground_root = massless(root_link)
+    body_of = {root_link: GROUND if ground_root else root_link}
+    taken = _Names(j["name"] for j in u.joints)
+    model = Model(mname, freeze_locked=True)
+    if u.gravity is not None:
+        model.gravity = u.gravity
+    if not ground_root:
+        mass, com, I = u.links[root_link]
+        model.add_body(root_link, GROUND, [], mass=mass or 0.0, com=com, inertia=I)
+
+    def chain_joints(j, first):
+        """Elementary joints for URDF joint j (its origin, then its motion)."""
+        out = []
+        jn = j["name"]
+
+        def frozen(suffix, jtype, value):
+            if value != 0.0:
+                out.append(Joint(taken(f"{jn}__{suffix}"), jtype, nature="locked", q0=float(value)))
+
+        if not first:
+            for k, suffix in enumerate(("ox", "oy", "oz")):
+                frozen(suffix, f"T{k + 1}", j["xyz"][k])
+        r, p, y = j["rpy"]
+        frozen("yaw", "R3", y)
+        frozen("pitch", "R2", p)
+        frozen("roll", "R1", r)
+        t = j["type"]
+        if t == "fixed":
+            return out
+        if t in ("floating", "planar"):
+            if floating != "elementary" or t == "planar":
+                raise ModelError(f"{source}: joint '{jn}': unsupported joint type '{t}' (its "
+                                 "coordinates differ between tools; write it as prismatic + revolute "
+                                 "joints through massless links" +
+                                 (", or read with floating='elementary'" if t == "floating" else "") + ")")
+            for suffix, jt in (("x", "T1"), ("y", "T2"), ("z", "T3"),
+                               ("yaw", "R3"), ("pitch", "R2"), ("roll", "R1")):
+                out.append(Joint(taken(f"{jn}_{suffix}"), jt))
+            return out
+        rot = t in ("revolute", "continuous")
+        a = j["axis"]
+        k = int(np.argmax(np.abs(a)))
+        if abs(abs(a[k]) - 1.0) < _TOL and np.sum(np.abs(a)) - abs(a[k]) < _TOL:
+            if a[k] > 0:
+                out.append(Joint(jn, ("R" if rot else "T") + str(k + 1)))
+            else:
+                m = (k + 1) % 3
+                out.append(Joint(taken(f"{jn}__flip"), f"R{m + 1}", nature="locked", q0=math.pi))
+                out.append(Joint(jn, ("R" if rot else "T") + str(k + 1)))
+                out.append(Joint(taken(f"{jn}__unflip"), f"R{m + 1}", nature="locked", q0=-math.pi))
+            return out
+        theta = math.acos(max(-1.0, min(1.0, float(a[2]))))
+        phi = math.atan2(float(a[1]), float(a[0]))
+        frozen("ax_phi", "R3", phi)
+        frozen("ax_theta", "R2", theta)
+        out.append(Joint(jn, "R3" if rot else "T3"))
+        frozen("ax_untheta", "R2", -theta)
+        frozen("ax_unphi", "R3", -phi)
+        return out
+
+    pending = {}   # merged link -> (body, anchor, joints so far) at the end of that link
+
+    def resolve(ln):
+        """Body (or ground) that link ln belongs to, creating bodies on the way."""
+        if ln in body_of:
+            return body_of[ln]
+        j = incoming[ln]
+        parent_body, anchor, chain = start_chain(j["parent"])
+        chain = chain + chain_joints(j, first=anchor is None)
+        anchor = j["xyz"] if anchor is None else anchor
+        if merged(ln):
+            pending[ln] = (parent_body, anchor, chain)
+            return None
+        mass, com, I = u.links[ln]
+        model.add_body(ln, parent_body, chain, anchor=anchor, mass=mass or 0.0, com=com, inertia=I)
+        body_of[ln] = ln
+        return ln
+
+    def start_chain(ln):
+        """(body, anchor or None, joints) at the end of link ln (merged links carry on)."""
+        if ln in pending:
+            return pending[ln]
+        b = resolve(ln)
+        if b is None:
+            return pending[ln]
+        return b, None, []
+
+    for j in u.joints:
+        if j["name"] in point_joints:
+            continue
+        resolve(j["child"])
+    for j in u.joints:
+        if j["name"] not in point_joints:
+            continue
+        owner = start_chain(j["parent"])
+        body, anchor, chain = owner
+        if chain or anchor is not None:   # cannot happen: links with points are not merged
+            raise ModelError(f"{source}: point link '{j['child']}' on a merged link")
+        if np.any(j["rpy"] != 0):
+            jn = j["name"]
+            rj = [Joint(taken(f"{jn}__{s}"), t, nature="locked", q0=float(v))
+                  for s, t, v in (("yaw", "R3", j["rpy"][2]), ("pitch", "R2", j["rpy"][1]),
+                                  ("roll", "R1", j["rpy"][0])) if v != 0.0]
+            model.add_body(j["child"], body, rj, anchor=j["xyz"])
+            model.add_point(j["child"], j["child"], (0, 0, 0))
+        else:
+            model.add_point(j["child"], body, j["xyz"])
+    try:
+        return model.validate()
+    except ModelError as exc:
+        raise ModelError(f"{source}: imported model is invalid: {exc}") from exc
+
+
+# ---- CLI ---------------------------------------------------------------------------
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m mbs.urdf",
+                                 description="URDF export/import of mbs Models.")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    ex = sub.add_parser("export", help="write a registered model (or a Model JSON) as URDF/MJCF")
+    ex.add_argument("name", help="registered model name (pyproject [tool.mbs.models]) or a .json Model file")
+    ex.add_argument("-o", "--output", required=True, metavar="FILE", help="output file")
+    ex.add_argument("--format", choices=("urdf", "mjcf"), default="urdf")
+    ex.add_argument("--no-points", action="store_true", help="URDF: do not write points as links")
+    ex.add_argument("--tiny-mass", type=float, default=0.0,
+                    help="URDF: mass given to massless links (default 0: none)")
+    im = sub.add_parser("import", help="read a URDF file and save it as a Model JSON")
+    im.add_argument("file", help="URDF file")
+    im.add_argument("--name", help="model name (default: the robot name)")
+    im.add_argument("-o", "--output", required=True, metavar="FILE", help="Model JSON to write")
+    im.add_argument("--floating", choices=("error", "elementary"), default="error",
+                    help="what to do with floating joints (default: error)")
+    args = ap.parse_args(argv)
+    try:
+        if args.cmd == "export":
+            if args.name.endswith(".json"):
+                model = Model.load(args.name)
+            else:
+                from .loader import build_registered
+                model = build_registered(args.name)
+            if args.format == "urdf":
+                write_urdf(model, args.output, points=not args.no_points, tiny_mass=args.tiny_mass)
+            else:
+                write_mjcf(model, args.output)
+            print(f"{model.name}: {len(model.coordinates())} coordinates -> {args.output}")
+        else:
+            model = read_urdf(args.file, name=args.name, floating=args.floating)
+            model.save(args.output)
+            print(f"{model.name}: {len(model.bodies)} bodies, {len(model.coordinates())} "
+                  f"coordinates, {len(model.points)} points -> {args.output}")
+    except ModelError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
