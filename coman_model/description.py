@@ -241,20 +241,27 @@ def _axis_joint(name, axis, q0=0.0, nature="independent"):
 def whole_body_com(model: Model):
     """Total mass and CoM [m] of `model` at the zero pose of all joints, in the Waist frame.
 
-    Computed from the description data only (frames are all parallel at the zero pose,
-    so a body's origin is the sum of the anchors down its chain; frozen rotations at the
-    zero pose only exist on the massless/constant-rotation helpers handled here).
+    Computed from the description data only (independent of the generated code), with
+    every coordinate at 0 and frozen joints at their q0 (see :func:`zero_pose_frames`).
     """
-    origin, rot = _zero_pose_frames(model)
+    origin, rot = zero_pose_frames(model)
     m = sum(b.mass for b in model.bodies)
     c = sum(b.mass * (origin[b.name] + rot[b.name] @ b.com) for b in model.bodies) / m
     return m, c
 
 
-def _zero_pose_frames(model: Model):
-    """Origin and axes of every body frame in the Waist frame with all coordinates at 0
-    (frozen joints at their q0)."""
-    from mbs.symbolic.tree import _rot_numeric
+def _rot(axis, angle):
+    c, s = math.cos(angle), math.sin(angle)
+    if axis == 0:
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == 1:
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def zero_pose_frames(model: Model):
+    """{body: origin}, {body: axes} of every body frame in the Waist frame, with all
+    coordinates at 0 and frozen joints at their q0 (the Waist is put at the origin)."""
     origin, rot = {}, {}
     for b in model.ordered_bodies():
         if b.parent == GROUND:
@@ -266,7 +273,7 @@ def _zero_pose_frames(model: Model):
             frozen = model.is_frozen(j)
             if j.type[0] == "R":
                 if frozen:
-                    R = R @ _rot_numeric(j.axis, j.q0)
+                    R = R @ _rot(j.axis, j.q0)
             elif frozen:
                 o = o + R[:, j.axis] * j.q0
         if b.parent == GROUND:
@@ -277,7 +284,7 @@ def _zero_pose_frames(model: Model):
 
 def composite_inertia(model: Model, point=(0.0, 0.0, 0.0)):
     """Whole-body inertia tensor [kg m^2] about `point` (Waist frame), zero pose."""
-    origin, rot = _zero_pose_frames(model)
+    origin, rot = zero_pose_frames(model)
     p = np.asarray(point, float)
     total = np.zeros((3, 3))
     for b in model.bodies:
@@ -394,7 +401,7 @@ def _add_points(model: Model, forearms: str):
     model.add_point("trunk_com", "DWYTorso", model.body("DWYTorso").com)
     com_x = whole_body_com(model)[1][0]
     dz, half = NECK_ANCHOR
-    torso_x = _zero_pose_frames(model)[0]["DWYTorso"][0]
+    torso_x = zero_pose_frames(model)[0]["DWYTorso"][0]
     anchor_x = com_x - torso_x  # in DWYTorso: directly above the whole-body CoM at home
     model.add_point("r_neck", "DWYTorso", (anchor_x, -half, TORSO_FRAME[2] + dz))
     model.add_point("l_neck", "DWYTorso", (anchor_x, half, TORSO_FRAME[2] + dz))

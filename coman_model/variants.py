@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .description import (HIP_HEIGHT, SAGITTAL_LEG_JOINTS, _zero_pose_frames, build_coman)
+from .description import HIP_HEIGHT, SAGITTAL_LEG_JOINTS, build_coman, zero_pose_frames
 
 #: Rope length [m] (ground point to neck anchor) [EST].
 ROPE_LENGTH = 0.5
@@ -60,7 +60,7 @@ def coman_groundwalker(forearms="none"):
 def _skywalker(name, constraints, forearms="none"):
     model = build_coman(name, forearms=forearms, free=SKYWALKER_FREE,
                         base_q0={"FB_T3": HIP_HEIGHT + SKY_CLEARANCE})
-    origin, rot = _zero_pose_frames(model)
+    origin, rot = zero_pose_frames(model)
     base = np.array([0.0, 0.0, HIP_HEIGHT + SKY_CLEARANCE])  # Waist origin at home
     for side in ("r", "l"):
         neck = model.point(f"{side}_neck")

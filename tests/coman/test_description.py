@@ -88,7 +88,7 @@ def test_left_right_tables_are_mirror_images():
 def test_trunk_leg_offset_is_2cm():
     # report 6.2 / spec 14: the waist joint axes are 0.020281504 m ahead of the hip axes.
     model = D.build_coman()
-    origin, _ = D._zero_pose_frames(model)
+    origin, _ = D.zero_pose_frames(model)
     hip_x = origin["RThighUpLeg"][0]
     assert hip_x == 0.0 and origin["LThighUpLeg"][0] == 0.0
     for body in ("DWL", "DWS", "DWYTorso"):
@@ -98,7 +98,7 @@ def test_trunk_leg_offset_is_2cm():
 
 
 def test_zero_pose_frames_match_spec_section5():
-    origin, _ = D._zero_pose_frames(D.build_coman(forearms="locked"))
+    origin, _ = D.zero_pose_frames(D.build_coman(forearms="locked"))
     spec5 = {  # spec 5, Waist frame
         "RHipMot": (0, -0.023, 0), "RThighUpLeg": (0, -0.0726, 0),
         "RThighLowLeg": (0, -0.0726, -0.1024), "RLowLeg": (0, -0.0726, -0.2258),
