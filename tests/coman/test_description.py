@@ -270,3 +270,17 @@ def test_generate_check_passes():
     out = subprocess.run([sys.executable, "-m", "mbs.generate", "--check", *VARIANTS],
                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_free_fall_and_positive_definite_M(eq3d, eqgw):
+    # uniform gravity and no contact: the whole robot falls at -g, no joint accelerates
+    for eq in (eq3d, eqgw):
+        rng = np.random.default_rng(1)
+        q = eq.q0 + rng.uniform(-0.3, 0.3, eq.nq)
+        qdd = eq.forward_dynamics(q, np.zeros(eq.nq))
+        expect = np.zeros(eq.nq)
+        expect[eq.joint_index("FB_T3")] = -9.81
+        np.testing.assert_allclose(qdd, expect, atol=1e-9)
+        M = eq.mass_matrix(q)
+        np.testing.assert_allclose(M, M.T, atol=1e-14)
+        assert np.linalg.eigvalsh(M).min() > 0
