@@ -284,9 +284,12 @@ def write_urdf(model: Model, path=None, points: bool = True, tiny_mass: float = 
 
 # ---- MJCF export -------------------------------------------------------------------
 def write_mjcf(model: Model, path=None, timestep: float = 5e-4, integrator: str = "RK4",
-               sites: bool = True) -> str:
+               sites: bool = True, tiny_mass: float = 1e-9) -> str:
     """MuJoCo MJCF text of `model`: one MJCF body per Model body carrying its joint chain.
 
+    A massless body with exactly one child body and no points is merged into its child
+    (MuJoCo rejects massless moving bodies); a massless moving body that cannot be merged
+    gets `tiny_mass` (and inertia tiny_mass * 1e-2 * I), which perturbs the dynamics.
     No geoms (no contacts), no damping/armature/limits; `timestep`, `integrator` and the
     gravity go to <option>. Joint and site names are ours; MuJoCo numbers joints in
     depth-first body order (map by name).
@@ -298,13 +301,29 @@ def write_mjcf(model: Model, path=None, timestep: float = 5e-4, integrator: str 
                         gravity=_fmt(model.gravity))
     ET.SubElement(opt, "flag", contact="disable")
     world = ET.SubElement(mj, "worldbody")
-    children = {}
-    for b in model.ordered_bodies():
-        children.setdefault(b.parent, []).append(b)
+    ident = (np.eye(3), np.zeros(3))
     pts = {}
     for p in model.points:
         pts.setdefault(p.body, []).append(p)
-    ident = (np.eye(3), np.zeros(3))
+    # chains as op lists: ("const", (R, p)) or ("joint", Joint)
+    ordered = model.ordered_bodies()
+    ops = {b.name: [("const", (np.eye(3), b.anchor))]
+           + [("const", _elementary(j.type, j.q0)) if model.is_frozen(j) else ("joint", j)
+              for j in b.joints] for b in ordered}
+    parent = {b.name: b.parent for b in ordered}
+    body = {b.name: b for b in ordered}
+    children = {}
+    for b in ordered:
+        children.setdefault(b.parent, []).append(b.name)
+    for b in ordered:   # merge massless single-child bodies into their child
+        kids = children.get(b.name, [])
+        if b.mass == 0.0 and not np.any(b.inertia) and len(kids) == 1 and b.name not in pts:
+            kid = kids[0]
+            ops[kid] = ops.pop(b.name) + ops[kid]
+            parent[kid] = parent[b.name]
+            siblings = children[parent[b.name]]
+            siblings[siblings.index(b.name)] = kid
+            del children[b.name]
 
     def add_sites(el, bname, C):
         if not sites:
@@ -313,36 +332,38 @@ def write_mjcf(model: Model, path=None, timestep: float = 5e-4, integrator: str 
             Rs, ps = _compose(C, (np.eye(3), p.position))
             ET.SubElement(el, "site", name=p.name, pos=_fmt(ps), quat=_fmt(matrix_to_quat(Rs)))
 
-    def add(parent_el, b, Cp):
-        # A0: parent's chain constants, anchor, frozen joints before the first moving joint
-        A = _compose(Cp, (np.eye(3), b.anchor))
-        js = list(b.joints)
-        while js and model.is_frozen(js[0]):
-            A = _compose(A, _elementary(js[0].type, js[0].q0))
-            js.pop(0)
-        el = ET.SubElement(parent_el, "body", name=b.name, pos=_fmt(A[1]),
+    def add(parent_el, name, Cp):
+        chain = list(ops[name])
+        A = Cp          # constants before the first joint: the MJCF body pose
+        while chain and chain[0][0] == "const":
+            A = _compose(A, chain.pop(0)[1])
+        el = ET.SubElement(parent_el, "body", name=name, pos=_fmt(A[1]),
                            quat=_fmt(matrix_to_quat(A[0])))
-        C = ident
-        for j in js:
-            if model.is_frozen(j):
-                C = _compose(C, _elementary(j.type, j.q0))
+        C = ident       # constants since the body pose: joints move about R_C e through p_C
+        for kind, item in chain:
+            if kind == "const":
+                C = _compose(C, item)
                 continue
             e = np.zeros(3)
-            e[j.axis] = 1.0
-            ET.SubElement(el, "joint", name=j.name, type="hinge" if j.is_rotation else "slide",
+            e[item.axis] = 1.0
+            ET.SubElement(el, "joint", name=item.name, type="hinge" if item.is_rotation else "slide",
                           pos=_fmt(C[1]), axis=_fmt(C[0] @ e), limited="false")
+        b = body[name]
         Rc, pc = C
-        if b.mass > 0:
-            I = Rc @ b.inertia @ Rc.T
-            ET.SubElement(el, "inertial", pos=_fmt(pc + Rc @ b.com), mass=repr(float(b.mass)),
+        mass, com, inertia = b.mass, b.com, b.inertia
+        if mass == 0.0 and not np.any(inertia) and any(k == "joint" for k, _ in chain):
+            mass, com, inertia = tiny_mass, np.zeros(3), tiny_mass * 1e-2 * np.eye(3)
+        if mass > 0.0 or np.any(inertia):
+            I = Rc @ inertia @ Rc.T
+            ET.SubElement(el, "inertial", pos=_fmt(pc + Rc @ com), mass=repr(float(mass)),
                           fullinertia=_fmt([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]))
-        add_sites(el, b.name, C)
-        for c in children.get(b.name, []):
+        add_sites(el, name, C)
+        for c in children.get(name, []):
             add(el, c, C)
 
     add_sites(world, GROUND, ident)
-    for b in children.get(GROUND, []):
-        add(world, b, ident)
+    for name in children.get(GROUND, []):
+        add(world, name, ident)
     _indent(mj)
     text = ET.tostring(mj, encoding="unicode") + "\n"
     if path is not None:
