@@ -96,7 +96,9 @@ def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
         folder = Path(folder or tempfile.mkdtemp(prefix=f"mbs_{model.name}_"))
         pkg = folder / model.name
         generate(model, pkg)
-        module = _import_package(pkg, f"_mbs_generated_{model.name}_{abs(hash(str(pkg)))}", jit)
+        import hashlib
+        tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
+        module = _import_package(pkg, f"_mbs_generated_{model.name}_{tag}", jit)
         return GeneratedModel(module, pkg)
     name = str(model)
     pkg = project_root() / "generated" / name

@@ -255,7 +255,9 @@ def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         for fname, text in files.items():
-            (out / fname).write_text(text)
+            path = out / fname
+            if not path.exists() or path.read_text() != text:  # keep numba's cache valid
+                path.write_text(text)
     if verbose:
         total = time.perf_counter() - t0
         print(f"{model.name}: {tree.nq} coordinates, generated in {total:.2f} s "

@@ -1,0 +1,567 @@
+"""Direct dynamics: fixed-step RK4 / Euler loop (compiled with numba hooks), solve_ivp.
+
+One derivative evaluation, in Robotran's order (mbs_dirdyn.c):
+driven joints -> loop closure (Newton-Raphson on h(q) = 0 for the dependent
+coordinates, qd_v from J qd = 0) -> forces (points, links, joints) -> M, c ->
+reduced equations for the independent accelerations -> user derivatives.
+The state integrated is y = [q_u, qd_u, ux]. Discrete states (contact anchors,
+controller outputs) change only between steps, never inside RK4 stages.
+"""
+from __future__ import annotations
+
+import math
+import time
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from .data import MbsData
+from .hooks import Hooks
+from .linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve, reduced_parent
+from .model import ModelError
+from . import results as _results
+
+HookSet = namedtuple("HookSet", "joint_forces ext_forces link_forces derivatives driven_joints "
+                                "controller step_update record stop")
+Work = namedtuple("Work", [
+    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
+    "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
+    "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
+    "iu", "iv", "ic", "idrv", "parent_u",
+    "qc", "qdc", "qddc", "qdd_c",
+    "point_body", "point_dpt", "body_com", "link_pts",
+    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol",
+])
+
+# flags
+F_EXT, F_LINK, F_CONS, F_KIN = 0, 1, 2, 3
+NR_MAX_ITER = 20
+
+
+@njit(cache=True)
+def _noop_link(q, qd, params, Z, Zd, JZ):
+    pass
+
+
+@njit(cache=True)
+def _noop_cons(q, qd, params, h, Jh, jdqd):
+    pass
+
+
+# ---------------------------------------------------------------------------------------
+# pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
+# ---------------------------------------------------------------------------------------
+@njit(cache=True)
+def _set_driven(w):
+    """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
+    for k in range(w.idrv.shape[0]):
+        i = w.idrv[k]
+        w.q[i] = w.qc[k]
+        w.qd[i] = w.qdc[k]
+        w.qdd_c[i] = w.qddc[k]
+
+
+@njit(cache=True)
+def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
+    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
+    b = w.point_body[k]
+    if b < 0:
+        return
+    R = w.R[k]
+    f0 = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
+    f1 = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
+    f2 = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
+    m0 = R[0, 0] * mx + R[1, 0] * my + R[2, 0] * mz
+    m1 = R[0, 1] * mx + R[1, 1] * my + R[2, 1] * mz
+    m2 = R[0, 2] * mx + R[1, 2] * my + R[2, 2] * mz
+    d0 = w.params[w.point_dpt[k, 0]] - w.params[w.body_com[b, 0]]
+    d1 = w.params[w.point_dpt[k, 1]] - w.params[w.body_com[b, 1]]
+    d2 = w.params[w.point_dpt[k, 2]] - w.params[w.body_com[b, 2]]
+    w.frc[b, 0] += f0
+    w.frc[b, 1] += f1
+    w.frc[b, 2] += f2
+    w.trq[b, 0] += m0 + d1 * f2 - d2 * f1
+    w.trq[b, 1] += m1 + d2 * f0 - d0 * f2
+    w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
+
+
+@njit(cache=True)
+def _clear_forces(w):
+    w.Qq[:] = 0.0
+    w.frc[:, :] = 0.0
+    w.trq[:, :] = 0.0
+    w.F[:, :] = 0.0
+    w.Fl[:] = 0.0
+
+
+@njit(cache=True)
+def _apply_point_forces(w):
+    for k in range(w.F.shape[0]):
+        F = w.F[k]
+        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0 or F[3] != 0.0 or F[4] != 0.0 or F[5] != 0.0:
+            _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
+
+
+@njit(cache=True)
+def _apply_link_forces(w):
+    """Tension Fl pulls point1 toward point2 and point2 toward point1."""
+    for k in range(w.Fl.shape[0]):
+        a, b = w.link_pts[k, 0], w.link_pts[k, 1]
+        inv = 1.0 / w.Z[k]
+        ux = (w.P[b, 0] - w.P[a, 0]) * inv
+        uy = (w.P[b, 1] - w.P[a, 1]) * inv
+        uz = (w.P[b, 2] - w.P[a, 2]) * inv
+        f = w.Fl[k]
+        _add_point_wrench(w, a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0)
+        _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
+
+
+@njit(cache=True)
+def _load_state(w, y):
+    nu = w.iu.shape[0]
+    for k in range(nu):
+        w.q[w.iu[k]] = y[k]
+        w.qd[w.iu[k]] = y[nu + k]
+    for k in range(w.ux.shape[0]):
+        w.ux[k] = y[2 * nu + k]
+
+
+@njit(cache=True)
+def _store_derivative(w, ydot):
+    nu = w.iu.shape[0]
+    for k in range(nu):
+        ydot[k] = w.qd[w.iu[k]]
+        ydot[nu + k] = w.qdd[w.iu[k]]
+    for k in range(w.ux.shape[0]):
+        ydot[2 * nu + k] = w.uxd[k]
+
+
+@njit(cache=True)
+def _axpy(y, k, h, out):
+    for i in range(y.shape[0]):
+        out[i] = y[i] + h * k[i]
+
+
+@njit(cache=True)
+def _rk4_combine(y, k1, k2, k3, k4, dt):
+    h = dt / 6.0
+    for i in range(y.shape[0]):
+        y[i] += h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+
+
+# ---------------------------------------------------------------------------------------
+# compiled evaluation and loop
+# ---------------------------------------------------------------------------------------
+@njit(cache=True)
+def _first_nonfinite(w, y):
+    """0 if the state is finite, else a code of the first non-finite quantity."""
+    for i in range(y.shape[0]):
+        if not math.isfinite(y[i]):
+            return 10
+    for i in range(w.qdd.shape[0]):
+        if not math.isfinite(w.qdd[i]):
+            return 11
+    for i in range(w.Qq.shape[0]):
+        if not math.isfinite(w.Qq[i]):
+            return 12
+    for i in range(w.uxd.shape[0]):
+        if not math.isfinite(w.uxd[i]):
+            return 13
+    return 0
+
+
+# ---------------------------------------------------------------------------------------
+# the same evaluation and loop with plain Python hooks (same compiled pieces, same order)
+# ---------------------------------------------------------------------------------------
+def _evaluate_py(t, y, ydot, mod, hk, w):
+    _load_state(w, y)
+    hk.driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    _set_driven(w)
+    if mod._close_loops(w) < 0:
+        return 2
+    _clear_forces(w)
+    mod._point_kinematics(w)
+    if w.flags[F_EXT]:
+        hk.ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
+        _apply_point_forces(w)
+    if w.flags[F_LINK]:
+        mod._link_kinematics(w)
+        hk.link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
+        _apply_link_forces(w)
+    hk.joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
+    if not mod._solve_accelerations(w):
+        return 3
+    hk.derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
+    _store_derivative(w, ydot)
+    return 0
+
+
+def _post_step_py(t, y, mod, hk, w):
+    _load_state(w, y)
+    hk.driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    _set_driven(w)
+    if mod._close_loops(w) < 0:
+        return 2
+    mod._point_kinematics(w)
+    hk.step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
+    return 0
+
+
+def _run_steps_py(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, k1, k2, k3, k4,
+                  mod, hk, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
+    for s in range(n_steps):
+        step = step0 + s
+        t = t0 + step * dt
+        status = _evaluate_py(t, y, k1, mod, hk, w)
+        if status == 0:
+            status = _first_nonfinite(w, y)
+        if status != 0:
+            return status, s
+        if step % save_every == 0:
+            k = counter[0]
+            rec_t[k] = t
+            rec_q[k], rec_qd[k], rec_qdd[k] = w.q, w.qd, w.qdd
+            rec_Qq[k], rec_Qc[k], rec_ux[k] = w.Qq, w.Qc, w.ux
+            hk.record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
+            counter[0] += 1
+        if hk.stop(t, w.q, w.qd, w.ux, w.user):
+            return 1, s
+        if method == 0:
+            _axpy(y, k1, 0.5 * dt, stage)
+            st = _evaluate_py(t + 0.5 * dt, stage, k2, mod, hk, w)
+            _axpy(y, k2, 0.5 * dt, stage)
+            st = max(st, _evaluate_py(t + 0.5 * dt, stage, k3, mod, hk, w))
+            _axpy(y, k3, dt, stage)
+            st = max(st, _evaluate_py(t + dt, stage, k4, mod, hk, w))
+            if st != 0:
+                return st, s
+            _rk4_combine(y, k1, k2, k3, k4, dt)
+        else:
+            _axpy(y, k1, dt, y)
+        t1 = t0 + (step + 1) * dt
+        if _post_step_py(t1, y, mod, hk, w) != 0:
+            return 2, s
+        if (step + 1) % ctrl_every == 0:
+            hk.controller(t1, w.q, w.qd, w.ux, w.user)
+    return 0, n_steps
+
+
+# ---------------------------------------------------------------------------------------
+# set-up and driver
+# ---------------------------------------------------------------------------------------
+class SimulationError(RuntimeError):
+    """A run that could not go on. `.result` holds everything computed before it."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
+
+
+STATUS = {0: "t_end reached", 1: "stop condition", 2: "loop closure failed (Newton-Raphson)",
+          3: "mass matrix not positive definite", 10: "non-finite state (q, qd or ux)",
+          11: "non-finite acceleration qdd", 12: "non-finite joint force Qq",
+          13: "non-finite user derivative uxd"}
+
+
+def _partition(data: MbsData, eq):
+    """(iu, iv, ic, idrv): independent, dependent, locked+driven, driven coordinates."""
+    free, locked, driven = data.index_sets()
+    nh = eq.nh
+    if nh == 0:
+        return free, np.zeros(0, np.int64), np.sort(np.r_[locked, driven]).astype(np.int64), driven
+    if data.dependent:
+        iv = np.array(sorted(data.dependent), dtype=np.int64)
+        bad = [eq.joints[i] for i in iv if i not in free]
+        if bad:
+            raise ModelError(f"dependent coordinates must be free joints: {', '.join(bad)}")
+    else:
+        h, J, _ = eq.constraints(data.q, data.qd, data.params)
+        Jf = J[:, free]
+        import scipy.linalg
+        _, _, perm = scipy.linalg.qr(Jf, pivoting=True)
+        rank = np.linalg.matrix_rank(Jf, tol=1e-9 * max(1.0, np.abs(Jf).max()))
+        if rank < nh:
+            names = [c[0] for c in eq.meta["constraints"]]
+            raise ModelError(f"constraints {', '.join(names)} are redundant or singular at the "
+                             f"initial configuration (rank {rank} < {nh} equations)")
+        iv = np.sort(free[perm[:nh]]).astype(np.int64)
+    if len(iv) != nh:
+        raise ModelError(f"{len(iv)} dependent coordinates given for {nh} constraint equations")
+    iu = np.array([i for i in free if i not in set(iv.tolist())], dtype=np.int64)
+    return iu, iv, np.sort(np.r_[locked, driven]).astype(np.int64), driven
+
+
+LOOP_HEADER = '''"""Machine-written by mbs.dirdyn: the fixed-step loop specialised for model '{model}'.
+
+Hooks: {hooks}.
+Importing every function by name (instead of passing them as arguments) lets numba
+cache the compiled loop across processes. Do not edit: it is rewritten when needed.
+"""
+from numba import njit
+
+from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
+                        _apply_point_forces, _axpy, _clear_forces, _first_nonfinite,
+                        _load_state, _rk4_combine, _set_driven, _store_derivative)
+from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
+'''
+
+
+def _import_line(func, alias):
+    module, name = func.__module__, func.__name__
+    if module is None or "<" in func.__qualname__:
+        raise ModelError(f"hook {alias[5:] if alias.startswith('hook_') else alias} must be a "
+                         f"module-level function (got {func.__qualname__})")
+    return f"from {module} import {name} as {alias}\n"
+
+
+def loop_module(eq, hooks: Hooks):
+    """The loop module for this model and these hooks (written once, then cached)."""
+    import hashlib
+    import importlib.util
+    import os
+    import sys
+    from pathlib import Path
+    mod = eq.compiled
+    lines = [_import_line(getattr(mod, n), n) for n in ("mass_matrix", "nonlinear_terms", "point_kinematics")]
+    lines.append(_import_line(getattr(mod, "link_kinematics", _noop_link), "link_kinematics"))
+    lines.append(_import_line(getattr(mod, "constraints", _noop_cons), "constraints"))
+    resolved = hooks.resolved()
+    lines += [_import_line(f, f"hook_{name}") for name, f in resolved.items()]
+    template = (Path(__file__).parent / "_loop_template.py").read_text()
+    described = ", ".join(f"{k}={getattr(f, '__module__', '?')}.{getattr(f, '__name__', '?')}"
+                          for k, f in resolved.items() if hooks.is_set(k)) or "none"
+    text = LOOP_HEADER.format(model=eq.name, hooks=described) + "".join(lines) + "\n\n" + template
+    key = hashlib.sha1(text.encode()).hexdigest()[:16]
+    name = f"_mbs_loop_{key}"
+    if name in sys.modules:
+        return sys.modules[name]
+    folder = Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs")) / "loops"
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{name}.py"
+    if not path.exists() or path.read_text() != text:
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)  # atomic: parallel workers may write the same file
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
+    eq = data.eq
+    n, npt, nb = eq.nq, eq.npt, eq.nbody
+    nl, nh = len(eq.meta["links"]), eq.nh
+    iu, iv, ic, idrv = _partition(data, eq)
+    nu, nv = len(iu), len(iv)
+    user = np.zeros(0) if hooks.user is None else hooks.user
+    if not (isinstance(user, np.ndarray) and user.dtype == np.float64 and user.ndim == 1):
+        raise ModelError("hooks.user must be a 1-D float64 numpy array")
+    if data.ux.size != hooks.n_ux:
+        data.ux = np.resize(data.ux, hooks.n_ux)
+        data.uxd = np.zeros(hooks.n_ux)
+    pidx = {p: i for i, p in enumerate(eq.points)}
+    link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
+    flags = np.zeros(4, dtype=np.int64)
+    flags[F_EXT] = hooks.is_set("ext_forces")
+    flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
+    flags[F_CONS] = nv > 0
+    flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
+    m = max(n, 1)
+    return Work(
+        q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
+        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)),
+        frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
+        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
+        Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
+        h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
+        ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,
+        iu=iu, iv=iv, ic=ic, idrv=idrv,
+        parent_u=reduced_parent(eq.parent, iu) if nv == 0 else np.full(nu, -1, np.int64),
+        qc=np.zeros(len(idrv)), qdc=np.zeros(len(idrv)), qddc=np.zeros(len(idrv)), qdd_c=np.zeros(n),
+        point_body=np.array(eq.meta["point_body"], dtype=np.int64),
+        point_dpt=np.array(eq.meta["point_params"], dtype=np.int64).reshape(npt, 3),
+        body_com=np.array(eq.meta["body_com_params"], dtype=np.int64).reshape(nb, 3),
+        link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
+        Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
+        G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
+        tol=np.array([nr_tol]))
+
+
+def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, integrator="rk4",
+             save_every=1, out=None, progress=None, python_hooks=None, meta=None,
+             chunk_steps=2000, rtol=1e-10, atol=1e-12) -> "_results.Run":
+    """Run direct dynamics from data's state (t, q, qd, ux) until t_end [s].
+
+    integrator: 'rk4' (default), 'euler' (fixed step dt), or any scipy solve_ivp method
+    name ('DOP853', 'RK45', 'Radau', ...; variable step for accuracy checks: records at
+    multiples of dt*save_every, the discrete hooks step_update/controller are not called).
+    save_every: record every n-th step. out: run folder to write (data.npz, meta.json).
+    progress: tqdm bar (None: when the run is long and stderr is a terminal).
+    Returns a Run; on divergence raises SimulationError whose .result keeps the record.
+    """
+    hooks = hooks or Hooks()
+    eq = data.eq
+    w = make_work(data, hooks)
+    mod = loop_module(eq, hooks)
+    hk = HookSet(**hooks.resolved())
+    compiled = hooks.compiled if python_hooks is None else not python_hooks
+    n_steps = int(round((t_end - data.t) / dt))
+    if n_steps < 0:
+        raise ModelError(f"t_end={t_end} is before the start time t={data.t}")
+    ctrl_every = max(1, int(round(hooks.controller_period / dt)))
+    if abs(ctrl_every * dt - hooks.controller_period) > 1e-9 * hooks.controller_period and hooks.is_set("controller"):
+        raise ModelError(f"controller_period {hooks.controller_period} is not a multiple of dt {dt}")
+    nu = len(w.iu)
+    y = np.concatenate([w.q[w.iu], w.qd[w.iu], w.ux])
+    width = int(sum(hooks.channels.values()))
+    n_rec = n_steps // save_every + 1
+    rec = dict(t=np.zeros(n_rec), q=np.zeros((n_rec, eq.nq)), qd=np.zeros((n_rec, eq.nq)),
+               qdd=np.zeros((n_rec, eq.nq)), Qq=np.zeros((n_rec, eq.nq)), Qc=np.zeros((n_rec, eq.nq)),
+               ux=np.zeros((n_rec, hooks.n_ux)), ch=np.zeros((n_rec, width)))
+    counter = np.zeros(1, dtype=np.int64)
+    info = dict(model=eq.name, description_hash=eq.meta["description_hash"], t0=data.t,
+                t_end=t_end, dt=dt, integrator=integrator, save_every=save_every,
+                controller_period=hooks.controller_period, compiled_hooks=compiled,
+                independent=[eq.joints[i] for i in w.iu], dependent=[eq.joints[i] for i in w.iv],
+                locked=[eq.joints[i] for i, n in enumerate(data.nature) if n == "locked"],
+                driven=[eq.joints[i] for i in w.idrv], **(meta or {}))
+    wall = time.perf_counter()
+    if integrator in ("rk4", "euler"):
+        status, steps = _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every,
+                                    ctrl_every, integrator, rec, counter, progress, chunk_steps)
+    else:
+        status, steps = _variable_step(data, w, mod, hk, compiled, y, n_steps, dt, save_every,
+                                       integrator, rec, counter, rtol, atol)
+    info["wall_time"] = time.perf_counter() - wall
+    k = int(counter[0])
+    t_stop = data.t + steps * dt
+    # hand the final state back to data
+    _load_state(w, y)
+    data.q[:], data.qd[:], data.ux = w.q, w.qd, w.ux.copy()
+    data.qdd[:], data.Qq[:] = w.qdd, w.Qq
+    data.t = t_stop
+    info.update(stop_reason=STATUS.get(status, f"status {status}"), t_stop=t_stop, steps=steps,
+                final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
+                user_final=w.user.tolist() if w.user.size < 10000 else None,
+                max_constraint_residual=float(np.abs(w.h).max()) if eq.nh else 0.0)
+    channels = _results.split_channels(rec["ch"][:k], hooks.channels)
+    run = _results.Run(t=rec["t"][:k], q=rec["q"][:k], qd=rec["qd"][:k], qdd=rec["qdd"][:k],
+                       Qq=rec["Qq"][:k], Qc=rec["Qc"][:k], ux=rec["ux"][:k], channels=channels,
+                       meta=_results.describe(info, eq, data))
+    if out is not None:
+        run.save(out)
+    if status >= 2:
+        what = STATUS.get(status, f"status {status}")
+        raise SimulationError(
+            f"simulation of '{eq.name}' stopped at t={t_stop:.6g} s (step {steps}): {what}"
+            + _nonfinite_detail(eq, w, y) + (f"; the record up to there is in {out}" if out else
+                                             "; the record up to there is in .result"), run)
+    return run
+
+
+def _nonfinite_detail(eq, w, y):
+    for name, arr, names in (("q", w.q, eq.joints), ("qd", w.qd, eq.joints),
+                             ("qdd", w.qdd, eq.joints), ("Qq", w.Qq, eq.joints)):
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size:
+            return f" (first non-finite: {name}[{names[bad[0]]}] = {arr[bad[0]]})"
+    bad = np.flatnonzero(~np.isfinite(w.ux))
+    if bad.size:
+        return f" (first non-finite: ux[{bad[0]}])"
+    return ""
+
+
+def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, ctrl_every,
+                integrator, rec, counter, progress, chunk_steps):
+    method = 0 if integrator == "rk4" else 1
+    stage, k1, k2, k3, k4 = (np.zeros_like(y) for _ in range(5))
+    recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
+    if compiled:
+        def run(step0, n):
+            return mod._run_steps(data.t, dt, step0, n, method, save_every, ctrl_every, y, stage,
+                                  k1, k2, k3, k4, w, *recs, counter)
+        post = lambda t: mod._post_step(t, y, w)  # noqa: E731
+        evaluate = lambda t: mod._evaluate(t, y, k1, w)  # noqa: E731
+    else:
+        def run(step0, n):
+            return _run_steps_py(data.t, dt, step0, n, method, save_every, ctrl_every, y, stage,
+                                 k1, k2, k3, k4, mod, hk, w, *recs, counter)
+        post = lambda t: _post_step_py(t, y, mod, hk, w)  # noqa: E731
+        evaluate = lambda t: _evaluate_py(t, y, k1, mod, hk, w)  # noqa: E731
+    # discrete state at the start: kinematics, step_update, controller at t0
+    if post(data.t) != 0:
+        return 2, 0
+    hk.controller(data.t, w.q, w.qd, w.ux, w.user)
+    bar = _progress_bar(progress, n_steps, dt)
+    done = 0
+    try:
+        while done < n_steps:
+            status, steps = run(done, min(chunk_steps, n_steps - done))
+            done += steps
+            if bar is not None:
+                bar.update(steps)
+            if status != 0:
+                return status, done
+        # the final state is recorded too (evaluated for its accelerations)
+        if done % save_every == 0 and counter[0] < rec["t"].shape[0]:
+            t = data.t + done * dt
+            status = evaluate(t) or _first_nonfinite(w, y)
+            if status != 0:
+                return status, done
+            _record_py(int(counter[0]), t, w, hk, recs)
+            counter[0] += 1
+        return 0, done
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _record_py(k, t, w, hk, recs):
+    rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch = recs
+    rec_t[k] = t
+    rec_q[k], rec_qd[k], rec_qdd[k] = w.q, w.qd, w.qdd
+    rec_Qq[k], rec_Qc[k], rec_ux[k] = w.Qq, w.Qc, w.ux
+    hk.record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
+
+
+def _progress_bar(progress, n_steps, dt):
+    import sys
+    if progress is False:
+        return None
+    if progress is None and not (sys.stderr.isatty() and n_steps > 20000):
+        return None
+    from tqdm import tqdm
+    return tqdm(total=n_steps, unit="step", desc="simulating", unit_scale=True,
+                postfix={"sim s": n_steps * dt})
+
+
+def _variable_step(data, w, mod, hk, compiled, y0, n_steps, dt, save_every, method, rec, counter,
+                   rtol, atol):
+    from scipy.integrate import solve_ivp
+    ev = _evaluate if compiled else _evaluate_py
+    ydot = np.zeros_like(y0)
+    state = {"status": 0}
+
+    def f(t, y):
+        y = np.ascontiguousarray(y, dtype=float)
+        st = ev(t, y, ydot)
+        if st:
+            state["status"] = st
+        return ydot.copy()
+
+    n_rec = rec["t"].shape[0]
+    t_eval = data.t + np.arange(n_rec) * dt * save_every
+    sol = solve_ivp(f, (data.t, t_eval[-1]), y0, method=method, t_eval=t_eval, rtol=rtol, atol=atol)
+    if sol.status < 0:
+        state["status"] = state["status"] or 10
+    for k in range(sol.y.shape[1]):
+        yk = np.ascontiguousarray(sol.y[:, k])
+        ev(sol.t[k], yk, ydot)
+        _record_py(k, sol.t[k], w, hk, (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"],
+                                        rec["Qc"], rec["ux"], rec["ch"]))
+    counter[0] = sol.y.shape[1]
+    y0[:] = sol.y[:, -1] if sol.y.shape[1] else y0
+    return state["status"], int(round((sol.t[-1] - data.t) / dt)) if sol.t.size else 0
