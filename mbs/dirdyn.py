@@ -315,6 +315,16 @@ def _import_line(func, alias):
     return f"from {module} import {name} as {alias}\n"
 
 
+def _source_stamp(modules) -> str:
+    import hashlib
+    digest = hashlib.sha1()
+    for m in sorted(set(modules), key=lambda m: m.__name__):
+        path = getattr(m, "__file__", None)
+        if path:
+            digest.update(open(path, "rb").read())
+    return digest.hexdigest()[:16]
+
+
 def loop_module(eq, hooks: Hooks):
     """The loop module for this model and these hooks (written once, then cached)."""
     import hashlib
@@ -331,7 +341,12 @@ def loop_module(eq, hooks: Hooks):
     template = (Path(__file__).parent / "_loop_template.py").read_text()
     described = ", ".join(f"{k}={getattr(f, '__module__', '?')}.{getattr(f, '__name__', '?')}"
                           for k, f in resolved.items() if hooks.is_set(k)) or "none"
-    text = LOOP_HEADER.format(model=eq.name, hooks=described) + "".join(lines) + "\n\n" + template
+    # numba's cache checks only this file's date: name the sources it inlines, so that an
+    # edit of any of them gives a new loop file instead of a stale cached loop
+    stamp = _source_stamp([sys.modules[f.__module__] for f in resolved.values()]
+                          + [sys.modules[__name__], sys.modules["mbs.linalg"], mod])
+    text = (LOOP_HEADER.format(model=eq.name, hooks=described) + f"# sources {stamp}\n"
+            + "".join(lines) + "\n\n" + template)
     key = hashlib.sha1(text.encode()).hexdigest()[:16]
     name = f"_mbs_loop_{key}"
     if name in sys.modules:

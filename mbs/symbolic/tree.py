@@ -132,7 +132,7 @@ class Tree:
                 e[j.axis] = 1.0
                 if self.model.is_frozen(j):
                     if j.is_rotation:
-                        R = R @ _rot_numeric(j.axis, j.q0)
+                        R = _clean(R @ _rot_numeric(j.axis, j.q0))
                     else:
                         r = [r[i] + snum((R @ e)[i] * j.q0) for i in range(3)]
                     continue
