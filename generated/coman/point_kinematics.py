@@ -574,6 +574,15 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
     R[20, 2, 0] = W_FB_R3_20
     R[20, 2, 1] = W_FB_R3_21
     R[20, 2, 2] = W_FB_R2_22
+    R[21, 0, 0] = W_FB_R3_01
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = W_FB_R3_00
+    R[21, 1, 0] = W_FB_R3_11
+    R[21, 1, 1] = W_FB_R2_12
+    R[21, 1, 2] = W_FB_R3_10
+    R[21, 2, 0] = W_FB_R3_21
+    R[21, 2, 1] = W_FB_R2_22
+    R[21, 2, 2] = W_FB_R3_20
     return (W_FB_R3_01, W_FB_R3_00, W_RHipLat_02, W_RHipSag_00, W_RHipLat_01, W_FB_R3_11, W_FB_R2_12, W_FB_R3_10, W_RHipLat_12, W_RHipSag_10, W_RHipLat_11, W_FB_R3_21, W_FB_R2_22, W_FB_R3_20, W_RHipLat_22, W_RHipSag_20, W_RHipLat_21, OMp_FB_R3_x, OM_FB_R3_z, OMp_FB_R3_y, OMp_RHipLat_y, OM_RHipLat_x, OMp_RHipLat_z, V_FB_R2_z, V_FB_R3_x, V_RHipLat_x, V_FB_R3_y, V_RHipLat_y, V_RHipLat_z, W_LHipLat_02, W_LHipSag_00, W_LHipLat_01, W_LKneeSag_02, P_LAnkLat_x, W_LHipYaw_01, W_LAnkSag_00, W_LAnkSag_02, W_LHipLat_12, W_LHipSag_10, W_LHipLat_11, W_LKneeSag_12, P_LAnkLat_y, W_LHipYaw_11, W_LAnkSag_10, W_LAnkSag_12, W_LHipLat_22, W_LHipSag_20, W_LHipLat_21, W_LHipYaw_20, W_LKneeSag_22, P_LAnkLat_z)
 
 
@@ -818,15 +827,6 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     OM_0_22 = OM_FB_R3_z*S_FB_R2 + OMp_FB_R3_x*W_FB_R3_00 + OMp_FB_R3_y*W_FB_R3_01
     OM_1_22 = OM_FB_R3_z*W_FB_R2_12 + OMp_FB_R3_x*W_FB_R3_10 + OMp_FB_R3_y*W_FB_R3_11
     OM_2_22 = OM_FB_R3_z*W_FB_R2_22 + OMp_FB_R3_x*W_FB_R3_20 + OMp_FB_R3_y*W_FB_R3_21
-    R_0 = W_FB_R3_01 + 6.123233995736766e-17*W_FB_R3_00
-    R_1 = S_FB_R2 + 3.749399456654644e-33*W_FB_R3_01 - 6.123233995736766e-17*W_FB_R3_00
-    R_2 = W_FB_R3_00 + 6.123233995736766e-17*S_FB_R2 - 6.123233995736766e-17*W_FB_R3_01
-    R_0_2 = W_FB_R3_11 + 6.123233995736766e-17*W_FB_R3_10
-    R_1_2 = W_FB_R2_12 + 3.749399456654644e-33*W_FB_R3_11 - 6.123233995736766e-17*W_FB_R3_10
-    R_2_2 = W_FB_R3_10 + 6.123233995736766e-17*W_FB_R2_12 - 6.123233995736766e-17*W_FB_R3_11
-    R_0_3 = W_FB_R3_21 + 6.123233995736766e-17*W_FB_R3_20
-    R_1_3 = W_FB_R2_22 + 3.749399456654644e-33*W_FB_R3_21 - 6.123233995736766e-17*W_FB_R3_20
-    R_2_3 = W_FB_R3_20 + 6.123233995736766e-17*W_FB_R2_22 - 6.123233995736766e-17*W_FB_R3_21
     W_WaistLat_00 = 0.34202014332256203*S_FB_R2 + 0.9396926207870392*W_FB_R3_00
     W_WaistLat_02 = -S_WaistLat*W_FB_R3_01 + 0.9396926207870392*C_WaistLat*S_FB_R2 - 0.34202014332256203*C_WaistLat*W_FB_R3_00
     W_WaistSag_02 = W_WaistLat_00*(0.34202014332256203*C_WaistSag + 0.9396926207870392*S_WaistSag) + W_WaistLat_02*(0.9396926207870392*C_WaistSag - 0.34202014332256203*S_WaistSag)
@@ -899,6 +899,14 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     PT_l_neck_y = P_WaistYaw_y + W_WaistSag_12*dpt_l_neck_z + W_WaistYaw_10*dpt_l_neck_x + W_WaistYaw_11*dpt_l_neck_y
     PT_l_neck_z = P_WaistYaw_z + W_WaistSag_22*dpt_l_neck_z + W_WaistYaw_20*dpt_l_neck_x + W_WaistYaw_21*dpt_l_neck_y
     WD_l_neck_x = OMp_WaistYaw_y*dpt_l_neck_z - OM_WaistYaw_z*dpt_l_neck_y
+    WD_l_neck_y = OM_WaistYaw_z*dpt_l_neck_x - OMp_WaistYaw_x*dpt_l_neck_z
+    WD_l_neck_z = OMp_WaistYaw_x*dpt_l_neck_y - OMp_WaistYaw_y*dpt_l_neck_x
+    V_0_25 = W_WaistSag_02*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_00*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_01*(V_WaistYaw_y + WD_l_neck_y)
+    V_1_25 = W_WaistSag_12*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_10*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_11*(V_WaistYaw_y + WD_l_neck_y)
+    V_2_25 = W_WaistSag_22*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_20*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_21*(V_WaistYaw_y + WD_l_neck_y)
+    OM_0_25 = OM_WaistYaw_z*W_WaistSag_02 + OMp_WaistYaw_x*W_WaistYaw_00 + OMp_WaistYaw_y*W_WaistYaw_01
+    OM_1_25 = OM_WaistYaw_z*W_WaistSag_12 + OMp_WaistYaw_x*W_WaistYaw_10 + OMp_WaistYaw_y*W_WaistYaw_11
+    OM_2_25 = OM_WaistYaw_z*W_WaistSag_22 + OMp_WaistYaw_x*W_WaistYaw_20 + OMp_WaistYaw_y*W_WaistYaw_21
     P[9, 2] = PT_l_heel_z
     V[9, 0] = V_0_10
     V[9, 1] = V_1_10
@@ -1047,15 +1055,6 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     OM[21, 0] = OM_0_22
     OM[21, 1] = OM_1_22
     OM[21, 2] = OM_2_22
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
-    R[21, 1, 0] = R_0_2
-    R[21, 1, 1] = R_1_2
-    R[21, 1, 2] = R_2_2
-    R[21, 2, 0] = R_0_3
-    R[21, 2, 1] = R_1_3
-    R[21, 2, 2] = R_2_3
     P[22, 0] = PT_trunk_com_x
     P[22, 1] = PT_trunk_com_y
     P[22, 2] = PT_trunk_com_z
@@ -1095,6 +1094,12 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     P[24, 0] = PT_l_neck_x
     P[24, 1] = PT_l_neck_y
     P[24, 2] = PT_l_neck_z
+    V[24, 0] = V_0_25
+    V[24, 1] = V_1_25
+    V[24, 2] = V_2_25
+    OM[24, 0] = OM_0_25
+    OM[24, 1] = OM_1_25
+    OM[24, 2] = OM_2_25
     R[24, 0, 0] = W_WaistYaw_00
     R[24, 0, 1] = W_WaistYaw_01
     R[24, 0, 2] = W_WaistSag_02
@@ -1104,29 +1109,6 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     R[24, 2, 0] = W_WaistYaw_20
     R[24, 2, 1] = W_WaistYaw_21
     R[24, 2, 2] = W_WaistSag_22
-    return (W_WaistSag_02, W_WaistYaw_00, W_WaistYaw_01, W_WaistSag_12, W_WaistYaw_10, W_WaistYaw_11, W_WaistSag_22, W_WaistYaw_20, W_WaistYaw_21, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, WD_l_neck_x)
-
-
-@njit(cache=True)
-def _point_kinematics_3(q, qd, params, P, R, V, OM, live):
-    W_WaistSag_02, W_WaistYaw_00, W_WaistYaw_01, W_WaistSag_12, W_WaistYaw_10, W_WaistYaw_11, W_WaistSag_22, W_WaistYaw_20, W_WaistYaw_21, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, WD_l_neck_x = live
-    dpt_l_neck_x = params[423]
-    dpt_l_neck_y = params[424]
-    dpt_l_neck_z = params[425]
-    WD_l_neck_y = OM_WaistYaw_z*dpt_l_neck_x - OMp_WaistYaw_x*dpt_l_neck_z
-    WD_l_neck_z = OMp_WaistYaw_x*dpt_l_neck_y - OMp_WaistYaw_y*dpt_l_neck_x
-    V_0_25 = W_WaistSag_02*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_00*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_01*(V_WaistYaw_y + WD_l_neck_y)
-    V_1_25 = W_WaistSag_12*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_10*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_11*(V_WaistYaw_y + WD_l_neck_y)
-    V_2_25 = W_WaistSag_22*(V_WaistSag_z + WD_l_neck_z) + W_WaistYaw_20*(V_WaistYaw_x + WD_l_neck_x) + W_WaistYaw_21*(V_WaistYaw_y + WD_l_neck_y)
-    OM_0_25 = OM_WaistYaw_z*W_WaistSag_02 + OMp_WaistYaw_x*W_WaistYaw_00 + OMp_WaistYaw_y*W_WaistYaw_01
-    OM_1_25 = OM_WaistYaw_z*W_WaistSag_12 + OMp_WaistYaw_x*W_WaistYaw_10 + OMp_WaistYaw_y*W_WaistYaw_11
-    OM_2_25 = OM_WaistYaw_z*W_WaistSag_22 + OMp_WaistYaw_x*W_WaistYaw_20 + OMp_WaistYaw_y*W_WaistYaw_21
-    V[24, 0] = V_0_25
-    V[24, 1] = V_1_25
-    V[24, 2] = V_2_25
-    OM[24, 0] = OM_0_25
-    OM[24, 1] = OM_1_25
-    OM[24, 2] = OM_2_25
 
 
 @njit(cache=True)
@@ -1134,8 +1116,7 @@ def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
 
-    Operations: 1206 multiplications, 967 additions, 36 function calls.
+    Operations: 1191 multiplications, 952 additions, 36 function calls.
     """
     live = _point_kinematics_1(q, qd, params, P, R, V, OM)
-    live = _point_kinematics_2(q, qd, params, P, R, V, OM, live)
-    _point_kinematics_3(q, qd, params, P, R, V, OM, live)
+    _point_kinematics_2(q, qd, params, P, R, V, OM, live)

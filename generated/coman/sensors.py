@@ -882,6 +882,15 @@ def _sensors_1(q, qd, params, P, R, V, OM, J, JdQd):
     J[20, 3, 5] = S_FB_R2
     J[20, 4, 5] = W_FB_R2_12
     J[20, 5, 5] = W_FB_R2_22
+    R[21, 0, 0] = W_FB_R3_01
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = W_FB_R3_00
+    R[21, 1, 0] = W_FB_R3_11
+    R[21, 1, 1] = W_FB_R2_12
+    R[21, 1, 2] = W_FB_R3_10
+    R[21, 2, 0] = W_FB_R3_21
+    R[21, 2, 1] = W_FB_R2_22
+    R[21, 2, 2] = W_FB_R3_20
     J[21, 0, 0] = 1.0
     J[21, 1, 1] = 1.0
     J[21, 2, 2] = 1.0
@@ -2591,6 +2600,9 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     d_imu_link_x = params[312]
     d_imu_link_y = params[313]
     d_imu_link_z = params[314]
+    dpt_r_neck_x = params[420]
+    dpt_r_neck_y = params[421]
+    dpt_r_neck_z = params[422]
     dpt_trunk_com_x = params[417]
     dpt_trunk_com_y = params[418]
     dpt_trunk_com_z = params[419]
@@ -2728,15 +2740,6 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     OM_0_22 = OM_FB_R3_z*S_FB_R2 + OMp_FB_R3_x*W_FB_R3_00 + OMp_FB_R3_y*W_FB_R3_01
     OM_1_22 = OM_FB_R3_z*W_FB_R2_12 + OMp_FB_R3_x*W_FB_R3_10 + OMp_FB_R3_y*W_FB_R3_11
     OM_2_22 = OM_FB_R3_z*W_FB_R2_22 + OMp_FB_R3_x*W_FB_R3_20 + OMp_FB_R3_y*W_FB_R3_21
-    R_0 = W_FB_R3_01 + 6.123233995736766e-17*W_FB_R3_00
-    R_1 = S_FB_R2 + 3.749399456654644e-33*W_FB_R3_01 - 6.123233995736766e-17*W_FB_R3_00
-    R_2 = W_FB_R3_00 + 6.123233995736766e-17*S_FB_R2 - 6.123233995736766e-17*W_FB_R3_01
-    R_0_2 = W_FB_R3_11 + 6.123233995736766e-17*W_FB_R3_10
-    R_1_2 = W_FB_R2_12 + 3.749399456654644e-33*W_FB_R3_11 - 6.123233995736766e-17*W_FB_R3_10
-    R_2_2 = W_FB_R3_10 + 6.123233995736766e-17*W_FB_R2_12 - 6.123233995736766e-17*W_FB_R3_11
-    R_0_3 = W_FB_R3_21 + 6.123233995736766e-17*W_FB_R3_20
-    R_1_3 = W_FB_R2_22 + 3.749399456654644e-33*W_FB_R3_21 - 6.123233995736766e-17*W_FB_R3_20
-    R_2_3 = W_FB_R3_20 + 6.123233995736766e-17*W_FB_R2_22 - 6.123233995736766e-17*W_FB_R3_21
     JdQd_0_21 = S_FB_R2*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_00*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_01*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
     JdQd_1_21 = W_FB_R2_12*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_10*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_11*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
     JdQd_2_21 = W_FB_R2_22*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_20*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_21*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
@@ -2850,6 +2853,15 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     J_22_0_18 = W_WaistLat_10*(PT_trunk_com_z - P_WaistLat_z) - W_WaistLat_20*(PT_trunk_com_y - P_WaistLat_y)
     J_22_1_18 = W_WaistLat_20*(PT_trunk_com_x - P_WaistLat_x) - W_WaistLat_00*(PT_trunk_com_z - P_WaistLat_z)
     J_22_2_18 = W_WaistLat_00*(PT_trunk_com_y - P_WaistLat_y) - W_WaistLat_10*(PT_trunk_com_x - P_WaistLat_x)
+    J_22_0_19 = W_WaistLat_11*(PT_trunk_com_z - P_WaistLat_z) - W_WaistLat_21*(PT_trunk_com_y - P_WaistLat_y)
+    J_22_1_19 = W_WaistLat_21*(PT_trunk_com_x - P_WaistLat_x) - W_WaistLat_01*(PT_trunk_com_z - P_WaistLat_z)
+    J_22_2_19 = W_WaistLat_01*(PT_trunk_com_y - P_WaistLat_y) - W_WaistLat_11*(PT_trunk_com_x - P_WaistLat_x)
+    J_22_0_20 = W_WaistSag_12*(PT_trunk_com_z - P_WaistYaw_z) - W_WaistSag_22*(PT_trunk_com_y - P_WaistYaw_y)
+    J_22_1_20 = W_WaistSag_22*(PT_trunk_com_x - P_WaistYaw_x) - W_WaistSag_02*(PT_trunk_com_z - P_WaistYaw_z)
+    J_22_2_20 = W_WaistSag_02*(PT_trunk_com_y - P_WaistYaw_y) - W_WaistSag_12*(PT_trunk_com_x - P_WaistYaw_x)
+    PT_r_neck_x = P_WaistYaw_x + W_WaistSag_02*dpt_r_neck_z + W_WaistYaw_00*dpt_r_neck_x + W_WaistYaw_01*dpt_r_neck_y
+    PT_r_neck_y = P_WaistYaw_y + W_WaistSag_12*dpt_r_neck_z + W_WaistYaw_10*dpt_r_neck_x + W_WaistYaw_11*dpt_r_neck_y
+    PT_r_neck_z = P_WaistYaw_z + W_WaistSag_22*dpt_r_neck_z + W_WaistYaw_20*dpt_r_neck_x + W_WaistYaw_21*dpt_r_neck_y
     JdQd[16, 3] = JdQd_3_17
     JdQd[16, 4] = JdQd_4_17
     JdQd[16, 5] = JdQd_5_17
@@ -2975,15 +2987,6 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     OM[21, 0] = OM_0_22
     OM[21, 1] = OM_1_22
     OM[21, 2] = OM_2_22
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
-    R[21, 1, 0] = R_0_2
-    R[21, 1, 1] = R_1_2
-    R[21, 1, 2] = R_2_2
-    R[21, 2, 0] = R_0_3
-    R[21, 2, 1] = R_1_3
-    R[21, 2, 2] = R_2_3
     JdQd[21, 0] = JdQd_0_21
     JdQd[21, 1] = JdQd_1_21
     JdQd[21, 2] = JdQd_2_21
@@ -3036,12 +3039,21 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     J[22, 3, 18] = W_WaistLat_00
     J[22, 4, 18] = W_WaistLat_10
     J[22, 5, 18] = W_WaistLat_20
+    J[22, 0, 19] = J_22_0_19
+    J[22, 1, 19] = J_22_1_19
+    J[22, 2, 19] = J_22_2_19
     J[22, 3, 19] = W_WaistLat_01
     J[22, 4, 19] = W_WaistLat_11
     J[22, 5, 19] = W_WaistLat_21
+    J[22, 0, 20] = J_22_0_20
+    J[22, 1, 20] = J_22_1_20
+    J[22, 2, 20] = J_22_2_20
     J[22, 3, 20] = W_WaistSag_02
     J[22, 4, 20] = W_WaistSag_12
     J[22, 5, 20] = W_WaistSag_22
+    P[23, 0] = PT_r_neck_x
+    P[23, 1] = PT_r_neck_y
+    P[23, 2] = PT_r_neck_z
     R[23, 0, 0] = W_WaistYaw_00
     R[23, 0, 1] = W_WaistYaw_01
     R[23, 0, 2] = W_WaistSag_02
@@ -3078,12 +3090,12 @@ def _sensors_5(q, qd, params, P, R, V, OM, J, JdQd, live):
     J[24, 3, 20] = W_WaistSag_02
     J[24, 4, 20] = W_WaistSag_12
     J[24, 5, 20] = W_WaistSag_22
-    return (W_FB_R2_12, W_FB_R2_22, W_WaistLat_00, W_WaistSag_02, W_WaistLat_01, W_WaistYaw_00, W_WaistYaw_01, P_WaistLat_x, P_WaistYaw_x, PT_trunk_com_x, W_WaistLat_10, W_WaistSag_12, W_WaistLat_11, W_WaistYaw_10, W_WaistYaw_11, P_WaistLat_y, P_WaistYaw_y, PT_trunk_com_y, W_WaistLat_20, W_WaistSag_22, W_WaistLat_21, W_WaistYaw_20, W_WaistYaw_21, P_WaistLat_z, P_WaistYaw_z, PT_trunk_com_z, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, OMP_WaistSag_z, OMP_WaistYaw_x, OMP_WaistYaw_y, Ap_WaistYaw_x, Ap_WaistYaw_y, Ap_WaistYaw_z)
+    return (W_FB_R2_12, W_FB_R2_22, W_WaistLat_00, W_WaistSag_02, W_WaistLat_01, W_WaistYaw_00, W_WaistYaw_01, P_WaistLat_x, P_WaistYaw_x, W_WaistLat_10, W_WaistSag_12, W_WaistLat_11, W_WaistYaw_10, W_WaistYaw_11, P_WaistLat_y, P_WaistYaw_y, W_WaistLat_20, W_WaistSag_22, W_WaistLat_21, W_WaistYaw_20, W_WaistYaw_21, P_WaistLat_z, P_WaistYaw_z, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, OMP_WaistSag_z, OMP_WaistYaw_x, OMP_WaistYaw_y, Ap_WaistYaw_x, Ap_WaistYaw_y, Ap_WaistYaw_z, PT_r_neck_x, PT_r_neck_y, PT_r_neck_z)
 
 
 @njit(cache=True)
 def _sensors_6(q, qd, params, P, R, V, OM, J, JdQd, live):
-    W_FB_R2_12, W_FB_R2_22, W_WaistLat_00, W_WaistSag_02, W_WaistLat_01, W_WaistYaw_00, W_WaistYaw_01, P_WaistLat_x, P_WaistYaw_x, PT_trunk_com_x, W_WaistLat_10, W_WaistSag_12, W_WaistLat_11, W_WaistYaw_10, W_WaistYaw_11, P_WaistLat_y, P_WaistYaw_y, PT_trunk_com_y, W_WaistLat_20, W_WaistSag_22, W_WaistLat_21, W_WaistYaw_20, W_WaistYaw_21, P_WaistLat_z, P_WaistYaw_z, PT_trunk_com_z, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, OMP_WaistSag_z, OMP_WaistYaw_x, OMP_WaistYaw_y, Ap_WaistYaw_x, Ap_WaistYaw_y, Ap_WaistYaw_z = live
+    W_FB_R2_12, W_FB_R2_22, W_WaistLat_00, W_WaistSag_02, W_WaistLat_01, W_WaistYaw_00, W_WaistYaw_01, P_WaistLat_x, P_WaistYaw_x, W_WaistLat_10, W_WaistSag_12, W_WaistLat_11, W_WaistYaw_10, W_WaistYaw_11, P_WaistLat_y, P_WaistYaw_y, W_WaistLat_20, W_WaistSag_22, W_WaistLat_21, W_WaistYaw_20, W_WaistYaw_21, P_WaistLat_z, P_WaistYaw_z, V_WaistSag_z, V_WaistYaw_x, V_WaistYaw_y, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, OMP_WaistSag_z, OMP_WaistYaw_x, OMP_WaistYaw_y, Ap_WaistYaw_x, Ap_WaistYaw_y, Ap_WaistYaw_z, PT_r_neck_x, PT_r_neck_y, PT_r_neck_z = live
     C_FB_R1 = cos(q[3])
     S_FB_R1 = sin(q[3])
     S_FB_R2 = sin(q[4])
@@ -3096,15 +3108,6 @@ def _sensors_6(q, qd, params, P, R, V, OM, J, JdQd, live):
     q_FB_T1 = q[0]
     q_FB_T2 = q[1]
     q_FB_T3 = q[2]
-    J_22_0_19 = W_WaistLat_11*(PT_trunk_com_z - P_WaistLat_z) - W_WaistLat_21*(PT_trunk_com_y - P_WaistLat_y)
-    J_22_1_19 = W_WaistLat_21*(PT_trunk_com_x - P_WaistLat_x) - W_WaistLat_01*(PT_trunk_com_z - P_WaistLat_z)
-    J_22_2_19 = W_WaistLat_01*(PT_trunk_com_y - P_WaistLat_y) - W_WaistLat_11*(PT_trunk_com_x - P_WaistLat_x)
-    J_22_0_20 = W_WaistSag_12*(PT_trunk_com_z - P_WaistYaw_z) - W_WaistSag_22*(PT_trunk_com_y - P_WaistYaw_y)
-    J_22_1_20 = W_WaistSag_22*(PT_trunk_com_x - P_WaistYaw_x) - W_WaistSag_02*(PT_trunk_com_z - P_WaistYaw_z)
-    J_22_2_20 = W_WaistSag_02*(PT_trunk_com_y - P_WaistYaw_y) - W_WaistSag_12*(PT_trunk_com_x - P_WaistYaw_x)
-    PT_r_neck_x = P_WaistYaw_x + W_WaistSag_02*dpt_r_neck_z + W_WaistYaw_00*dpt_r_neck_x + W_WaistYaw_01*dpt_r_neck_y
-    PT_r_neck_y = P_WaistYaw_y + W_WaistSag_12*dpt_r_neck_z + W_WaistYaw_10*dpt_r_neck_x + W_WaistYaw_11*dpt_r_neck_y
-    PT_r_neck_z = P_WaistYaw_z + W_WaistSag_22*dpt_r_neck_z + W_WaistYaw_20*dpt_r_neck_x + W_WaistYaw_21*dpt_r_neck_y
     WD_r_neck_x = OMp_WaistYaw_y*dpt_r_neck_z - OM_WaistYaw_z*dpt_r_neck_y
     WD_r_neck_y = OM_WaistYaw_z*dpt_r_neck_x - OMp_WaistYaw_x*dpt_r_neck_z
     WD_r_neck_z = OMp_WaistYaw_x*dpt_r_neck_y - OMp_WaistYaw_y*dpt_r_neck_x
@@ -3172,15 +3175,6 @@ def _sensors_6(q, qd, params, P, R, V, OM, J, JdQd, live):
     J_24_0_20 = W_WaistSag_12*(PT_l_neck_z - P_WaistYaw_z) - W_WaistSag_22*(PT_l_neck_y - P_WaistYaw_y)
     J_24_1_20 = W_WaistSag_22*(PT_l_neck_x - P_WaistYaw_x) - W_WaistSag_02*(PT_l_neck_z - P_WaistYaw_z)
     J_24_2_20 = W_WaistSag_02*(PT_l_neck_y - P_WaistYaw_y) - W_WaistSag_12*(PT_l_neck_x - P_WaistYaw_x)
-    J[22, 0, 19] = J_22_0_19
-    J[22, 1, 19] = J_22_1_19
-    J[22, 2, 19] = J_22_2_19
-    J[22, 0, 20] = J_22_0_20
-    J[22, 1, 20] = J_22_1_20
-    J[22, 2, 20] = J_22_2_20
-    P[23, 0] = PT_r_neck_x
-    P[23, 1] = PT_r_neck_y
-    P[23, 2] = PT_r_neck_z
     V[23, 0] = V_0_24
     V[23, 1] = V_1_24
     V[23, 2] = V_2_24
@@ -3252,7 +3246,7 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     (x_inertial = R x_body, the transpose of Robotran's R); J: (npt, 6, nq) with
     (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).
 
-    Operations: 3555 multiplications, 3520 additions, 36 function calls.
+    Operations: 3540 multiplications, 3505 additions, 36 function calls.
     """
     J[:, :, :] = 0.0
     live = _sensors_1(q, qd, params, P, R, V, OM, J, JdQd)

@@ -268,12 +268,6 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
     WD_imu_z = -d_imu_link_x*qd_FB_R2
     V_0_22 = C_FB_R2*(V_FB_R2_x + WD_imu_x) + S_FB_R2*(V_FB_R2_z + WD_imu_z)
     V_2_22 = C_FB_R2*(V_FB_R2_z + WD_imu_z) - S_FB_R2*(V_FB_R2_x + WD_imu_x)
-    R_0 = 6.123233995736766e-17*C_FB_R2
-    R_1 = S_FB_R2 - 6.123233995736766e-17*C_FB_R2
-    R_2 = C_FB_R2 + 6.123233995736766e-17*S_FB_R2
-    R_0_2 = -6.123233995736766e-17*S_FB_R2
-    R_1_2 = C_FB_R2 + 6.123233995736766e-17*S_FB_R2
-    R_2_2 = -S_FB_R2 + 6.123233995736766e-17*C_FB_R2
     d_trunk_com_x = d_DWL_x + dpt_trunk_com_x
     d_trunk_com_z = d_DWL_z + d_DWYTorso_z + dpt_trunk_com_z
     PT_trunk_com_x = q_FB_T1 + C_FB_R2*d_trunk_com_x + S_FB_R2*d_trunk_com_z
@@ -685,15 +679,15 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
     OM[21, 0] = 0.0
     OM[21, 1] = qd_FB_R2
     OM[21, 2] = 0.0
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
+    R[21, 0, 0] = 0.0
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = C_FB_R2
     R[21, 1, 0] = 1.0
-    R[21, 1, 1] = 3.749399456654644e-33
-    R[21, 1, 2] = -6.123233995736766e-17
-    R[21, 2, 0] = R_0_2
-    R[21, 2, 1] = R_1_2
-    R[21, 2, 2] = R_2_2
+    R[21, 1, 1] = 0.0
+    R[21, 1, 2] = 0.0
+    R[21, 2, 0] = 0.0
+    R[21, 2, 1] = C_FB_R2
+    R[21, 2, 2] = -S_FB_R2
     P[22, 0] = PT_trunk_com_x
     P[22, 1] = dpt_trunk_com_y
     P[22, 2] = PT_trunk_com_z
@@ -755,6 +749,6 @@ def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
 
-    Operations: 306 multiplications, 287 additions, 14 function calls.
+    Operations: 300 multiplications, 283 additions, 14 function calls.
     """
     _point_kinematics_1(q, qd, params, P, R, V, OM)

@@ -996,9 +996,15 @@ def _sensors_1(q, qd, params, P, R, V, OM, J, JdQd):
     OM[21, 0] = 0.0
     OM[21, 1] = qd_FB_R2
     OM[21, 2] = 0.0
+    R[21, 0, 0] = 0.0
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = C_FB_R2
     R[21, 1, 0] = 1.0
-    R[21, 1, 1] = 3.749399456654644e-33
-    R[21, 1, 2] = -6.123233995736766e-17
+    R[21, 1, 1] = 0.0
+    R[21, 1, 2] = 0.0
+    R[21, 2, 0] = 0.0
+    R[21, 2, 1] = C_FB_R2
+    R[21, 2, 2] = -S_FB_R2
     JdQd[21, 1] = 0.0
     JdQd[21, 3] = 0.0
     JdQd[21, 4] = 0.0
@@ -1216,12 +1222,6 @@ def _sensors_2(q, qd, params, P, R, V, OM, J, JdQd, live):
     WD_imu_z = -d_imu_link_x*qd_FB_R2
     V_0_22 = C_FB_R2*(V_FB_R2_x + WD_imu_x) + S_FB_R2*(V_FB_R2_z + WD_imu_z)
     V_2_22 = C_FB_R2*(V_FB_R2_z + WD_imu_z) - S_FB_R2*(V_FB_R2_x + WD_imu_x)
-    R_0 = 6.123233995736766e-17*C_FB_R2
-    R_1 = S_FB_R2 - 6.123233995736766e-17*C_FB_R2
-    R_2 = C_FB_R2 + 6.123233995736766e-17*S_FB_R2
-    R_0_2 = -6.123233995736766e-17*S_FB_R2
-    R_1_2 = C_FB_R2 + 6.123233995736766e-17*S_FB_R2
-    R_2_2 = -S_FB_R2 + 6.123233995736766e-17*C_FB_R2
     JdQd_0_19 = C_FB_R2*WD_imu_z*qd_FB_R2 - S_FB_R2*WD_imu_x*qd_FB_R2
     JdQd_2_19 = -C_FB_R2*WD_imu_x*qd_FB_R2 - S_FB_R2*WD_imu_z*qd_FB_R2
     J_21_0_2 = PT_imu_z - q_FB_T3
@@ -1362,12 +1362,6 @@ def _sensors_2(q, qd, params, P, R, V, OM, J, JdQd, live):
     P[21, 2] = PT_imu_z
     V[21, 0] = V_0_22
     V[21, 2] = V_2_22
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
-    R[21, 2, 0] = R_0_2
-    R[21, 2, 1] = R_1_2
-    R[21, 2, 2] = R_2_2
     JdQd[21, 0] = JdQd_0_19
     JdQd[21, 2] = JdQd_2_19
     J[21, 0, 2] = J_21_0_2
@@ -1406,7 +1400,7 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     (x_inertial = R x_body, the transpose of Robotran's R); J: (npt, 6, nq) with
     (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).
 
-    Operations: 490 multiplications, 545 additions, 14 function calls.
+    Operations: 484 multiplications, 541 additions, 14 function calls.
     """
     J[:, :, :] = 0.0
     live = _sensors_1(q, qd, params, P, R, V, OM, J, JdQd)

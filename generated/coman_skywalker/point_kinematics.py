@@ -643,6 +643,15 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
     R[20, 2, 0] = W_FB_R3_20
     R[20, 2, 1] = W_FB_R3_21
     R[20, 2, 2] = W_FB_R2_22
+    R[21, 0, 0] = W_FB_R3_01
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = W_FB_R3_00
+    R[21, 1, 0] = W_FB_R3_11
+    R[21, 1, 1] = W_FB_R2_12
+    R[21, 1, 2] = W_FB_R3_10
+    R[21, 2, 0] = W_FB_R3_21
+    R[21, 2, 1] = W_FB_R2_22
+    R[21, 2, 2] = W_FB_R3_20
     R[22, 0, 0] = W_FB_R3_00
     R[22, 0, 1] = W_FB_R3_01
     R[22, 0, 2] = S_FB_R2
@@ -842,15 +851,6 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     OM_0_22 = OM_FB_R3_z*S_FB_R2 + OMp_FB_R3_x*W_FB_R3_00 + OMp_FB_R3_y*W_FB_R3_01
     OM_1_22 = OM_FB_R3_z*W_FB_R2_12 + OMp_FB_R3_x*W_FB_R3_10 + OMp_FB_R3_y*W_FB_R3_11
     OM_2_22 = OM_FB_R3_z*W_FB_R2_22 + OMp_FB_R3_x*W_FB_R3_20 + OMp_FB_R3_y*W_FB_R3_21
-    R_0 = W_FB_R3_01 + 6.123233995736766e-17*W_FB_R3_00
-    R_1 = S_FB_R2 + 3.749399456654644e-33*W_FB_R3_01 - 6.123233995736766e-17*W_FB_R3_00
-    R_2 = W_FB_R3_00 + 6.123233995736766e-17*S_FB_R2 - 6.123233995736766e-17*W_FB_R3_01
-    R_0_2 = W_FB_R3_11 + 6.123233995736766e-17*W_FB_R3_10
-    R_1_2 = W_FB_R2_12 + 3.749399456654644e-33*W_FB_R3_11 - 6.123233995736766e-17*W_FB_R3_10
-    R_2_2 = W_FB_R3_10 + 6.123233995736766e-17*W_FB_R2_12 - 6.123233995736766e-17*W_FB_R3_11
-    R_0_3 = W_FB_R3_21 + 6.123233995736766e-17*W_FB_R3_20
-    R_1_3 = W_FB_R2_22 + 3.749399456654644e-33*W_FB_R3_21 - 6.123233995736766e-17*W_FB_R3_20
-    R_2_3 = W_FB_R3_20 + 6.123233995736766e-17*W_FB_R2_22 - 6.123233995736766e-17*W_FB_R3_21
     d_trunk_com_x = d_DWL_x + dpt_trunk_com_x
     d_trunk_com_z = d_DWL_z + d_DWYTorso_z + dpt_trunk_com_z
     PT_trunk_com_x = q_FB_T1 + S_FB_R2*d_trunk_com_z + W_FB_R3_00*d_trunk_com_x + W_FB_R3_01*dpt_trunk_com_y
@@ -974,15 +974,6 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
     OM[21, 0] = OM_0_22
     OM[21, 1] = OM_1_22
     OM[21, 2] = OM_2_22
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
-    R[21, 1, 0] = R_0_2
-    R[21, 1, 1] = R_1_2
-    R[21, 1, 2] = R_2_2
-    R[21, 2, 0] = R_0_3
-    R[21, 2, 1] = R_1_3
-    R[21, 2, 2] = R_2_3
     P[22, 0] = PT_trunk_com_x
     P[22, 1] = PT_trunk_com_y
     P[22, 2] = PT_trunk_com_z
@@ -1017,7 +1008,7 @@ def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
 
-    Operations: 919 multiplications, 837 additions, 18 function calls.
+    Operations: 904 multiplications, 822 additions, 18 function calls.
     """
     live = _point_kinematics_1(q, qd, params, P, R, V, OM)
     _point_kinematics_2(q, qd, params, P, R, V, OM, live)

@@ -939,6 +939,15 @@ def _sensors_1(q, qd, params, P, R, V, OM, J, JdQd):
     J[20, 3, 5] = S_FB_R2
     J[20, 4, 5] = W_FB_R2_12
     J[20, 5, 5] = W_FB_R2_22
+    R[21, 0, 0] = W_FB_R3_01
+    R[21, 0, 1] = S_FB_R2
+    R[21, 0, 2] = W_FB_R3_00
+    R[21, 1, 0] = W_FB_R3_11
+    R[21, 1, 1] = W_FB_R2_12
+    R[21, 1, 2] = W_FB_R3_10
+    R[21, 2, 0] = W_FB_R3_21
+    R[21, 2, 1] = W_FB_R2_22
+    R[21, 2, 2] = W_FB_R3_20
     J[21, 0, 0] = 1.0
     J[21, 1, 1] = 1.0
     J[21, 2, 2] = 1.0
@@ -2211,15 +2220,6 @@ def _sensors_4(q, qd, params, P, R, V, OM, J, JdQd, live):
     OM_0_22 = OM_FB_R3_z*S_FB_R2 + OMp_FB_R3_x*W_FB_R3_00 + OMp_FB_R3_y*W_FB_R3_01
     OM_1_22 = OM_FB_R3_z*W_FB_R2_12 + OMp_FB_R3_x*W_FB_R3_10 + OMp_FB_R3_y*W_FB_R3_11
     OM_2_22 = OM_FB_R3_z*W_FB_R2_22 + OMp_FB_R3_x*W_FB_R3_20 + OMp_FB_R3_y*W_FB_R3_21
-    R_0 = W_FB_R3_01 + 6.123233995736766e-17*W_FB_R3_00
-    R_1 = S_FB_R2 + 3.749399456654644e-33*W_FB_R3_01 - 6.123233995736766e-17*W_FB_R3_00
-    R_2 = W_FB_R3_00 + 6.123233995736766e-17*S_FB_R2 - 6.123233995736766e-17*W_FB_R3_01
-    R_0_2 = W_FB_R3_11 + 6.123233995736766e-17*W_FB_R3_10
-    R_1_2 = W_FB_R2_12 + 3.749399456654644e-33*W_FB_R3_11 - 6.123233995736766e-17*W_FB_R3_10
-    R_2_2 = W_FB_R3_10 + 6.123233995736766e-17*W_FB_R2_12 - 6.123233995736766e-17*W_FB_R3_11
-    R_0_3 = W_FB_R3_21 + 6.123233995736766e-17*W_FB_R3_20
-    R_1_3 = W_FB_R2_22 + 3.749399456654644e-33*W_FB_R3_21 - 6.123233995736766e-17*W_FB_R3_20
-    R_2_3 = W_FB_R3_20 + 6.123233995736766e-17*W_FB_R2_22 - 6.123233995736766e-17*W_FB_R3_21
     JdQd_0_21 = S_FB_R2*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_00*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_01*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
     JdQd_1_21 = W_FB_R2_12*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_10*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_11*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
     JdQd_2_21 = W_FB_R2_22*(OMP_FB_R3_x*d_imu_link_y + OMp_FB_R3_x*WD_imu_y - OMP_FB_R3_y*d_imu_link_x - OMp_FB_R3_y*WD_imu_x) + W_FB_R3_20*(OMP_FB_R3_y*d_imu_link_z + OMp_FB_R3_y*WD_imu_z - OMP_FB_R2_z*d_imu_link_y - OM_FB_R3_z*WD_imu_y) + W_FB_R3_21*(OMP_FB_R2_z*d_imu_link_x + OM_FB_R3_z*WD_imu_x - OMP_FB_R3_x*d_imu_link_z - OMp_FB_R3_x*WD_imu_z)
@@ -2417,15 +2417,6 @@ def _sensors_4(q, qd, params, P, R, V, OM, J, JdQd, live):
     OM[21, 0] = OM_0_22
     OM[21, 1] = OM_1_22
     OM[21, 2] = OM_2_22
-    R[21, 0, 0] = R_0
-    R[21, 0, 1] = R_1
-    R[21, 0, 2] = R_2
-    R[21, 1, 0] = R_0_2
-    R[21, 1, 1] = R_1_2
-    R[21, 1, 2] = R_2_2
-    R[21, 2, 0] = R_0_3
-    R[21, 2, 1] = R_1_3
-    R[21, 2, 2] = R_2_3
     JdQd[21, 0] = JdQd_0_21
     JdQd[21, 1] = JdQd_1_21
     JdQd[21, 2] = JdQd_2_21
@@ -2519,7 +2510,7 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     (x_inertial = R x_body, the transpose of Robotran's R); J: (npt, 6, nq) with
     (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).
 
-    Operations: 2740 multiplications, 2739 additions, 18 function calls.
+    Operations: 2725 multiplications, 2724 additions, 18 function calls.
     """
     J[:, :, :] = 0.0
     live = _sensors_1(q, qd, params, P, R, V, OM, J, JdQd)
