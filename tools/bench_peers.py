@@ -271,15 +271,19 @@ def make_ours(cm):
 
 
 # ---- timing ------------------------------------------------------------------------
+STAT = statistics.median
+
+
 def median_time(fn, n, repeat):
-    """Median over `repeat` runs of the time per call of fn(n) (fn runs n calls)."""
+    """Median (or, with --stat min, minimum) over `repeat` runs of the time per call of
+    fn(n) (fn runs n calls)."""
     fn(max(1, n // 20))  # warm up
     times = []
     for _ in range(repeat):
         t = time.perf_counter()
         fn(n)
         times.append((time.perf_counter() - t) / n)
-    return statistics.median(times)
+    return STAT(times)
 
 
 def machine_info():
@@ -482,7 +486,7 @@ def run(args):
             except Exception as exc:  # noqa: BLE001 - optional feature of the installed MuJoCo
                 sim["mj_c_error"] = repr(exc)
         checks["free_fall_final_q_max_abs_diff"] = finals
-    return dict(model=eq.name, nq=nq, bodies=eq.nbody, repeat=rep, calls_njit=n_jit, calls_python=n_py,
+    return dict(model=eq.name, nq=nq, bodies=eq.nbody, repeat=rep, stat=args.stat, calls_njit=n_jit, calls_python=n_py,
                 dt=args.dt, sim_time=args.sim_time, nstep=nstep, compile_loops_s=compile_s,
                 per_call_s=res, sim_s=sim, checks=checks, machine=machine_info())
 
@@ -498,7 +502,7 @@ def _ratio(a, b):
 def table(r) -> str:
     m = r["machine"]
     lines = [f"Model `{r['model']}` ({r['nq']} coordinates, {r['bodies']} bodies); per call in µs, "
-             f"median of {r['repeat']} runs; ratios ours / peer (< 1: ours faster).", "",
+             f"{r['stat']} of {r['repeat']} runs; ratios ours / peer (< 1: ours faster).", "",
              "| operation | ours, njit loop | ours, from Python | Pinocchio, C++ loop | Pinocchio, from Python "
              "| MuJoCo, from Python | ours/Pin (C++ vs njit) | ours/Pin (Python) | ours/MuJoCo (Python) |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -540,8 +544,12 @@ def main(argv=None) -> int:
     ap.add_argument("--sim-time", type=float, default=15.0, help="free-fall duration [s] (default 15)")
     ap.add_argument("--dt", type=float, default=5e-4, help="RK4 step [s] (default 0.0005)")
     ap.add_argument("--skip-sim", action="store_true", help="skip the free-fall simulation")
+    ap.add_argument("--stat", choices=("median", "min"), default="median",
+                    help="statistic over the repeats (default median; min is steadier on a busy machine)")
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args(argv)
+    global STAT
+    STAT = statistics.median if args.stat == "median" else min
     r = run(args)
     print(table(r))
     if args.json:
