@@ -261,3 +261,18 @@ def test_cli(tmp_path):
     r = subprocess.run([sys.executable, "-m", "mbs.urdf", "import", str(bad), "-o", str(out)],
                        capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "joint 'f'" in r.stderr
+
+
+def test_coman_round_trip(tmp_path):
+    from mbs.loader import build_registered, registry
+    if "coman" not in registry():
+        pytest.skip("model 'coman' not registered yet")
+    m = build_registered("coman")
+    r = subprocess.run([sys.executable, "-m", "mbs.urdf", "export", "coman", "-o", str(tmp_path / "coman.urdf")],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    m2 = read_urdf(tmp_path / "coman.urdf", name="coman_rt")
+    assert [j.name for j in m2.coordinates()] == [j.name for j in m.coordinates()]
+    assert sorted(p.name for p in m2.points) == sorted(p.name for p in m.points)
+    m2.name = "coman"  # same package name for the comparison
+    _compare(m, m2, n=10)
