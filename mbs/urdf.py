@@ -18,10 +18,15 @@ Export (:func:`write_urdf`)
     ``<body>__fixed``. The root link is ``world`` (massless). Named points become massless
     links of the point's name on ``fixed`` joints ``<point>__fixed`` (``points=False``
     leaves them out). The gravity vector is kept in a non-standard top-level element
-    ``<mbs_model name=... gravity="x y z"/>`` that URDF parsers ignore.
+    ``<mbs_model name=... gravity="x y z">`` that URDF parsers ignore (Pinocchio's
+    urdfdom does), with ``<coordinate name nature q0 qd0/>`` children for coordinates that
+    are not independent or start away from zero (URDF has no such fields); read_urdf
+    restores them (a locked coordinate of a model without ``freeze_locked`` comes back
+    independent, since imported models freeze their locked joints). Frozen joints come
+    back folded into origins (frozen joints of other names).
     Coordinate *order*: URDF tools number joints depth-first; ours is the Model's
     topological body order. The coordinates are the same, possibly permuted: map them by
-    joint name (see :func:`coordinate_permutation` style code in tools/bench_peers.py).
+    joint name (as ``PinocchioPeer``/``MujocoPeer`` in tools/bench_peers.py do).
 
 Import (:func:`read_urdf`)
     ``revolute``, ``continuous`` (one angle, no limits) and ``prismatic`` joints become
@@ -208,8 +213,12 @@ def write_urdf(model: Model, path=None, points: bool = True, tiny_mass: float = 
     """
     model.validate()
     robot = ET.Element("robot", name=model.name)
-    ET.SubElement(robot, "mbs_model", name=model.name, gravity=_fmt(model.gravity),
-                  freeze_locked=str(bool(model.freeze_locked)).lower())
+    ext = ET.SubElement(robot, "mbs_model", name=model.name, gravity=_fmt(model.gravity),
+                        freeze_locked=str(bool(model.freeze_locked)).lower())
+    for j in model.coordinates():   # what URDF cannot say: nature and initial values
+        if j.nature != "independent" or j.q0 != 0.0 or j.qd0 != 0.0:
+            ET.SubElement(ext, "coordinate", name=j.name, nature=j.nature, q0=repr(float(j.q0)),
+                          qd0=repr(float(j.qd0)))
     link_names = _Names([b.name for b in model.bodies] + [p.name for p in model.points])
     joint_names = _Names(j.name for b in model.bodies for j in b.joints)
     root = link_names(root)
@@ -440,9 +449,18 @@ class _Urdf:
             seen.add(name)
             self.joints.append(self._parse_joint(el, name))
         self.gravity = None
+        self.coordinates = {}
         ext = root.find("mbs_model")
         if ext is not None and ext.get("gravity"):
             self.gravity = _floats(ext.get("gravity"), 3, "mbs_model gravity")
+        if ext is not None:
+            for c in ext.findall("coordinate"):
+                try:
+                    self.coordinates[c.get("name")] = dict(
+                        nature=c.get("nature", "independent"), q0=float(c.get("q0", 0.0)),
+                        qd0=float(c.get("qd0", 0.0)))
+                except ValueError:
+                    raise ModelError(f"{source}: mbs_model coordinate '{c.get('name')}': bad number") from None
 
     def _parse_joint(self, el, name):
         src = self.source
@@ -653,6 +671,14 @@ def read_urdf(path, name=None, floating: str = "error", points: bool = True,
             model.add_point(j["child"], j["child"], (0, 0, 0))
         else:
             model.add_point(j["child"], body, j["xyz"])
+    for b in model.bodies:   # natures and initial values kept by write_urdf
+        for j in b.joints:
+            if j.name in u.coordinates and j.nature != "locked":
+                c = u.coordinates[j.name]
+                # a locked coordinate of a model without freeze_locked stays a coordinate:
+                # 'independent' here, as the imported model freezes its locked joints
+                j.nature = "independent" if c["nature"] == "locked" else c["nature"]
+                j.q0, j.qd0 = c["q0"], c["qd0"]
     try:
         return model.validate()
     except ModelError as exc:

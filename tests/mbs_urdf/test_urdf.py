@@ -66,6 +66,8 @@ def test_humanoid_round_trip(tmp_path):
     assert [b.name for b in m2.bodies] == [b.name for b in m.ordered_bodies()]
     e1, e2 = _compare(m, m2, n=20)
     assert e1.nq == 29
+    np.testing.assert_array_equal(e2.q0, e1.q0)   # base_z q0 = 0.9 kept in <mbs_model>
+    assert m2.joint("base_z").q0 == 0.9
 
 
 @pytest.mark.parametrize("seed", range(8))
