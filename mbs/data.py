@@ -26,6 +26,10 @@ class MbsData:
         self.eq = eq
         nq = eq.nq
         self.t = 0.0
+        # time is t_origin + step * dt inside a run, so a restart from a saved state
+        # computes bit-identical times (and so bit-identical hook outputs)
+        self.t_origin = 0.0
+        self.step = 0
         self.q = eq.q0.copy()
         self.qd = eq.qd0.copy()
         self.qdd = np.zeros(nq)
@@ -80,7 +84,8 @@ class MbsData:
             self.q[self.eq.joint_index(name)] = v
 
     def copy_state(self) -> dict:
-        return {"t": self.t, "q": self.q.copy(), "qd": self.qd.copy(), "ux": self.ux.copy()}
+        return {"t": self.t, "q": self.q.copy(), "qd": self.qd.copy(), "ux": self.ux.copy(),
+                "t_origin": self.t_origin, "step": self.step}
 
     def __repr__(self):
         free, locked, driven = self.index_sets()

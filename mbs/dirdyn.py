@@ -371,6 +371,9 @@ def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
     nl, nh = len(eq.meta["links"]), eq.nh
     iu, iv, ic, idrv = _partition(data, eq)
     nu, nv = len(iu), len(iv)
+    if nv:
+        from .constraints import assemble
+        assemble(eq, data.q, data.qd, data.params, iv)
     user = np.zeros(0) if hooks.user is None else hooks.user
     if not (isinstance(user, np.ndarray) and user.dtype == np.float64 and user.ndim == 1):
         raise ModelError("hooks.user must be a 1-D float64 numpy array")
@@ -423,7 +426,11 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     mod = loop_module(eq, hooks)
     hk = HookSet(**hooks.resolved())
     compiled = hooks.compiled if python_hooks is None else not python_hooks
-    n_steps = int(round((t_end - data.t) / dt))
+    if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
+        t_origin, step0 = data.t_origin, data.step
+    else:
+        t_origin, step0 = data.t, 0
+    n_steps = int(round((t_end - t_origin) / dt)) - step0
     if n_steps < 0:
         raise ModelError(f"t_end={t_end} is before the start time t={data.t}")
     ctrl_every = max(1, int(round(hooks.controller_period / dt)))
@@ -438,6 +445,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
                ux=np.zeros((n_rec, hooks.n_ux)), ch=np.zeros((n_rec, width)))
     counter = np.zeros(1, dtype=np.int64)
     info = dict(model=eq.name, description_hash=eq.meta["description_hash"], t0=data.t,
+                t_origin=t_origin,
                 t_end=t_end, dt=dt, integrator=integrator, save_every=save_every,
                 controller_period=hooks.controller_period, compiled_hooks=compiled,
                 independent=[eq.joints[i] for i in w.iu], dependent=[eq.joints[i] for i in w.iv],
@@ -446,18 +454,21 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     wall = time.perf_counter()
     if integrator in ("rk4", "euler"):
         status, steps = _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every,
-                                    ctrl_every, integrator, rec, counter, progress, chunk_steps)
+                                    ctrl_every, integrator, rec, counter, progress, chunk_steps,
+                                    t_origin, step0)
     else:
         status, steps = _variable_step(data, w, mod, hk, compiled, y, n_steps, dt, save_every,
                                        integrator, rec, counter, rtol, atol)
     info["wall_time"] = time.perf_counter() - wall
     k = int(counter[0])
-    t_stop = data.t + steps * dt
+    t_stop = t_origin + (step0 + steps) * dt if integrator in ("rk4", "euler") else data.t + steps * dt
     # hand the final state back to data
     _load_state(w, y)
     data.q[:], data.qd[:], data.ux = w.q, w.qd, w.ux.copy()
     data.qdd[:], data.Qq[:] = w.qdd, w.Qq
     data.t = t_stop
+    if integrator in ("rk4", "euler"):
+        data.t_origin, data.step = t_origin, step0 + steps
     info.update(stop_reason=STATUS.get(status, f"status {status}"), t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
                 user_final=w.user.tolist() if w.user.size < 10000 else None,
@@ -490,39 +501,41 @@ def _nonfinite_detail(eq, w, y):
 
 
 def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, ctrl_every,
-                integrator, rec, counter, progress, chunk_steps):
+                integrator, rec, counter, progress, chunk_steps, t_origin, step0):
     method = 0 if integrator == "rk4" else 1
     stage, k1, k2, k3, k4 = (np.zeros_like(y) for _ in range(5))
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
     if compiled:
-        def run(step0, n):
-            return mod._run_steps(data.t, dt, step0, n, method, save_every, ctrl_every, y, stage,
+        def run(first, n):
+            return mod._run_steps(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
                                   k1, k2, k3, k4, w, *recs, counter)
         post = lambda t: mod._post_step(t, y, w)  # noqa: E731
         evaluate = lambda t: mod._evaluate(t, y, k1, w)  # noqa: E731
     else:
-        def run(step0, n):
-            return _run_steps_py(data.t, dt, step0, n, method, save_every, ctrl_every, y, stage,
+        def run(first, n):
+            return _run_steps_py(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
                                  k1, k2, k3, k4, mod, hk, w, *recs, counter)
         post = lambda t: _post_step_py(t, y, mod, hk, w)  # noqa: E731
         evaluate = lambda t: _evaluate_py(t, y, k1, mod, hk, w)  # noqa: E731
     # discrete state at the start: kinematics, step_update, controller at t0
-    if post(data.t) != 0:
+    t_start = t_origin + step0 * dt
+    if post(t_start) != 0:
         return 2, 0
-    hk.controller(data.t, w.q, w.qd, w.ux, w.user)
+    if step0 % ctrl_every == 0:
+        hk.controller(t_start, w.q, w.qd, w.ux, w.user)
     bar = _progress_bar(progress, n_steps, dt)
     done = 0
     try:
         while done < n_steps:
-            status, steps = run(done, min(chunk_steps, n_steps - done))
+            status, steps = run(step0 + done, min(chunk_steps, n_steps - done))
             done += steps
             if bar is not None:
                 bar.update(steps)
             if status != 0:
                 return status, done
         # the final state is recorded too (evaluated for its accelerations)
-        if done % save_every == 0 and counter[0] < rec["t"].shape[0]:
-            t = data.t + done * dt
+        if (step0 + done) % save_every == 0 and counter[0] < rec["t"].shape[0]:
+            t = t_origin + (step0 + done) * dt
             status = evaluate(t) or _first_nonfinite(w, y)
             if status != 0:
                 return status, done
@@ -556,7 +569,12 @@ def _progress_bar(progress, n_steps, dt):
 def _variable_step(data, w, mod, hk, compiled, y0, n_steps, dt, save_every, method, rec, counter,
                    rtol, atol):
     from scipy.integrate import solve_ivp
-    ev = _evaluate if compiled else _evaluate_py
+    if compiled:
+        def ev(t, y, ydot):
+            return mod._evaluate(t, y, ydot, w)
+    else:
+        def ev(t, y, ydot):
+            return _evaluate_py(t, y, ydot, mod, hk, w)
     ydot = np.zeros_like(y0)
     state = {"status": 0}
 

@@ -110,7 +110,7 @@ def load_run(folder) -> Run:
 
 def save_state(path, data, user=None):
     """Save one instant (t, q, qd, ux, optional user array) to restart from it."""
-    np.savez(path, t=data.t, q=data.q, qd=data.qd, ux=data.ux,
+    np.savez(path, t=data.t, t_origin=data.t_origin, step=data.step, q=data.q, qd=data.qd, ux=data.ux,
              user=np.zeros(0) if user is None else user, model=data.eq.name,
              description_hash=data.eq.meta["description_hash"])
 
@@ -121,6 +121,7 @@ def load_state(path, data, user=None):
         if str(z["description_hash"]) != data.eq.meta["description_hash"]:
             raise ValueError(f"{path} was saved from model '{z['model']}' with another description")
         data.t = float(z["t"])
+        data.t_origin, data.step = float(z["t_origin"]), int(z["step"])
         data.q[:], data.qd[:] = z["q"], z["qd"]
         data.ux = z["ux"].copy()
         if user is not None:
@@ -131,6 +132,8 @@ def load_state(path, data, user=None):
 def state_at(run: Run, data, k: int):
     """Put saved record row k (t, q, qd, ux) into data, to continue from that instant."""
     data.t = float(run.t[k])
+    data.t_origin = float(run.meta.get("t_origin", run.t[0]))
+    data.step = int(round((data.t - data.t_origin) / run.meta["dt"])) if "dt" in run.meta else 0
     data.q[:], data.qd[:] = run.q[k], run.qd[k]
     data.ux = run.ux[k].copy()
     return data
