@@ -10,9 +10,15 @@ its GroundWalker (report 4.3.1), per contact point, with ``dz = z`` (contact whe
 * stiction: ``F_t = -k_gx d (1 + sgn(d) vt / v_gx_max)`` per horizontal axis, ``d`` the
   displacement from the anchor, only while ``F_z > 0`` (a spring plus a damper of
   coefficient ``k_gx |d| / v_gx_max``);
-* sliding: ``F_t = -mu_slide F_z vt / |vt|``; the anchor follows the point;
+* sliding: ``F_t = -mu_slide F_z vt / |vt|``; the anchor follows the point; below
+  ``|vt| = v_limit`` the friction is made linear, ``-mu_slide F_z vt / v_limit``
+  (a choice: the sign of the velocity otherwise chatters at the step rate inside
+  the RK4 stages, and the point returns to stiction below v_limit anyway);
 * stick -> slide when ``|F_t,stick| > mu_stick F_z``; slide -> stick when
-  ``|vt| < v_limit``, the anchor becoming the point's position at that instant;
+  ``|vt| < v_limit``, the anchor becoming the point's position at that instant, or
+  (a fixed-step addition) when the sliding velocity reversed since the last step
+  (friction cannot reverse a motion: the point stopped in between; without this a
+  light foot point can slide back and forth faster than v_limit at the step rate);
 * touch-down starts in stiction ([SLX] initial condition) with the anchor at the
   touch-down point: the first accepted step with z <= 0 anchors the point where it is
   (a point already in contact at the start is anchored there); while a point is out of
@@ -32,11 +38,20 @@ model" column; ``"geyer"`` = Table 4.1 "Geyer's model" column (Geyer's law with 
 report's mass-scaled stiffnesses); ``"geyer80"`` = GH2010's own 80 kg values (spec
 geyer_reflex.md 5).
 
-Stability at the simulator's 0.5 ms RK4 step (checked): with Table 4.1 values a point
-carrying a quarter of the 28.9 kg GroundWalker has omega = sqrt(27818 / 7.2) = 62
-rad/s (omega dt = 0.03); a free foot (1.4 kg on two points) 280 rad/s (0.14); the
-deflection damping k_gz |z| / v_gz_max at the 2.5 mm static sink is 700 N s/m per
-point (rate 0.05 per step for the foot). All well inside RK4's stability region.
+Stability at the simulator's 0.5 ms RK4 step (checked): the springs are harmless (a
+point carrying a quarter of the 28.9 kg GroundWalker: omega = sqrt(27818 / 7.2) = 62
+rad/s, omega dt = 0.03; a free foot on two points about 280 rad/s, 0.14). The stiff part
+is Geyer's deflection-proportional vertical damping ``k_gz |z| / v_gz,max`` acting on
+the light foot (RFoot, 0.0029 kg m^2 about the ankle axis): at a few mm of penetration
+the foot-pitch mode has lambda dt near RK4's limit, and after the 5 cm drop the
+lightly loaded ball point then sat in a spurious step-rate limit cycle (velocities in
+the RK4 stages unrelated to the motion; the ball "sliding" for 0.35 s). Checked against
+dt = 1e-4 (clean): capping the vertical damping coefficient at ``c_gz_max = 600 N s/m``
+per point (reached at 2.2 mm penetration with Table 4.1 values; the static sink is 2.5
+mm) removes it: drop test at 0.5 ms with the cap vs 0.1 ms without: same final drift
+(-17.1 vs -16.9 mm), lowest waist 0.5068 vs 0.5098 m, no spurious sliding. The cap is
+part of every parameter set (a choice for the fixed 0.5 ms step, [EST]); pass
+``c_gz_max=math.inf`` with dt <= 1e-4 for Geyer's law unchanged.
 """
 from __future__ import annotations
 
@@ -54,7 +69,8 @@ G_MU_STICK = 4
 G_MU_SLIDE = 5
 G_VLIM = 6     # slide -> stick velocity limit [m/s]
 G_3D = 7       # 1: tangential force along x and y; 0: x only (2D)
-GROUND_W = 8
+G_CZ_MAX = 8   # cap of the vertical damping coefficient k_gz |z| / v_gz,max [N s/m]
+GROUND_W = 10
 
 # ---- per contact point block (field offsets) ---------------------------------------------
 C_PT = 0       # point index (generated order)
@@ -66,19 +82,21 @@ C_AY = 5
 C_FX = 6       # force at the last accepted step (what the sensor reads)
 C_FY = 7
 C_FZ = 8
-CONTACT_W = 10
+C_VX = 9       # tangential velocity at the last accepted step (slide -> stick on reversal)
+C_VY = 10
+CONTACT_W = 12
 STICK, SLIDE = 0.0, 1.0
 
 #: report Table 4.1, "Value in the CoMan model"
 COMAN = dict(k_gz=27818.0, v_gz_max=0.1, k_gx=5000.0, v_gx_max=0.1, mu_stick=0.9,
-             mu_slide=0.8, v_limit=0.01)
+             mu_slide=0.8, v_limit=0.01, c_gz_max=600.0)
 #: report Table 4.1, "Value in Geyer's model" (k_gx 2782 = 0.354 x 7848; k_gz 27818 is
 #: 0.354 x 80 x 9.81 / 0.01, see spec geyer_reflex.md 5)
 GEYER = dict(k_gz=27818.0, v_gz_max=0.03, k_gx=2782.0, v_gx_max=0.03, mu_stick=0.9,
-             mu_slide=0.8, v_limit=0.01)
+             mu_slide=0.8, v_limit=0.01, c_gz_max=600.0)
 #: GH2010's 80 kg walker (spec geyer_reflex.md 5): k = m g / 1 cm and m g / 10 cm
 GEYER80 = dict(k_gz=78480.0, v_gz_max=0.03, k_gx=7848.0, v_gx_max=0.03, mu_stick=0.9,
-               mu_slide=0.8, v_limit=0.01)
+               mu_slide=0.8, v_limit=0.01, c_gz_max=600.0)
 PARAMETER_SETS = {"coman": COMAN, "geyer": GEYER, "geyer80": GEYER80}
 
 #: contact points per foot: 2D heel and ball (report 4.3.1), 3D the four sole corners
@@ -87,7 +105,8 @@ POINTS_3D = ("sole_front_left", "sole_front_right", "sole_back_left", "sole_back
 
 
 def ground_params(kind="coman", **overrides) -> dict:
-    """The parameter dict of a named set ('coman', 'geyer', 'geyer80'), with overrides."""
+    """The parameter dict of a named set ('coman', 'geyer', 'geyer80'), with overrides
+    (k_gz, v_gz_max, k_gx, v_gx_max, mu_stick, mu_slide, v_limit, c_gz_max)."""
     if kind not in PARAMETER_SETS:
         raise ValueError(f"unknown ground parameter set '{kind}' (have {sorted(PARAMETER_SETS)})")
     p = dict(PARAMETER_SETS[kind])
@@ -106,6 +125,7 @@ def parameter_block(params: dict, three_d: bool) -> np.ndarray:
     b[G_MU_STICK], b[G_MU_SLIDE] = params["mu_stick"], params["mu_slide"]
     b[G_VLIM] = params["v_limit"]
     b[G_3D] = 1.0 if three_d else 0.0
+    b[G_CZ_MAX] = params["c_gz_max"]
     return b
 
 
@@ -142,9 +162,16 @@ def _sgn(x):
 
 @njit(cache=True)
 def vertical_force(g, user, z, zd):
-    if z > 0.0 or zd >= user[g + G_VZ]:
+    """Geyer: -k z (1 - zd / v_max) = -k z - (k |z| / v_max) zd, never pulling; the
+    damping coefficient k |z| / v_max is capped at G_CZ_MAX (see the module doc)."""
+    if z > 0.0:
         return 0.0
-    return -user[g + G_KZ] * z * (1.0 - zd / user[g + G_VZ])
+    k = user[g + G_KZ]
+    c = -k * z / user[g + G_VZ]
+    if c > user[g + G_CZ_MAX]:
+        c = user[g + G_CZ_MAX]
+    f = -k * z - c * zd
+    return f if f > 0.0 else 0.0
 
 
 @njit(cache=True)
@@ -164,9 +191,10 @@ def point_force(g, user, c, px, py, pz, vx, vy, vz):
             speed = math.sqrt(vx * vx + vy * vy)
         else:
             speed = abs(vx)
-        if speed <= 1e-12:
-            return 0.0, 0.0, fz
-        f = -user[g + G_MU_SLIDE] * fz / speed
+        # Coulomb friction opposite to the velocity, regularised linearly below
+        # v_limit (where the point returns to stiction anyway at the next step): a
+        # discontinuous sign at |v| ~ 0 chatters at the step rate inside RK4
+        f = -user[g + G_MU_SLIDE] * fz / max(speed, user[g + G_VLIM])
         return f * vx, (f * vy if three_d else 0.0), fz
     fx = stiction_force(g, user, px - user[c + C_AX], vx)
     fy = stiction_force(g, user, py - user[c + C_AY], vy) if three_d else 0.0
@@ -240,10 +268,13 @@ def step_update(P, V, user, g, base, n, grf):
                     user[c + C_MODE] = SLIDE
                     user[c + C_AX], user[c + C_AY] = px, py
             else:
-                speed = math.sqrt(vx * vx + vy * vy) if three_d else abs(vx)
+                vy_ = vy if three_d else 0.0
+                speed = math.sqrt(vx * vx + vy_ * vy_)
                 user[c + C_AX], user[c + C_AY] = px, py
-                if speed < user[g + G_VLIM]:
+                reversed_ = vx * user[c + C_VX] + vy_ * user[c + C_VY] < 0.0
+                if speed < user[g + G_VLIM] or reversed_:
                     user[c + C_MODE] = STICK
+        user[c + C_VX], user[c + C_VY] = vx, (vy if three_d else 0.0)
         fx, fy, fz = point_force(g, user, c, px, py, pz, vx, vy, vz)
         user[c + C_FX], user[c + C_FY], user[c + C_FZ] = fx, fy, fz
         user[grf + int(user[c + C_FOOT])] += fz

@@ -40,11 +40,52 @@ saturated), ``contact_slide`` (n_cont: 1 while sliding).
 """
 from __future__ import annotations
 
+import hashlib
+import os
+from pathlib import Path
+
 import numpy as np
 from numba import njit
 
-from . import ground, sea
-from .sea import A_KS, A_Q, A_UX, ACT_W
+
+def _drop_stale_numba_cache() -> None:
+    """numba's cache=True keys a function on its own file only: the cached plant hooks
+    (and the mbs loop module compiled around them, keyed on plant.py's text) would keep
+    old sea/ground code after an edit of sea.py or ground.py. When any of the three
+    sources changed, remove their numba cache files and the mbs loop files importing
+    this module (they are rewritten and recompiled on the next run)."""
+    here = Path(__file__).resolve().parent
+    names = ("ground", "plant", "sea")
+    digest = hashlib.sha256(b"".join((here / f"{n}.py").read_bytes() for n in names)).hexdigest()
+    stamp = here / "__pycache__" / "plant_sources.sha256"
+    try:
+        if stamp.read_text().strip() == digest:
+            return
+    except OSError:
+        pass
+    try:
+        stamp.parent.mkdir(exist_ok=True)
+        for n in names:
+            for f in list(stamp.parent.glob(f"{n}.*.nbi")) + list(stamp.parent.glob(f"{n}.*.nbc")):
+                f.unlink(missing_ok=True)
+        loops = Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs")) / "loops"
+        for f in loops.glob("_mbs_loop_*.py"):
+            try:
+                if "coman_model.plant" in f.read_text():
+                    f.unlink(missing_ok=True)
+                    for c in (loops / "__pycache__").glob(f"{f.stem}.*"):
+                        c.unlink(missing_ok=True)
+            except OSError:
+                pass
+        stamp.write_text(digest + "\n")
+    except OSError:  # read-only install
+        pass
+
+
+_drop_stale_numba_cache()
+
+from . import ground, sea  # noqa: E402
+from .sea import A_KS, A_Q, A_UX, ACT_W  # noqa: E402
 
 MAX_ACT = 32
 MAX_CONT = 8
