@@ -24,11 +24,11 @@ def reference_for(model, eq, freeze=None):
     return Reference(model, coords=eq.joints, freeze=freeze, bodies=eq.bodies)
 
 
-def assert_close(actual, expected, rtol=1e-10, what=""):
-    """max |actual - expected| <= rtol * max |expected| (floor 1e-14 absolute)."""
+def assert_close(actual, expected, rtol=1e-10, what="", atol=1e-14):
+    """max |actual - expected| <= rtol * max |expected| + atol."""
     actual, expected = np.asarray(actual, float), np.asarray(expected, float)
     assert actual.shape == expected.shape, f"{what}: shape {actual.shape} vs {expected.shape}"
     assert np.all(np.isfinite(actual)), f"{what}: non-finite values {actual}"
     scale = float(np.abs(expected).max()) if expected.size else 0.0
     err = float(np.abs(actual - expected).max()) if expected.size else 0.0
-    assert err <= rtol * scale + 1e-14, f"{what}: max error {err:.3e} vs scale {scale:.3e}"
+    assert err <= rtol * scale + atol, f"{what}: max error {err:.3e} vs scale {scale:.3e}"

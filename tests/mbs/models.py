@@ -36,3 +36,15 @@ def walker(freeze_locked=False, name="walker"):
     m.add_constraint("heel_l_fixed", "fixed", "heel_l", position=(0.0, 0.08, 0.0))
     m.add_constraint("feet", "distance", "toe_l", "toe_r", length=0.16)
     return m
+
+
+def double_pendulum(m1=1.2, m2=0.8, L1=0.9, lc1=0.4, lc2=0.35, I1=0.07, I2=0.03):
+    model = Model("double_pendulum")
+    # products of inertia do not enter a planar motion about y: give some anyway
+    model.add_body("upper", joints=[("th1", "R2")], mass=m1, com=(0.0, 0.0, -lc1),
+                   inertia=[[0.1, 0.01, 0.0], [0.01, I1, 0.0], [0.0, 0.0, 0.09]])
+    model.add_body("lower", parent="upper", anchor=(0.0, 0.0, -L1), joints=[("th2", "R2")],
+                   mass=m2, com=(0.0, 0.0, -lc2),
+                   inertia=[[0.05, 0.0, 0.0], [0.0, I2, 0.0], [0.0, 0.0, 0.04]])
+    model.add_point("tip", "lower", (0.0, 0.0, -0.7))
+    return model

@@ -4,12 +4,18 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 
 from helpers import assert_close, load_interpreted, reference_for
+from reference import Reference
 from strategies import random_state, random_trees
 
 SETTINGS = settings(max_examples=20, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 H = 1e-6
-FD_TOL = 1e-6  # central differences, h = 1e-6: truncation ~h^2, rounding ~eps/h
+FD_TOL = 1e-6  # central differences, h = 1e-6: truncation ~h^2 (relative to the derivative)
+
+
+def fd_atol(values):
+    """Rounding noise of a central difference: ~ eps |f| / h, for f of size |values|."""
+    return 1e-8 * (1.0 + float(np.abs(values).max(initial=0.0)))
 
 
 def vee(W):
@@ -60,19 +66,24 @@ def test_sensors(case):
         rotm = lambda x: eq.all_sensors(x, qd)["R"][k]
         jac = lambda x: eq.all_sensors(x, qd)["J"][k]
         Jv_fd = np.array(fd_columns(pos, q, eq.nq)).T
-        assert_close(s["J"][:3], Jv_fd, rtol=FD_TOL, what=f"{name} Jv vs FD of P")
+        assert_close(s["J"][:3], Jv_fd, rtol=FD_TOL, atol=fd_atol(s["P"]), what=f"{name} Jv vs FD of P")
         Jom_fd = np.array([vee(dR @ s["R"].T) for dR in fd_columns(rotm, q, eq.nq)]).T
-        assert_close(s["J"][3:], Jom_fd, rtol=FD_TOL, what=f"{name} Jom vs FD of R")
-        assert_close(s["JdQd"], fd_along(jac, q, qd) @ qd, rtol=FD_TOL, what=f"{name} JdQd vs FD")
+        assert_close(s["J"][3:], Jom_fd, rtol=FD_TOL, atol=fd_atol(1.0), what=f"{name} Jom vs FD of R")
+        assert_close(s["JdQd"], fd_along(jac, q, qd) @ qd, rtol=FD_TOL,
+                     atol=fd_atol(s["J"] * np.abs(qd).sum()), what=f"{name} JdQd vs FD")
 
 
 @SETTINGS
 @given(random_trees(max_bodies=12))
 def test_links_and_constraints(case):
     model, info = case
+    pre = Reference(model)
+    q, qd, *_ = random_state(pre.nq, len(model.bodies), info["seed"])
+    # links whose points coincide have no direction (1/Z): drop them before generating
+    model.links = [l for l in model.links
+                   if np.linalg.norm(pre.point(l.point2, q, qd)["P"] - pre.point(l.point1, q, qd)["P"]) > 1e-3]
     eq = load_interpreted(model)
     ref = reference_for(model, eq)
-    q, qd, *_ = random_state(eq.nq, eq.nbody, info["seed"])
     S = eq.all_sensors(q, qd)
     P = {name: S["P"][k] for k, name in enumerate(eq.points)}
     Vp = {name: S["V"][k] for k, name in enumerate(eq.points)}
@@ -80,8 +91,6 @@ def test_links_and_constraints(case):
         Z, Zd, JZ = eq.link_kinematics(q, qd)
         for k, link in enumerate(model.links):
             d = P[link.point2] - P[link.point1]
-            if np.linalg.norm(d) < 1e-3:
-                continue  # coincident points: the direction is undefined
             assert_close(Z[k], np.linalg.norm(d), rtol=1e-13, what="Z direct")
             u = d / np.linalg.norm(d)
             assert_close(Zd[k], u @ (Vp[link.point2] - Vp[link.point1]), rtol=1e-12, what="Zd direct")
@@ -90,7 +99,7 @@ def test_links_and_constraints(case):
             assert_close(Zd[k], JZ[k] @ qd, rtol=1e-10, what="Zd = JZ qd")
             if eq.nq:
                 JZ_fd = np.array(fd_columns(lambda x: eq.link_kinematics(x, qd)[0][k], q, eq.nq))
-                assert_close(JZ[k], JZ_fd, rtol=FD_TOL, what="JZ vs FD of Z")
+                assert_close(JZ[k], JZ_fd, rtol=FD_TOL, atol=fd_atol(Z[k]), what="JZ vs FD of Z")
     if model.constraints:
         h, Jh, jd = eq.constraints(q, qd)
         assert h.shape == (eq.nh,) and Jh.shape == (eq.nh, eq.nq)
@@ -109,6 +118,7 @@ def test_links_and_constraints(case):
         assert_close(jd, jdr, what="jdqd vs reference")
         if eq.nq:
             J_fd = np.array(fd_columns(lambda x: eq.constraints(x, qd)[0], q, eq.nq)).T
-            assert_close(Jh, J_fd, rtol=FD_TOL, what="Jh vs FD of h")
+            assert_close(Jh, J_fd, rtol=FD_TOL, atol=fd_atol(h), what="Jh vs FD of h")
             jd_fd = fd_along(lambda x: eq.constraints(x, qd)[1], q, qd) @ qd
-            assert_close(jd, jd_fd, rtol=FD_TOL, what="jdqd vs FD of Jh along qd")
+            assert_close(jd, jd_fd, rtol=FD_TOL, atol=fd_atol(Jh * np.abs(qd).sum()),
+                         what="jdqd vs FD of Jh along qd")
