@@ -27,8 +27,7 @@ class Builder:
     def __init__(self, tree: Tree, rec: Recorder):
         self.tree = tree
         self.rec = rec
-        for name in tree.params.names:
-            rec._names.add(identifier(name))
+        rec._names.update(tree.params.identifiers)
         rec.inputs.update(tree.params.sources)
         self._q = {}
         self._trig = {}

@@ -37,12 +37,19 @@ class ParamLayout:
         self.values: list[float] = []
         self.symbols: dict[str, sp.Expr] = {}
         self.sources: dict[sp.Symbol, str] = {}  # symbol -> "params[k]"
+        self.identifiers: set[str] = set()  # symbol names in use (distinct per parameter)
 
     def add(self, name: str, value: float) -> sp.Expr:
         index = len(self.names)
         self.names.append(name)
         self.values.append(float(value))
-        sym = sp.Integer(0) if value == 0.0 else sp.Symbol(identifier(name), real=True)
+        # distinct user names can map to one identifier ('leg-1', 'leg_1'): keep symbols distinct
+        ident, k = identifier(name), 1
+        while ident in self.identifiers:
+            k += 1
+            ident = f"{identifier(name)}__{k}"
+        self.identifiers.add(ident)
+        sym = sp.Integer(0) if value == 0.0 else sp.Symbol(ident, real=True)
         self.symbols[name] = sym
         if value != 0.0:
             self.sources[sym] = f"params[{index}]"

@@ -63,3 +63,27 @@ def test_reference_is_self_consistent(case):
         Iw = k["R"] @ b.inertia @ k["R"].T
         T += 0.5 * b.mass * vc @ vc + 0.5 * om @ Iw @ om
     assert T == pytest.approx(0.5 * qd @ M @ qd, rel=1e-11, abs=1e-14)
+
+
+def test_names_that_sanitize_to_the_same_identifier():
+    """'leg-1' and 'leg_1' are distinct bodies; their parameters must stay distinct symbols
+    (regression: both masses were read from one params slot, M silently wrong)."""
+    from mbs import Model
+    m = Model("collide")
+    m.add_body("leg-1", joints=[("hip", "R2")], mass=1.0, com=(0, 0, -0.3),
+               inertia=np.diag([0.1, 0.1, 0.05]))
+    m.add_body("leg_1", parent="leg-1", anchor=(0, 0, -0.5), joints=[("hip-x", "R1"), ("hip_x", "R3")],
+               mass=3.0, com=(0.1, 0, -0.2), inertia=np.diag([0.2, 0.2, 0.1]))
+    m.add_point("p.1", "leg_1", (0, 0.1, -0.4))
+    m.add_point("p_1", "leg-1", (0.2, 0, 0))
+    eq = load_interpreted(m)
+    ref = reference_for(m, eq)
+    q, qd, qdd, frc, trq = random_state(eq.nq, eq.nbody, 5)
+    assert_close(eq.mass_matrix(q), ref.mass_matrix(q), what="M")
+    assert_close(eq.inverse_dynamics(q, qd, qdd, frc, trq), ref.inverse_dynamics(q, qd, qdd, frc, trq),
+                 what="Q")
+    for name in ("p.1", "p_1"):
+        assert_close(eq.sensor(name, q, qd)["P"], ref.point(name, q, qd)["P"], what=name)
+    p = eq.with_params(m_leg_1=5.0)  # changing one mass leaves the other
+    m.body("leg_1").mass = 5.0
+    assert_close(eq.mass_matrix(q, p), ref.mass_matrix(q), what="M after m_leg_1")
