@@ -1,0 +1,28 @@
+"""tools/bench_generate.py runs (generation-only mode) and reports sane numbers."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_bench_help_and_no_compile(tmp_path):
+    out = subprocess.run([sys.executable, str(ROOT / "tools" / "bench_generate.py"), "--help"],
+                         capture_output=True, text=True, check=True, timeout=120)
+    assert "--no-compile" in out.stdout and "--sizes" in out.stdout
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import bench_generate
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    assert bench_generate.main(["--sizes", "2", "3", "--no-compile", "--json",
+                                str(tmp_path / "b.json")]) == 0
+    rows = json.loads((tmp_path / "b.json").read_text())["rows"]
+    assert [(r["kind"], r["bodies"]) for r in rows] == [("chain", 2), ("chain", 3), ("tree", 2), ("tree", 3)]
+    assert [r["nq"] for r in rows] == [2, 3, 6 + len(bench_generate.tree(2).bodies[1].joints),
+                                       6 + sum(len(b.joints) for b in bench_generate.tree(3).bodies[1:])]
+    for r in rows:
+        assert r["ops_mc"]["mul"] > 0 and r["gen_s"] > 0
+    # a longer chain needs more operations
+    assert rows[1]["ops_mc"]["mul"] > rows[0]["ops_mc"]["mul"]
