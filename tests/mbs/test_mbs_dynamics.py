@@ -20,6 +20,11 @@ def test_dynamics_match_reference(case):
     assert sorted(eq.bodies) == sorted(b.name for b in model.bodies)
     ref = reference_for(model, eq)
     q, qd, qdd, frc, trq = random_state(eq.nq, eq.nbody, info["seed"])
+    # structural zeros: exactly the zero-valued parameters, never read by the generated code
+    zeros = [k for k, v in enumerate(eq.params) if v == 0.0]
+    assert sorted(eq.param_index(n) for n in eq.meta["structural_zeros"]) == zeros
+    code = "".join(p.read_text() for p in eq.folder.glob("*.py"))
+    assert not [k for k in zeros if f"params[{k}]" in code]
 
     M = eq.mass_matrix(q)
     M_ref = ref.mass_matrix(q)
