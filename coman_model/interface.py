@@ -1,0 +1,236 @@
+"""The controller <-> plant interface (the report's ``user_compute_output``, appendix A).
+
+This is the only module that knows both worlds: the CoMan plant (:mod:`coman_model.plant`,
+its ``user`` layout, q indices, SEA torque references) and the Hill-Geyer controller
+(:mod:`controller`, its flat input / parameter / state / output arrays).
+
+Compiled hooks (module-level ``@njit(cache=True)``, mbs.hooks signatures):
+
+* :func:`walk_controller` ``(t, q, qd, ux, user)``, every controller period (1 ms):
+
+  1. sagittal joint angles and rates ``q[i], qd[i]`` of RHipSag RKneeSag RAnkSag LHipSag
+     LKneeSag LAnkSag (q indices stored in ``user``), the vertical ground force per foot
+     ``user[U_GRF], user[U_GRF + 1]`` [N] (written by ``plant_step_update`` at the last
+     accepted step), and the trunk pitch ``theta = q[FB_R2] (+ q[WaistSag] in 3D)``
+     and its rate. Sign: FB_R2 turns about +y (y to the left), which takes the trunk's
+     z axis towards +x, so a positive FB_R2 is a forward lean, the controller's sign
+     (``controller.io``: theta forward positive). The GroundWalker's upper body is
+     frozen to the pelvis, so the pelvis pitch is the trunk pitch; the controller
+     adds the 3.77 deg virtual-trunk offset itself.
+  2. :func:`controller.io.robot_to_inputs` (Geyer angles), on the first call
+     :func:`controller.reset` with these very inputs and the stored seed (consistent
+     initial muscle state and delay lines), then :func:`controller.step`;
+  3. :func:`controller.io.outputs_to_robot` and the six references into
+     ``user[ACT0 + k ACT_W + A_TFF]`` of the six sagittal SEA actuators (torque mode),
+     held until the next period (zero-order hold).
+
+  While ``t < user[U_HOLD_T]`` (optional start-up hold, report s.3.2.1: "a position
+  controller on the sagittal joints ... stopped after 0.6 s") the controller runs but
+  the actuators stay in their motor position loop; at the hold end they are switched to
+  the torque loop.
+
+* :func:`record_walk`: the plant channels (``plant_record``) followed by the controller
+  channels of :func:`channels`.
+
+``user`` layout added to the plant's (offsets are module constants, so the compiled
+hooks take no extra argument):
+
+=================  ==============================================================
+U_CTRL0 + ...      (plant's free controller block, 64 floats)
+  C_ON             1: the hook drives the actuators
+  C_RESET          0 until the first call has reset the controller
+  C_SEED           noise seed (integer stored as float)
+  C_HOLD_T         end of the start-up position hold [s] (<= t0: none)
+  C_IPITCH         q index of FB_R2; C_IWAIST: q index of WaistSag (-1: absent)
+  C_IQ + j         q index of robot joint j (controller.io.ROBOT_JOINTS order)
+  C_IACT + j       actuator block number of robot joint j
+  C_TAU + j        last torque references, robot convention [N m]
+  C_QR, C_QDR      scratch (robot joint angles, rates of the period)
+P0 = EXTRA0        controller params (controller.params.N_PARAMS floats)
+S0                 controller state (controller.N_STATE floats)
+I0                 last controller inputs (N_IN floats, controller.io layout)
+O0                 last controller outputs (N_OUT floats, paper convention)
+WALK_EXTRA         number of floats appended to the plant's user array
+=================  ==============================================================
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+import controller as _ctrl
+from controller import hg_main as _hg
+from controller.io import N_IN, N_OUT, ROBOT_JOINTS, IN_THETA, IN_DTHETA
+from controller.io import robot_to_inputs, outputs_to_robot
+from controller.params import N_PARAMS, N_MUSCLES
+
+from . import plant, sea
+from .plant import ACT0, EXTRA0, U_CTRL0, U_GRF
+from .sea import ACT_W, A_DP, A_KP, A_MODE, A_TFF, MODE_TORQUE, MODE_POSITION
+
+N_STATE = _ctrl.N_STATE
+
+# ---- controller block inside the plant's U_CTRL0 area -----------------------------------
+C_ON = U_CTRL0 + 0
+C_RESET = U_CTRL0 + 1
+C_SEED = U_CTRL0 + 2
+C_HOLD_T = U_CTRL0 + 3
+C_IPITCH = U_CTRL0 + 4
+C_IWAIST = U_CTRL0 + 5
+C_HOLDING = U_CTRL0 + 6
+C_IQ = U_CTRL0 + 8
+C_IACT = C_IQ + 6
+C_TAU = C_IACT + 6
+C_QR = C_TAU + 6      # scratch: robot joint angles / rates of this period
+C_QDR = C_QR + 6
+assert C_QDR + 6 <= U_CTRL0 + plant.CTRL_W
+
+# ---- extra blocks appended after the plant layout ---------------------------------------
+P0 = EXTRA0
+S0 = P0 + N_PARAMS
+I0 = S0 + N_STATE
+O0 = I0 + N_IN
+WALK_EXTRA = O0 + N_OUT - EXTRA0
+
+# state offsets of the recorded controller quantities
+_S_STIM = _hg.S_STIM
+_S_ACT = _hg.S_ACT
+_S_F_MTU = _hg.S_F_MTU
+_S_STANCE = _hg.S_STANCE
+_S_DS = _hg.S_DS
+
+
+def channels(n_act, n_cont):
+    """Recorded channels of :func:`record_walk`: the plant's, then
+    ``tau_ref_robot`` (6, robot convention, RHip..LAnk), ``stim``, ``act``, ``f_mtu``
+    (14 each, index leg*7 + muscle, muscles controller.params.MUSCLE_NAMES, leg 0
+    right), ``stance`` (2), ``ds`` (2, finishing stance in double support),
+    ``ctrl_in`` (N_IN, controller.io layout), ``ctrl_out`` (6, paper convention)."""
+    ch = dict(plant.channels(n_act, n_cont))
+    ch.update(tau_ref_robot=6, stim=N_MUSCLES, act=N_MUSCLES, f_mtu=N_MUSCLES, stance=2, ds=2,
+              ctrl_in=N_IN, ctrl_out=N_OUT)
+    return ch
+
+
+def setup_user(user, eq, params, seed=0, hold_t=-1.0):
+    """Fill the controller blocks of a plant ``user`` array made with
+    ``plant.make_user(..., extra=WALK_EXTRA)`` (or more)."""
+    if user.size < EXTRA0 + WALK_EXTRA:
+        raise ValueError("user array too small: make it with extra=interface.WALK_EXTRA")
+    params = np.asarray(params, dtype=float)
+    if params.shape != (N_PARAMS,):
+        raise ValueError(f"controller params must have shape ({N_PARAMS},)")
+    acts = plant.actuated_joints(eq)
+    user[C_ON] = 1.0
+    user[C_RESET] = 0.0
+    user[C_SEED] = float(int(seed))
+    user[C_HOLD_T] = float(hold_t)
+    user[C_HOLDING] = 0.0
+    user[C_IPITCH] = eq.joint_index("FB_R2") if "FB_R2" in eq.joints else -1
+    user[C_IWAIST] = eq.joint_index("WaistSag") if "WaistSag" in eq.joints else -1
+    for j, name in enumerate(ROBOT_JOINTS):
+        user[C_IQ + j] = eq.joint_index(name)
+        user[C_IACT + j] = acts.index(name)
+        user[C_TAU + j] = 0.0
+    user[P0:P0 + N_PARAMS] = params
+    user[S0:S0 + N_STATE] = 0.0
+    user[I0:I0 + N_IN] = 0.0
+    user[O0:O0 + N_OUT] = 0.0
+
+
+@njit(cache=True)
+def fill_inputs(t, q, qd, user, inputs):
+    """Controller inputs (controller.io layout) from the plant state and user[U_GRF]."""
+    qr = user[C_QR:C_QR + 6]
+    qdr = user[C_QDR:C_QDR + 6]
+    for j in range(6):
+        i = int(user[C_IQ + j])
+        qr[j] = q[i]
+        qdr[j] = qd[i]
+    theta = 0.0
+    dtheta = 0.0
+    ip = int(user[C_IPITCH])
+    if ip >= 0:
+        theta += q[ip]
+        dtheta += qd[ip]
+    iw = int(user[C_IWAIST])
+    if iw >= 0:
+        theta += q[iw]
+        dtheta += qd[iw]
+    robot_to_inputs(t, qr, qdr, user[U_GRF], user[U_GRF + 1], theta, dtheta, inputs)
+
+
+@njit(cache=True)
+def walk_controller(t, q, qd, ux, user):
+    """mbs controller hook: one Hill-Geyer period, torque references into the SEAs."""
+    if user[C_ON] == 0.0:
+        return
+    inputs = user[I0:I0 + N_IN]
+    params = user[P0:P0 + N_PARAMS]
+    state = user[S0:S0 + N_STATE]
+    out = user[O0:O0 + N_OUT]
+    fill_inputs(t, q, qd, user, inputs)
+    if user[C_RESET] == 0.0:
+        _ctrl.reset(inputs, state, params, int(user[C_SEED]))
+        user[C_RESET] = 1.0
+        if t < user[C_HOLD_T]:
+            user[C_HOLDING] = 1.0
+    _ctrl.step(inputs, state, params, out)
+    tau = user[C_TAU:C_TAU + 6]
+    outputs_to_robot(out, tau)
+    holding = user[C_HOLDING] > 0.0
+    if holding and t >= user[C_HOLD_T]:
+        holding = False
+        user[C_HOLDING] = 0.0
+        for j in range(6):
+            a = ACT0 + int(user[C_IACT + j]) * ACT_W
+            user[a + A_MODE] = MODE_TORQUE
+            user[a + A_KP] = 0.0
+            user[a + A_DP] = 0.0
+    for j in range(6):
+        if not holding:
+            user[ACT0 + int(user[C_IACT + j]) * ACT_W + A_TFF] = tau[j]
+
+
+@njit(cache=True)
+def record_walk(t, q, qd, ux, user, row):
+    """plant_record, then the controller channels (see :func:`channels`)."""
+    plant.plant_record(t, q, qd, ux, user, row)
+    b = 5 + 3 * int(user[plant.U_NACT]) + int(user[plant.U_NCONT])
+    for j in range(6):
+        row[b + j] = user[C_TAU + j]
+    b += 6
+    for i in range(N_MUSCLES):
+        row[b + i] = user[S0 + _S_STIM + i]
+        row[b + N_MUSCLES + i] = user[S0 + _S_ACT + i]
+        row[b + 2 * N_MUSCLES + i] = user[S0 + _S_F_MTU + i]
+    b += 3 * N_MUSCLES
+    for leg in range(2):
+        row[b + leg] = user[S0 + _S_STANCE + leg]
+        row[b + 2 + leg] = user[S0 + _S_DS + leg]
+    b += 4
+    for i in range(N_IN):
+        row[b + i] = user[I0 + i]
+    b += N_IN
+    for i in range(N_OUT):
+        row[b + i] = user[O0 + i]
+
+
+@njit(cache=True)
+def walk_stop(t, q, qd, ux, user):
+    """Fall: waist below user[U_FALL_Z] (plant_stop), or a non-finite torque reference."""
+    for j in range(6):
+        v = user[C_TAU + j]
+        if not (v == v) or abs(v) > 1e6:
+            return True
+    return plant.plant_stop(t, q, qd, ux, user)
+
+
+def robot_torques(run):
+    """(n, 6) torque references of a run, robot convention (recorded channel)."""
+    return run["tau_ref_robot"]
+
+
+__all__ = ["walk_controller", "record_walk", "walk_stop", "channels", "setup_user",
+           "fill_inputs", "WALK_EXTRA", "P0", "S0", "I0", "O0", "N_STATE", "MODE_POSITION",
+           "IN_THETA", "IN_DTHETA", "sea"]

@@ -1,0 +1,217 @@
+"""The CoMan walking run: GroundWalker + SEA torque loops + Hill-Geyer reflex controller.
+
+:func:`walk` returns ``(data, hooks, meta)`` for :func:`mbs.dirdyn.simulate`, like the
+scenarios of :mod:`coman_model.scenarios`::
+
+    from mbs.dirdyn import simulate
+    from coman_model.walking import walk
+    data, hooks, meta = walk(seed=0)                 # Table 5.2, noise on
+    run = simulate(data, hooks, t_end=10.0, dt=5e-4, save_every=2, meta=meta, out="runs/walk")
+
+Set-up
+------
+* Plant: ``model`` (default the 2D GroundWalker ``coman_groundwalker``), report Table 4.1
+  ground, the six sagittal leg joints are SEAs under the torque loop (``tau_ref`` =
+  controller output, no joint impedance); in the 3D ``coman`` every other joint is held
+  at home by its motor position loop (the report's zero-position controller).
+* Controller: :func:`controller.build_params` of ``reflex`` (default Table 5.2) and a
+  :class:`controller.ControllerConfig` (``noise=False``: noise_amp = 0), copied into
+  the ``user`` array (:mod:`coman_model.interface` layout). The controller is reset by
+  the hook's first call at t0 with the inputs of the initial state (ground forces from
+  the plant's step_update at t0), so its muscle state and delay lines are consistent.
+* Initial state (``start``):
+
+  - ``"home"`` (default): the home posture standing on the ground (sink removed),
+    motionless, plus an optional forward base speed ``initial_speed``. This is what the
+    report's Table 5.2 set was optimised for (report s.5.3.2: "the robot starts from
+    home position, as will be the case with the tests we run"; s.3.2.1: the reflexes
+    alone initiate the gait, the noise picks the first swing leg).
+  - ``"step"``: report s.4.3.2 ("launch the simulation with the CoMan already
+    walking"; the report gives no saved state, so this is a documented choice): right
+    leg forward, the legs spread by ``step_angle`` each way at the hip, feet flat,
+    the left (rear) foot on the ground and the right heel ``heel_clearance`` above it;
+    forward speed ``initial_speed`` (default 0.4 m/s, the report's target speed, Table
+    5.1) with joint rates that keep the rear foot still (no impact at t0).
+
+* ``hold``: optional start-up time [s] during which the sagittal joints stay in their
+  motor position loop at the initial posture while the controller already runs
+  (report s.3.2.1, 0.6 s); 0 (default): the controller drives the joints from t0.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+import mbs
+import controller as ctrl
+from mbs.data import MbsData
+from mbs.hooks import Hooks
+
+from . import ground, interface, plant, sea
+from .description import HIP_HEIGHT
+from controller.io import ROBOT_JOINTS
+
+GRAVITY = 9.81
+#: the report's target walking speed [m/s] (Table 5.1), default of start="step"
+TARGET_SPEED = 0.4
+STARTS = ("home", "step")
+
+
+def _actuators(eq, q0, hold):
+    out = []
+    sag = set(ROBOT_JOINTS)
+    for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
+        q_ref = float(q0[eq.joint_index(joint)])
+        kp, dp = sea.position_loop_gains(K, Ds=D)
+        if joint in sag and not hold:
+            opts = dict(mode="torque", kp=0.0, dp=0.0, q_ref=q_ref)
+        else:
+            opts = dict(mode="position", kp=kp, dp=dp, q_ref=q_ref)
+        out.append((joint, kind, K, D, opts))
+    return out
+
+
+def _lowest_contact(eq, q, contacts):
+    qd = np.zeros(eq.nq)
+    S = eq.all_sensors(q, qd)
+    return min(S["P"][eq.point_index(c[0])][2] for c in contacts)
+
+
+def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARGET_SPEED,
+                 sink=0.0):
+    """(q, qd) of the 'step' start: right leg forward, left (rear) foot flat on the
+    ground (pressed in by `sink`), right foot flat with its sole `heel_clearance` above
+    the ground; base forward speed `speed` with the rear-leg joint rates that keep the
+    rear foot still (solved from the sole Jacobian) and the front leg moving with the
+    pelvis."""
+    q = eq.q0.copy()
+    j = eq.joint_index
+    # left (rear, stance): hip extended, knee straight-ish, foot flat
+    q[j("LHipSag")] = +step_angle
+    q[j("LKneeSag")] = knee
+    q[j("LAnkSag")] = -(step_angle + knee)
+    # right (front, about to land): hip flexed, slight knee, foot flat
+    q[j("RHipSag")] = -step_angle
+    q[j("RKneeSag")] = knee
+    q[j("RAnkSag")] = -(-step_angle + knee)
+    qd = np.zeros(eq.nq)
+    # put the rear sole at -sink
+    iz = j("FB_T3")
+    S = eq.all_sensors(q, qd)
+    z_l = min(S["P"][eq.point_index(p)][2] for p in ("l_heel", "l_ball"))
+    q[iz] -= z_l + sink
+    S = eq.all_sensors(q, qd)
+    z_r = min(S["P"][eq.point_index(p)][2] for p in ("r_heel", "r_ball"))
+    if z_r < heel_clearance:  # lift the front foot: more knee flexion on the right
+        for _ in range(50):
+            q[j("RKneeSag")] += 0.005
+            q[j("RAnkSag")] = -(-step_angle + q[j("RKneeSag")])
+            S = eq.all_sensors(q, qd)
+            z_r = min(S["P"][eq.point_index(p)][2] for p in ("r_heel", "r_ball"))
+            if z_r >= heel_clearance:
+                break
+    # velocities: base x speed, base pitch rate 0, rear sole still (x, z, pitch)
+    ix, ip = j("FB_T1"), j("FB_R2")
+    qd[ix] = speed
+    Jl = S["J"][eq.point_index("l_sole")]  # 6 x nq: translation rows 0..2, rotation 3..5
+    rows = [0, 2, 4]
+    cols = [j("LHipSag"), j("LKneeSag"), j("LAnkSag")]
+    A = Jl[np.ix_(rows, cols)]
+    b = -Jl[np.ix_(rows, [ix, ip])] @ qd[[ix, ip]]
+    qd[cols] = np.linalg.solve(A, b)
+    return q, qd
+
+
+def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
+         initial_speed=None, hold=0.0, config=None, ground_kind="coman",
+         fall_z=plant.FALL_Z, step_angle=0.2):
+    """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
+
+    reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
+    controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
+    noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
+    (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
+    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m].
+    """
+    if start not in STARTS:
+        raise ValueError(f"start must be one of {STARTS}")
+    eq = model if isinstance(model, mbs.GeneratedModel) else mbs.load(model)
+    missing = [n for n in ROBOT_JOINTS + ("FB_T1", "FB_T3", "FB_R2") if n not in eq.joints]
+    if missing:
+        raise ValueError(f"model {eq.name} lacks the joints {missing}")
+    cfg = config if config is not None else ctrl.ControllerConfig()
+    if not noise:
+        cfg = ctrl.ControllerConfig.from_dict({**cfg.to_dict(), "noise_amp": 0.0})
+    reflex = ctrl.default_reflex_params() if reflex is None else ctrl.validate_reflex_params(reflex)
+    params = ctrl.build_params(reflex, cfg)
+
+    gp = ground.ground_params(ground_kind)
+    contacts = ground.contact_points(eq)
+    n_pts = len(contacts)
+    mass = plant.total_mass(eq)
+    sink = mass * GRAVITY / (n_pts * gp["k_gz"])
+    if start == "home":
+        q0 = eq.q0.copy()
+        q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        qd0 = np.zeros(eq.nq)
+        v0 = 0.0 if initial_speed is None else float(initial_speed)
+        qd0[eq.joint_index("FB_T1")] = v0
+    else:
+        v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
+        q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
+    acts = _actuators(eq, q0, hold > 0.0)
+    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z,
+                                 extra=interface.WALK_EXTRA)
+    interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    data = MbsData(eq, n_ux)
+    data.q[:] = q0
+    data.qd[:] = qd0
+    ux = plant.initial_motor_states(user, data.q, n_ux)
+    for a in range(int(user[plant.U_NACT])):  # motors moving with their joints
+        b = plant.ACT0 + a * sea.ACT_W
+        u = int(user[b + sea.A_UX])
+        if u >= 0:
+            ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
+    data.ux = ux
+    n_act = len(acts)
+    hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
+                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
+                  controller=interface.walk_controller, record=interface.record_walk,
+                  stop=interface.walk_stop, controller_period=cfg.dt,
+                  channels=interface.channels(n_act, n_pts), user=user, n_ux=n_ux)
+    meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
+                ground_set=ground_kind, ground_params=gp,
+                actuated_joints=[a[0] for a in acts],
+                sea_joints=[a[0] for a in acts if a[1] == sea.KIND_SEA],
+                contact_points=[c[0] for c in contacts], fall_z=fall_z,
+                walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
+                          hold=float(hold), step_angle=step_angle if start == "step" else None,
+                          initial_q=q0.tolist(), initial_qd=qd0.tolist()),
+                reflex_params=reflex, controller_config=cfg.to_dict(),
+                muscles=list(ctrl.params.MUSCLE_NAMES), robot_joints=list(ROBOT_JOINTS))
+    return data, hooks, meta
+
+
+def summarize(run):
+    """Walking figures of a Run: distance, time, mean speed, steps (heel strikes)."""
+    t = run.t
+    x = run["waist_pos"][:, 0]
+    z = run["waist_pos"][:, 2]
+    st = run["stance"] if "stance" in run.channels else (run["grf"] > 20.0).astype(float)
+    strikes = []
+    for leg in range(2):
+        on = st[:, leg] > 0.5
+        idx = np.flatnonzero(on[1:] & ~on[:-1]) + 1
+        strikes += [(t[i], leg, i) for i in idx]
+    strikes.sort()
+    foot_x = []
+    for ti, leg, i in strikes:
+        foot_x.append(float(x[i]))
+    step_len = float(np.median(np.diff(foot_x))) if len(foot_x) >= 3 else float("nan")
+    dur = float(t[-1] - t[0]) if t.size else 0.0
+    dist = float(x[-1] - x[0]) if t.size else 0.0
+    return dict(duration=dur, distance=dist, mean_speed=dist / dur if dur > 0 else 0.0,
+                n_strikes=len(strikes), step_length=step_len,
+                min_waist_z=float(z.min()) if t.size else float("nan"),
+                strike_times=[float(s[0]) for s in strikes])
