@@ -1,0 +1,288 @@
+"""Simulate the CoMan walking under the Hill-Geyer reflex controller and write plots.
+
+    python tools/walk.py --t-end 10 --out runs/walk
+    python tools/walk.py --t-end 5 --out runs/walk_s3 --seed 3
+    python tools/walk.py --t-end 5 --out runs/walk_nn --no-noise --params my_reflex.json
+
+Runs the 2D GroundWalker (model coman_groundwalker) with the six sagittal SEAs under
+torque control and the reflex parameters of the report's Table 5.2 (or --params), set up
+by coman_model.walking.walk. Writes the run folder (data.npz, meta.json, summary.json)
+and PNG plots:
+
+  walk_overview.png   waist height / forward position, vertical GRF per foot (stance
+                      shading), sagittal joint angles
+  walk_torques.png    controller torque references vs SEA (spring) torques per joint
+  walk_muscles.png    stimulations, activations and MTU forces of the 14 muscles
+  walk_sticks.png     stick-figure snapshot strip of the gait
+
+The run stops when the waist falls below 0.35 m (report Table 5.1): the tool then
+reports "fell at t = ..." and still writes the plots; the exit status is 0 either way
+(2 only for a diverged simulation with no record, or a bad option).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")
+MUSCLES = ("SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL")
+LEG_COLORS = ("tab:red", "tab:blue")
+
+
+def _shade_stance(ax, t, stance, leg, alpha=0.12):
+    on = stance[:, leg] > 0.5
+    if not on.any():
+        return
+    edges = np.flatnonzero(np.diff(np.r_[0, on.astype(int), 0]))
+    for a, b in zip(edges[::2], edges[1::2]):
+        ax.axvspan(t[a], t[min(b, len(t) - 1)], color=LEG_COLORS[leg], alpha=alpha, lw=0)
+
+
+def plot_overview(run, png, summary):
+    t = run.t
+    fig, axes = plt.subplots(4, 1, figsize=(11, 11), sharex=True)
+    m = run.meta
+    fig.suptitle(f"CoMan walk ({m.get('model')}), seed {m['walk']['seed']}, "
+                 f"noise {'on' if m['walk']['noise'] else 'off'}: {summary['outcome']}")
+    ax = axes[0]
+    ax.plot(t, run["waist_pos"][:, 2], "k", label="waist z")
+    ax.axhline(m.get("fall_z", 0.35), color="k", ls=":", lw=0.8, label="fall threshold")
+    ax.set_ylabel("waist height [m]")
+    ax2 = ax.twinx()
+    ax2.plot(t, run["waist_pos"][:, 0], color="tab:green", label="waist x")
+    ax2.set_ylabel("waist forward x [m]", color="tab:green")
+    ax.legend(loc="lower left", fontsize=8), ax2.legend(loc="upper left", fontsize=8)
+
+    ax = axes[1]
+    g = run["grf"]
+    st = run["stance"]
+    for leg, name in enumerate(("right", "left")):
+        ax.plot(t, g[:, leg], color=LEG_COLORS[leg], ls="-" if leg == 0 else "--",
+                label=f"{name} foot")
+        _shade_stance(ax, t, st, leg)
+    ax.axhline(m["total_mass"] * 9.81, color="k", ls=":", lw=0.8, label="m g")
+    ax.set_ylabel("vertical GRF [N]\n(shade: stance)")
+    ax.legend(loc="upper right", ncol=3, fontsize=8)
+
+    ax = axes[2]
+    ax.plot(t, np.degrees(run.joint("FB_R2")), "k", label="trunk pitch (FB_R2, fwd +)")
+    ax.set_ylabel("trunk pitch [deg]")
+    ax.legend(loc="upper left", fontsize=8)
+
+    ax = axes[3]
+    cols = ("tab:orange", "tab:purple", "tab:brown")
+    for k, j in enumerate(JOINTS):
+        ax.plot(t, np.degrees(run.joint(j)), color=cols[k % 3], ls="-" if k < 3 else "--",
+                label=j)
+    ax.set_ylabel("sagittal joint angle [deg]\n(robot convention)")
+    ax.legend(loc="upper right", ncol=6, fontsize=7)
+    axes[-1].set_xlabel("t [s]")
+    for a in axes:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=85)
+    plt.close(fig)
+
+
+def plot_torques(run, png):
+    t = run.t
+    joints = run.meta["actuated_joints"]
+    fig, axes = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
+    fig.suptitle("torque reference (controller, robot convention) vs SEA spring torque")
+    for k, j in enumerate(JOINTS):
+        ax = axes[k % 3, k // 3]
+        a = joints.index(j)
+        ax.plot(t, run["tau_ref_robot"][:, k], color="k", lw=0.8, label="controller reference")
+        ax.plot(t, run["torque_ref"][:, a], color="tab:gray", lw=0.8, ls=":",
+                label="loop reference (clipped)")
+        ax.plot(t, run["joint_torque"][:, a], color=LEG_COLORS[k // 3], lw=1.0,
+                label="SEA torque K_s (theta_m - q)")
+        ax.set_title(j, fontsize=9)
+        ax.set_ylabel("[N m]")
+        lim = np.nanmax(np.abs(run["joint_torque"][:, a])) if len(t) else 1.0
+        ax.set_ylim(-1.3 * max(lim, 5.0), 1.3 * max(lim, 5.0))
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    fig.savefig(png, dpi=85)
+    plt.close(fig)
+
+
+def plot_muscles(run, png):
+    t = run.t
+    fig, axes = plt.subplots(7, 3, figsize=(13, 14), sharex=True)
+    fig.suptitle("muscles: stimulation, activation, MTU force (red: right leg, blue dashed: left)")
+    for m, name in enumerate(MUSCLES):
+        for leg in range(2):
+            i = 7 * leg + m
+            ls = "-" if leg == 0 else "--"
+            axes[m, 0].plot(t, run["stim"][:, i], color=LEG_COLORS[leg], ls=ls, lw=0.8)
+            axes[m, 1].plot(t, run["act"][:, i], color=LEG_COLORS[leg], ls=ls, lw=0.8)
+            axes[m, 2].plot(t, run["f_mtu"][:, i], color=LEG_COLORS[leg], ls=ls, lw=0.8)
+        axes[m, 0].set_ylabel(name)
+        for c in range(2):
+            axes[m, c].set_ylim(-0.02, 1.05)
+    for c, title in enumerate(("stimulation S [-]", "activation A [-]", "MTU force [N]")):
+        axes[0, c].set_title(title, fontsize=9)
+        axes[-1, c].set_xlabel("t [s]")
+    for a in axes.flat:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=75)
+    plt.close(fig)
+
+
+_STICK = (("hip_centre", "trunk_com"), ("r_hip", "r_knee"), ("r_knee", "r_ankle"),
+          ("r_ankle", "r_heel"), ("r_heel", "r_ball"), ("r_ball", "r_ankle"),
+          ("l_hip", "l_knee"), ("l_knee", "l_ankle"), ("l_ankle", "l_heel"),
+          ("l_heel", "l_ball"), ("l_ball", "l_ankle"))
+
+
+def plot_sticks(run, png, n_frames=16, eq=None):
+    import mbs
+    eq = eq or mbs.load(run.meta["model"])
+    names = {p for seg in _STICK for p in seg} - {"r_knee", "l_knee"}
+    t = run.t
+    if len(t) == 0:
+        return
+    idx = np.unique(np.linspace(0, len(t) - 1, n_frames).round().astype(int))
+    fig, ax = plt.subplots(figsize=(14, 3.8))
+    x_end = run["waist_pos"][-1, 0]
+    for n, i in enumerate(idx):
+        q, qd = run.q[i], np.zeros(eq.nq)
+        S = eq.all_sensors(q, qd)
+        P = {p: S["P"][eq.point_index(p)][[0, 2]] for p in names}
+        for side in "rl":  # the knee is not a model point
+            P[f"{side}_knee"] = _knee(eq, q, side, P[f"{side}_hip"])
+        frac = n / max(1, len(idx) - 1)
+        for a, b in _STICK:
+            leg = 0 if a.startswith("r") else (1 if a.startswith("l") else None)
+            col = "k" if leg is None else LEG_COLORS[leg]
+            ax.plot([P[a][0], P[b][0]], [P[a][1], P[b][1]], color=col, lw=1.4,
+                    alpha=0.35 + 0.65 * frac)
+        ax.text(P["hip_centre"][0], P["trunk_com"][1] + 0.08, f"{t[i]:.2f}", ha="center",
+                fontsize=7)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlim(min(-0.2, run["waist_pos"][:, 0].min() - 0.2), max(0.4, x_end + 0.3))
+    ax.set_ylim(-0.05, 1.0)
+    ax.set_xlabel("x [m]"), ax.set_ylabel("z [m]")
+    ax.set_title("stick figures (red: right leg, blue: left; labels: t [s])")
+    fig.tight_layout()
+    fig.savefig(png, dpi=85)
+    plt.close(fig)
+
+
+#: hip pitch axis -> knee axis [m] (coman_model.description: 0.1024 + 0.1234)
+THIGH = 0.1024 + 0.1234
+
+
+def _knee(eq, q, side, hip):
+    """Knee centre (x, z): the hip point moved down the thigh, whose pitch from the
+    vertical is FB_R2 + HipSag (all pitch axes along +y; + = thigh backward)."""
+    a = q[eq.joint_index("FB_R2")] + q[eq.joint_index(f"{side.upper()}HipSag")]
+    return hip + THIGH * np.array([-np.sin(a), -np.cos(a)])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Simulate the CoMan walking (GroundWalker, Hill-Geyer "
+                                 "reflex controller, report Table 5.2) and write plots.",
+                                 epilog=__doc__.split("\n\n")[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--t-end", type=float, default=10.0, help="simulated time [s] (default 10)")
+    ap.add_argument("--out", required=True, help="run folder to write (data.npz, meta.json, PNGs)")
+    ap.add_argument("--seed", type=int, default=0, help="stimulation-noise seed (default 0)")
+    ap.add_argument("--no-noise", action="store_true", help="no stimulation noise")
+    ap.add_argument("--params", default=None,
+                    help="reflex parameter JSON (controller.params.save_reflex_params format); "
+                         "default: the report's Table 5.2")
+    ap.add_argument("--dt", type=float, default=5e-4,
+                    help="RK4 step [s] (default 5e-4; must divide the 1 ms controller period)")
+    ap.add_argument("--model", choices=["coman_groundwalker", "coman"], default="coman_groundwalker",
+                    help="robot model (default the 2D GroundWalker; coman: 3D, other joints held at home)")
+    ap.add_argument("--start", choices=["home", "step"], default="home",
+                    help="initial state: home posture at rest (default, what Table 5.2 was optimised "
+                         "for) or 'step' (right leg forward, moving)")
+    ap.add_argument("--initial-speed", type=float, default=None,
+                    help="initial forward speed [m/s] (default 0 for home, 0.4 for step)")
+    ap.add_argument("--hold", type=float, default=0.0,
+                    help="start-up position hold of the sagittal joints [s] (report 3.2.1; default 0)")
+    ap.add_argument("--no-plots", action="store_true", help="write the run folder only")
+    args = ap.parse_args(argv)
+
+    import controller
+    from coman_model.walking import walk, summarize
+    from mbs.dirdyn import SimulationError, simulate
+
+    reflex = None
+    if args.params:
+        try:
+            reflex = controller.load_reflex_params(args.params)
+        except (OSError, controller.ParameterError) as exc:
+            print(f"error: --params {args.params}: {exc}", file=sys.stderr)
+            return 2
+    ratio = 1e-3 / args.dt
+    if args.dt <= 0 or abs(ratio - round(ratio)) > 1e-9:
+        ap.error("--dt must divide the 1 ms controller period (e.g. 5e-4, 2.5e-4, 1e-3)")
+    out = Path(args.out)
+    wall = time.perf_counter()
+    data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,
+                             noise=not args.no_noise, start=args.start,
+                             initial_speed=args.initial_speed, hold=args.hold)
+    save_every = max(1, int(round(0.002 / args.dt)))  # 500 Hz records
+    print(f"walk: {args.model}, t_end {args.t_end} s, dt {args.dt}, seed {args.seed}, "
+          f"noise {'off' if args.no_noise else 'on'}, params "
+          f"{args.params or 'Table 5.2'} (first run compiles for 1-3 min)", flush=True)
+    diverged = None
+    try:
+        run = simulate(data, hooks, t_end=args.t_end, dt=args.dt, save_every=save_every,
+                       out=out, meta=meta)
+    except SimulationError as exc:
+        diverged = str(exc)
+        run = exc.result
+        if run is None or len(run.t) == 0:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        run.save(out)
+    s = summarize(run)
+    m = run.meta
+    fell = m["stop_reason"] != "completed" and diverged is None and m["t_stop"] < args.t_end - 1e-9
+    if diverged:
+        outcome = f"simulation diverged at t = {m['t_stop']:.3f} s"
+    elif fell:
+        outcome = f"fell at t = {m['t_stop']:.3f} s"
+    else:
+        outcome = f"walked {args.t_end:g} s without falling"
+    s.update(outcome=outcome, fell=bool(fell), diverged=diverged, t_stop=m["t_stop"],
+             stop_reason=m["stop_reason"], wall_time=m["wall_time"])
+    (out / "summary.json").write_text(json.dumps({k: v for k, v in s.items() if k != "strike_times"},
+                                                 indent=2) + "\n")
+    print(f"{outcome}: distance {s['distance']:.3f} m, mean speed {s['mean_speed']:.3f} m/s, "
+          f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; "
+          f"loop {m['wall_time']:.1f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
+    if not args.no_plots:
+        pngs = [out / "walk_overview.png", out / "walk_torques.png", out / "walk_muscles.png",
+                out / "walk_sticks.png"]
+        plot_overview(run, pngs[0], s)
+        plot_torques(run, pngs[1])
+        plot_muscles(run, pngs[2])
+        plot_sticks(run, pngs[3], eq=data.eq)
+        print("plots: " + ", ".join(str(p) for p in pngs))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
