@@ -259,11 +259,15 @@ def main(argv=None):
         run.save(out)
     s = summarize(run)
     m = run.meta
-    fell = m["stop_reason"] != "completed" and diverged is None and m["t_stop"] < args.t_end - 1e-9
+    stopped = m["stop_reason"] == "stop condition"
+    z_final = m["final_state"]["q"][data.eq.joint_index("FB_T3")]
+    fell = stopped and z_final < m["fall_z"]
     if diverged:
         outcome = f"simulation diverged at t = {m['t_stop']:.3f} s"
     elif fell:
         outcome = f"fell at t = {m['t_stop']:.3f} s"
+    elif stopped:
+        outcome = f"stopped at t = {m['t_stop']:.3f} s (non-finite controller torque)"
     else:
         outcome = f"walked {args.t_end:g} s without falling"
     s.update(outcome=outcome, fell=bool(fell), diverged=diverged, t_stop=m["t_stop"],
