@@ -1,4 +1,4 @@
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _close_loops(w):
     """Newton-Raphson on h(q) = 0 for q_v, then qd_v from J qd = 0. Returns iterations
     (negative if it did not converge)."""
@@ -40,19 +40,19 @@ def _close_loops(w):
     return it
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _point_kinematics(w):
     if w.flags[F_KIN]:
         point_kinematics(w.q, w.qd, w.params, w.P, w.R, w.V, w.OM)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _link_kinematics(w):
     if w.flags[F_LINK]:
         link_kinematics(w.q, w.qd, w.params, w.Z, w.Zd, w.JZ)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _solve_accelerations(w):
     """M, c, then the reduced equations; fills qdd (all) and Qc. False if M singular."""
     n = w.q.shape[0]
@@ -147,7 +147,7 @@ def _solve_accelerations(w):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _evaluate(t, y, ydot, w):
     """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok)."""
     _load_state(w, y)
@@ -172,7 +172,7 @@ def _evaluate(t, y, ydot, w):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _post_step(t, y, w):
     """Kinematics at the accepted state (no dynamics), then the discrete hooks."""
     _load_state(w, y)
@@ -185,56 +185,54 @@ def _post_step(t, y, w):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always", _nrt=False)
 def _record(k, t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch):
     rec_t[k] = t
-    rec_q[k, :] = w.q
-    rec_qd[k, :] = w.qd
-    rec_qdd[k, :] = w.qdd
-    rec_Qq[k, :] = w.Qq
-    rec_Qc[k, :] = w.Qc
-    rec_ux[k, :] = w.ux
+    for i in range(w.q.shape[0]):  # element loops: a slice copy may allocate a temporary
+        rec_q[k, i] = w.q[i]
+        rec_qd[k, i] = w.qd[i]
+        rec_qdd[k, i] = w.qdd[i]
+        rec_Qq[k, i] = w.Qq[i]
+        rec_Qc[k, i] = w.Qc[i]
+    for i in range(w.ux.shape[0]):
+        rec_ux[k, i] = w.ux[i]
     hook_record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
 
 
-@njit(cache=True)
-def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, k1, k2, k3, k4,
+@njit(cache=True, _nrt=False)
+def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, K,
                w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
     """Advance n_steps fixed steps from global step index step0 (time t0 + step0 dt).
 
-    counter[0]: records written. Returns (status, steps done); status 0 ok, 1 stop
-    hook, 2 loop closure failed, 3 singular mass matrix, >= 10 non-finite state.
+    K: (4, ny) stage derivatives. One call site of _evaluate (inlined): the stages
+    loop over it, which keeps the compiled loop small. counter[0]: records written.
+    Returns (status, steps done); status 0 ok, 1 stop hook, 2 loop closure failed,
+    3 singular mass matrix, >= 10 non-finite state.
     """
+    n_stages = 4 if method == 0 else 1
     for s in range(n_steps):
         step = step0 + s
         t = t0 + step * dt
-        status = _evaluate(t, y, k1, w)
-        if status == 0:
-            status = _first_nonfinite(w, y)
-        if status != 0:
-            return status, s
-        if step % save_every == 0:
-            _record(counter[0], t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch)
-            counter[0] += 1
-        if hook_stop(t, w.q, w.qd, w.ux, w.user):
-            return 1, s
-        if method == 0:
-            _axpy(y, k1, 0.5 * dt, stage)
-            st = _evaluate(t + 0.5 * dt, stage, k2, w)
-            _axpy(y, k2, 0.5 * dt, stage)
-            st = max(st, _evaluate(t + 0.5 * dt, stage, k3, w))
-            _axpy(y, k3, dt, stage)
-            st = max(st, _evaluate(t + dt, stage, k4, w))
-            if st != 0:
-                return st, s
-            _rk4_combine(y, k1, k2, k3, k4, dt)
-        else:
-            _axpy(y, k1, dt, y)
+        for j in range(n_stages):
+            tj = _stage_input(j, t, dt, y, K, stage)
+            status = _evaluate(tj, stage, K[j], w)
+            if j == 0:
+                if status == 0:
+                    status = _first_nonfinite(w, y)
+                if status != 0:
+                    return status, s
+                if step % save_every == 0:
+                    _record(counter[0], t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux,
+                            rec_ch)
+                    counter[0] += 1
+                if hook_stop(t, w.q, w.qd, w.ux, w.user):
+                    return 1, s
+            elif status != 0:
+                return status, s
+        _combine(method, y, K, dt)
         t1 = t0 + (step + 1) * dt
         if _post_step(t1, y, w) != 0:
             return 2, s
         if (step + 1) % ctrl_every == 0:
             hook_controller(t1, w.q, w.qd, w.ux, w.user)
     return 0, n_steps
-
-

@@ -52,7 +52,7 @@ def _noop_cons(q, qd, params, h, Jh, jdqd):
 # ---------------------------------------------------------------------------------------
 # pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
 # ---------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _set_driven(w):
     """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
     for k in range(w.idrv.shape[0]):
@@ -62,7 +62,7 @@ def _set_driven(w):
         w.qdd_c[i] = w.qddc[k]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
     """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
     b = w.point_body[k]
@@ -86,7 +86,7 @@ def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
     w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _clear_forces(w):
     w.Qq[:] = 0.0
     w.frc[:, :] = 0.0
@@ -95,7 +95,7 @@ def _clear_forces(w):
     w.Fl[:] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _apply_point_forces(w):
     for k in range(w.F.shape[0]):
         F = w.F[k]
@@ -103,7 +103,7 @@ def _apply_point_forces(w):
             _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _apply_link_forces(w):
     """Tension Fl pulls point1 toward point2 and point2 toward point1."""
     for k in range(w.Fl.shape[0]):
@@ -117,7 +117,7 @@ def _apply_link_forces(w):
         _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _load_state(w, y):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -127,7 +127,7 @@ def _load_state(w, y):
         w.ux[k] = y[2 * nu + k]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _store_derivative(w, ydot):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -137,23 +137,35 @@ def _store_derivative(w, ydot):
         ydot[2 * nu + k] = w.uxd[k]
 
 
-@njit(cache=True)
-def _axpy(y, k, h, out):
+@njit(cache=True, inline="always")
+def _stage_input(j, t, dt, y, K, stage):
+    """State and time at which RK4 stage j is evaluated (stage 0: y itself, at t)."""
+    if j == 0:
+        for i in range(y.shape[0]):
+            stage[i] = y[i]
+        return t
+    h = dt if j == 3 else 0.5 * dt
     for i in range(y.shape[0]):
-        out[i] = y[i] + h * k[i]
+        stage[i] = y[i] + h * K[j - 1, i]
+    return t + h
 
 
-@njit(cache=True)
-def _rk4_combine(y, k1, k2, k3, k4, dt):
+@njit(cache=True, inline="always")
+def _combine(method, y, K, dt):
+    """y <- y + dt/6 (k1 + 2 k2 + 2 k3 + k4) (RK4) or y + dt k1 (Euler)."""
+    if method == 1:
+        for i in range(y.shape[0]):
+            y[i] += dt * K[0, i]
+        return
     h = dt / 6.0
     for i in range(y.shape[0]):
-        y[i] += h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        y[i] += h * (K[0, i] + 2.0 * K[1, i] + 2.0 * K[2, i] + K[3, i])
 
 
 # ---------------------------------------------------------------------------------------
 # compiled evaluation and loop
 # ---------------------------------------------------------------------------------------
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _first_nonfinite(w, y):
     """0 if the state is finite, else a code of the first non-finite quantity."""
     for i in range(y.shape[0]):
@@ -208,37 +220,30 @@ def _post_step_py(t, y, mod, hk, w):
     return 0
 
 
-def _run_steps_py(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, k1, k2, k3, k4,
+def _run_steps_py(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, K,
                   mod, hk, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
+    """The compiled _run_steps of the loop template, with Python hooks: same order."""
+    recs = (rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch)
+    n_stages = 4 if method == 0 else 1
     for s in range(n_steps):
         step = step0 + s
         t = t0 + step * dt
-        status = _evaluate_py(t, y, k1, mod, hk, w)
-        if status == 0:
-            status = _first_nonfinite(w, y)
-        if status != 0:
-            return status, s
-        if step % save_every == 0:
-            k = counter[0]
-            rec_t[k] = t
-            rec_q[k], rec_qd[k], rec_qdd[k] = w.q, w.qd, w.qdd
-            rec_Qq[k], rec_Qc[k], rec_ux[k] = w.Qq, w.Qc, w.ux
-            hk.record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
-            counter[0] += 1
-        if hk.stop(t, w.q, w.qd, w.ux, w.user):
-            return 1, s
-        if method == 0:
-            _axpy(y, k1, 0.5 * dt, stage)
-            st = _evaluate_py(t + 0.5 * dt, stage, k2, mod, hk, w)
-            _axpy(y, k2, 0.5 * dt, stage)
-            st = max(st, _evaluate_py(t + 0.5 * dt, stage, k3, mod, hk, w))
-            _axpy(y, k3, dt, stage)
-            st = max(st, _evaluate_py(t + dt, stage, k4, mod, hk, w))
-            if st != 0:
-                return st, s
-            _rk4_combine(y, k1, k2, k3, k4, dt)
-        else:
-            _axpy(y, k1, dt, y)
+        for j in range(n_stages):
+            tj = _stage_input(j, t, dt, y, K, stage)
+            status = _evaluate_py(tj, stage, K[j], mod, hk, w)
+            if j == 0:
+                if status == 0:
+                    status = _first_nonfinite(w, y)
+                if status != 0:
+                    return status, s
+                if step % save_every == 0:
+                    _record_py(int(counter[0]), t, w, hk, recs)
+                    counter[0] += 1
+                if hk.stop(t, w.q, w.qd, w.ux, w.user):
+                    return 1, s
+            elif status != 0:
+                return status, s
+        _combine(method, y, K, dt)
         t1 = t0 + (step + 1) * dt
         if _post_step_py(t1, y, mod, hk, w) != 0:
             return 2, s
@@ -301,8 +306,8 @@ cache the compiled loop across processes. Do not edit: it is rewritten when need
 from numba import njit
 
 from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
-                        _apply_point_forces, _axpy, _clear_forces, _first_nonfinite,
-                        _load_state, _rk4_combine, _set_driven, _store_derivative)
+                        _apply_point_forces, _clear_forces, _combine, _first_nonfinite,
+                        _load_state, _set_driven, _stage_input, _store_derivative)
 from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
 '''
 
@@ -315,13 +320,37 @@ def _import_line(func, alias):
     return f"from {module} import {name} as {alias}\n"
 
 
+def _own_modules(roots):
+    """The modules the hooks depend on, outside the standard library and site-packages:
+    the roots and, recursively, the modules of the functions and modules they reference."""
+    import sys
+    import sysconfig
+    import types
+    skip = tuple({sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"],
+                  sysconfig.get_paths()["platlib"]})
+    seen, todo = {}, list(roots)
+    while todo:
+        m = todo.pop()
+        path = getattr(m, "__file__", None)
+        if m is None or m.__name__ in seen or not path or path.startswith(skip):
+            continue
+        seen[m.__name__] = m
+        for value in vars(m).values():
+            if isinstance(value, types.ModuleType):
+                todo.append(value)
+            else:
+                name = getattr(getattr(value, "py_func", value), "__module__", None)
+                if isinstance(name, str) and name in sys.modules:
+                    todo.append(sys.modules[name])
+    return list(seen.values())
+
+
 def _source_stamp(modules) -> str:
     import hashlib
     digest = hashlib.sha1()
-    for m in sorted(set(modules), key=lambda m: m.__name__):
-        path = getattr(m, "__file__", None)
-        if path:
-            digest.update(open(path, "rb").read())
+    for m in sorted(_own_modules(modules), key=lambda m: m.__name__):
+        digest.update(m.__name__.encode())
+        digest.update(open(m.__file__, "rb").read())
     return digest.hexdigest()[:16]
 
 
@@ -503,20 +532,20 @@ def _nonfinite_detail(eq, w, y):
 def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, ctrl_every,
                 integrator, rec, counter, progress, chunk_steps, t_origin, step0):
     method = 0 if integrator == "rk4" else 1
-    stage, k1, k2, k3, k4 = (np.zeros_like(y) for _ in range(5))
+    stage, K = np.zeros_like(y), np.zeros((4, y.size))
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
     if compiled:
         def run(first, n):
             return mod._run_steps(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
-                                  k1, k2, k3, k4, w, *recs, counter)
+                                  K, w, *recs, counter)
         post = lambda t: mod._post_step(t, y, w)  # noqa: E731
-        evaluate = lambda t: mod._evaluate(t, y, k1, w)  # noqa: E731
+        evaluate = lambda t: mod._evaluate(t, y, K[0], w)  # noqa: E731
     else:
         def run(first, n):
             return _run_steps_py(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
-                                 k1, k2, k3, k4, mod, hk, w, *recs, counter)
+                                 K, mod, hk, w, *recs, counter)
         post = lambda t: _post_step_py(t, y, mod, hk, w)  # noqa: E731
-        evaluate = lambda t: _evaluate_py(t, y, k1, mod, hk, w)  # noqa: E731
+        evaluate = lambda t: _evaluate_py(t, y, K[0], mod, hk, w)  # noqa: E731
     # discrete state at the start: kinematics, step_update, controller at t0
     t_start = t_origin + step0 * dt
     if post(t_start) != 0:

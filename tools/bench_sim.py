@@ -1,0 +1,150 @@
+#!/usr/bin/env python
+"""Simulator benchmark: wall time and real-time factor of 15 s at 0.5 ms RK4.
+
+Cases (one run, same machine): the 9-coordinate planar GroundWalker tree with two
+point contacts per foot, and the 29-coordinate floating-base CoMan tree with contact
+at its sole corners; each with numba hooks (the whole loop compiled) and with the
+same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
+time per step minus 4 x the cost of one evaluation's dynamics (M, c, point
+kinematics, tree solve) measured alone in a compiled loop.
+
+    python tools/bench_sim.py                # everything (the 3D model compiles ~1 min cold)
+    python tools/bench_sim.py --cases planar --t-end 5
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import mbs  # noqa: E402
+from mbs.data import MbsData  # noqa: E402
+from mbs.dirdyn import simulate  # noqa: E402
+from mbs.hooks import Hooks  # noqa: E402
+from mbs.linalg import ltl_factor, ltl_solve  # noqa: E402
+
+
+@njit(cache=True)
+def penalty_contact(t, P, R, V, OM, ux, user, F):
+    """Vertical spring-damper and viscous friction at the points listed in user[2:]
+    (a stand-in for the ground contact, stable at 0.5 ms)."""
+    k, c = user[0], user[1]
+    for j in range(2, user.shape[0]):
+        i = int(user[j])
+        pen = -P[i, 2]
+        if pen > 0.0:
+            fz = k * pen - c * V[i, 2]
+            if fz < 0.0:
+                fz = 0.0
+            F[i, 0] = -0.05 * c * V[i, 0]
+            F[i, 1] = -0.05 * c * V[i, 1]
+            F[i, 2] = fz
+
+
+@njit(cache=True)
+def joint_pd(t, q, qd, ux, user, Qq):
+    """Stiff PD on the actuated joints (all but the first 6 floating-base ones, or 3 in 2D)."""
+    n0 = 3 if q.shape[0] < 12 else 6
+    for i in range(n0, q.shape[0]):
+        Qq[i] = -300.0 * q[i] - 1.0 * qd[i]
+
+
+@njit(cache=True)
+def _dynamics_loop(mm, nl, pk, n, q, qd, params, M, c, frc, trq, P, R, V, OM, parent, x):
+    for _ in range(n):
+        pk(q, qd, params, P, R, V, OM)
+        mm(q, params, M)
+        nl(q, qd, frc, trq, params, c)
+        for i in range(q.shape[0]):
+            x[i] = -c[i]
+        ltl_factor(M, parent, q.shape[0])
+        ltl_solve(M, parent, q.shape[0], x)
+
+
+def dynamics_cost(eq, repeat=20000):
+    """Seconds per (point kinematics + M + c + tree solve), compiled loop."""
+    m = eq.compiled
+    q, qd = eq.q0.copy(), np.zeros(eq.nq)
+    args = (m.mass_matrix, m.nonlinear_terms, m.point_kinematics)
+    arrays = (q, qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
+              np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
+              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), eq.parent, np.zeros(eq.nq))
+    _dynamics_loop(*args, 10, *arrays)
+    best = np.inf
+    for _ in range(5):
+        t = time.perf_counter()
+        _dynamics_loop(*args, repeat, *arrays)
+        best = min(best, (time.perf_counter() - t) / repeat)
+    return best
+
+
+CASES = {
+    "planar": ("coman_groundwalker", ["r_heel", "r_ball", "l_heel", "l_ball"]),
+    "3d": ("coman", [f"{s}_sole_{a}_{b}" for s in "rl" for a in ("front", "back") for b in ("left", "right")]),
+}
+
+
+def run_case(name, t_end, dt, python_hooks):
+    model, points = CASES[name]
+    eq = mbs.load(model)
+    idx = [eq.point_index(p) for p in points]
+    data = MbsData(eq)
+    if "FB_T3" in eq.joints:
+        data.set(FB_T3=eq.q0[eq.joint_index("FB_T3")] + 0.002)
+    user = np.array([5e4, 500.0] + idx, dtype=float)
+    jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
+    hooks = Hooks(joint_forces=jf, ext_forces=ef, user=user)
+    simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)  # compile / warm up
+    wall = time.perf_counter()
+    run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
+    wall = time.perf_counter() - wall
+    steps = run.meta["steps"]
+    return eq, wall, steps, run
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
+    ap.add_argument("--t-end", type=float, default=15.0, help="simulated seconds (default 15)")
+    ap.add_argument("--dt", type=float, default=5e-4)
+    ap.add_argument("--python-t-end", type=float, default=1.0,
+                    help="simulated seconds for the Python-hook runs (scaled to --t-end in the table)")
+    ap.add_argument("--json", metavar="FILE")
+    args = ap.parse_args(argv)
+    rows = []
+    for case in args.cases:
+        eq, wall, steps, run = run_case(case, args.t_end, args.dt, python_hooks=False)
+        per_eval = dynamics_cost(eq)
+        overhead = wall / steps - 4 * per_eval
+        _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, python_hooks=True)
+        scale = steps / steps_py
+        rows.append(dict(case=case, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
+                         wall_numba=wall, rtf_numba=args.t_end / wall, wall_python=wall_py * scale,
+                         rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
+                         step_us=wall / steps * 1e6, loop_overhead_us=overhead * 1e6,
+                         final_height=float(run.q[-1, eq.joint_index("FB_T3")])))
+    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
+    print(f"\n15 s-type runs: t_end = {args.t_end} s, dt = {args.dt * 1e3:g} ms RK4 "
+          f"(Python-hook runs: {args.python_t_end} s, scaled)\n")
+    print("| case | nq | numba hooks wall [s] | real-time factor | Python hooks wall [s] | "
+          "real-time factor | ratio | one evaluation's dynamics [us] | RK4 step [us] | "
+          "loop overhead per step [us] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for r in rows:
+        print(f"| {r['case']} ({r['model']}) | {r['nq']} | {r['wall_numba']:.3f} | {r['rtf_numba']:.0f} | "
+              f"{r['wall_python']:.1f} | {r['rtf_python']:.2f} | {r['wall_python'] / r['wall_numba']:.0f}x | "
+              f"{r['dynamics_us']:.2f} | {r['step_us']:.2f} | {r['loop_overhead_us']:.2f} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
+if __name__ == "__main__":
+    main()
