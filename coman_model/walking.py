@@ -193,8 +193,12 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     return data, hooks, meta
 
 
-def summarize(run):
-    """Walking figures of a Run: distance, time, mean speed, steps (heel strikes)."""
+def summarize(run, min_stance=0.05, min_swing=0.05):
+    """Walking figures of a Run: duration, distance and mean speed of the waist, foot
+    strikes (swing -> stance transitions of the controller's stance flag, debounced:
+    the foot must have been in swing >= min_swing and stays in stance >= min_stance
+    [s]), step length (median forward distance between successive strikes of
+    alternate feet, measured at the striking foot's sole)."""
     t = run.t
     x = run["waist_pos"][:, 0]
     z = run["waist_pos"][:, 2]
@@ -202,16 +206,39 @@ def summarize(run):
     strikes = []
     for leg in range(2):
         on = st[:, leg] > 0.5
-        idx = np.flatnonzero(on[1:] & ~on[:-1]) + 1
-        strikes += [(t[i], leg, i) for i in idx]
+        edges = np.flatnonzero(np.diff(on.astype(int)))
+        # runs of constant state
+        starts = np.r_[0, edges + 1]
+        ends = np.r_[edges + 1, len(on)]
+        last_swing_ok = False
+        for a, b in zip(starts, ends):
+            dur = t[min(b, len(t) - 1)] - t[a]
+            if not on[a]:
+                last_swing_ok = dur >= min_swing
+            elif a > 0 and last_swing_ok and (dur >= min_stance or b == len(on)):
+                strikes.append((float(t[a]), leg, int(a)))
+                last_swing_ok = False
     strikes.sort()
-    foot_x = []
-    for ti, leg, i in strikes:
-        foot_x.append(float(x[i]))
-    step_len = float(np.median(np.diff(foot_x))) if len(foot_x) >= 3 else float("nan")
+    step_len = float("nan")
+    if len(strikes) >= 2 and "q" in dir(run):
+        eq = None
+        try:
+            import mbs
+            eq = mbs.load(run.meta["model"])
+        except Exception:  # noqa: BLE001 - summary without the model
+            eq = None
+        if eq is not None:
+            xs = []
+            for ti, leg, i in strikes:
+                S = eq.all_sensors(run.q[i], np.zeros(eq.nq))
+                xs.append((leg, float(S["P"][eq.point_index(("r_sole", "l_sole")[leg])][0])))
+            d = [b[1] - a[1] for a, b in zip(xs[:-1], xs[1:]) if a[0] != b[0]]
+            if d:
+                step_len = float(np.median(d))
     dur = float(t[-1] - t[0]) if t.size else 0.0
     dist = float(x[-1] - x[0]) if t.size else 0.0
     return dict(duration=dur, distance=dist, mean_speed=dist / dur if dur > 0 else 0.0,
                 n_strikes=len(strikes), step_length=step_len,
                 min_waist_z=float(z.min()) if t.size else float("nan"),
-                strike_times=[float(s[0]) for s in strikes])
+                strike_times=[s[0] for s in strikes],
+                strike_legs=["right" if s[1] == 0 else "left" for s in strikes])

@@ -151,7 +151,10 @@ _STICK = (("hip_centre", "trunk_com"), ("r_hip", "r_knee"), ("r_knee", "r_ankle"
           ("l_heel", "l_ball"), ("l_ball", "l_ankle"))
 
 
-def plot_sticks(run, png, n_frames=16, eq=None):
+def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
+    """Snapshot strip: n_frames postures evenly spaced in time, each drawn in its own
+    slot (shifted so its waist sits at slot centre; label: t and the real waist x), and
+    a second panel with every posture at its true x."""
     import mbs
     eq = eq or mbs.load(run.meta["model"])
     names = {p for seg in _STICK for p in seg} - {"r_knee", "l_knee"}
@@ -159,28 +162,36 @@ def plot_sticks(run, png, n_frames=16, eq=None):
     if len(t) == 0:
         return
     idx = np.unique(np.linspace(0, len(t) - 1, n_frames).round().astype(int))
-    fig, ax = plt.subplots(figsize=(14, 3.8))
-    x_end = run["waist_pos"][-1, 0]
+    fig, (ax, axt) = plt.subplots(2, 1, figsize=(15, 6.5),
+                                  gridspec_kw=dict(height_ratios=(1.0, 1.0)))
     for n, i in enumerate(idx):
-        q, qd = run.q[i], np.zeros(eq.nq)
-        S = eq.all_sensors(q, qd)
+        q = run.q[i]
+        S = eq.all_sensors(q, np.zeros(eq.nq))
         P = {p: S["P"][eq.point_index(p)][[0, 2]] for p in names}
         for side in "rl":  # the knee is not a model point
             P[f"{side}_knee"] = _knee(eq, q, side, P[f"{side}_hip"])
+        x_w = P["hip_centre"][0]
         frac = n / max(1, len(idx) - 1)
-        for a, b in _STICK:
-            leg = 0 if a.startswith("r") else (1 if a.startswith("l") else None)
-            col = "k" if leg is None else LEG_COLORS[leg]
-            ax.plot([P[a][0], P[b][0]], [P[a][1], P[b][1]], color=col, lw=1.4,
-                    alpha=0.35 + 0.65 * frac)
-        ax.text(P["hip_centre"][0], P["trunk_com"][1] + 0.08, f"{t[i]:.2f}", ha="center",
-                fontsize=7)
-    ax.axhline(0.0, color="k", lw=0.8)
+        for axis, dx, alpha in ((ax, n * spacing - x_w, 1.0), (axt, 0.0, 0.3 + 0.7 * frac)):
+            for a, b in _STICK:
+                leg = 0 if a.startswith("r") else (1 if a.startswith("l") else None)
+                col = "k" if leg is None else LEG_COLORS[leg]
+                axis.plot([P[a][0] + dx, P[b][0] + dx], [P[a][1], P[b][1]], color=col,
+                          lw=1.5, alpha=alpha)
+        ax.plot([n * spacing - 0.2, n * spacing + 0.2], [0, 0], color="k", lw=0.8)
+        ax.text(n * spacing, 0.93, f"t={t[i]:.2f}\nx={x_w:.2f}", ha="center", fontsize=7)
     ax.set_aspect("equal")
-    ax.set_xlim(min(-0.2, run["waist_pos"][:, 0].min() - 0.2), max(0.4, x_end + 0.3))
-    ax.set_ylim(-0.05, 1.0)
-    ax.set_xlabel("x [m]"), ax.set_ylabel("z [m]")
-    ax.set_title("stick figures (red: right leg, blue: left; labels: t [s])")
+    ax.set_xlim(-0.3, (len(idx) - 1) * spacing + 0.3)
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_xticks([]), ax.set_ylabel("z [m]")
+    ax.set_title("gait snapshots (red: right leg, blue: left leg; t [s], waist x [m])", fontsize=9)
+    axt.axhline(0.0, color="k", lw=0.8)
+    axt.set_aspect("equal")
+    xw = run["waist_pos"][:, 0]
+    axt.set_xlim(xw.min() - 0.3, xw.max() + 0.4)
+    axt.set_ylim(-0.05, 1.0)
+    axt.set_xlabel("x [m]"), axt.set_ylabel("z [m]")
+    axt.set_title("the same postures at their true forward position (later = darker)", fontsize=9)
     fig.tight_layout()
     fig.savefig(png, dpi=85)
     plt.close(fig)
