@@ -233,7 +233,12 @@ class GeneratedModel:
         k = self.point_index(point)
         return {key: val[k] for key, val in self.all_sensors(q, qd, params).items()}
 
+    def _require(self, function, what):
+        if not hasattr(self.compiled, function):
+            raise ModelError(f"model '{self.name}' has no {what}, so no {function} was generated")
+
     def link_kinematics(self, q, qd, params=None):
+        self._require("link_kinematics", "links")
         nl = len(self.meta["links"])
         Z, Zd, JZ = np.zeros(nl), np.zeros(nl), np.zeros((nl, self.nq))
         self.compiled.link_kinematics(np.asarray(q, float), np.asarray(qd, float),
@@ -241,6 +246,7 @@ class GeneratedModel:
         return Z, Zd, JZ
 
     def constraints(self, q, qd, params=None):
+        self._require("constraints", "constraints")
         h, J, jd = np.zeros(self.nh), np.zeros((self.nh, self.nq)), np.zeros(self.nh)
         self.compiled.constraints(np.asarray(q, float), np.asarray(qd, float),
                                   self._p(params), h, J, jd)
