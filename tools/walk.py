@@ -14,6 +14,7 @@ and PNG plots:
   walk_torques.png    controller torque references vs SEA (spring) torques per joint
   walk_muscles.png    stimulations, activations and MTU forces of the 14 muscles
   walk_sticks.png     stick-figure snapshot strip of the gait
+  plot.png            the generic run plot of tools/plot_run.py
 
 The run stops when the waist falls below 0.35 m (report Table 5.1): the tool then
 reports "fell at t = ..." and still writes the plots; the exit status is 0 either way
@@ -295,6 +296,8 @@ def main(argv=None):
         plot_torques(run, pngs[1])
         plot_muscles(run, pngs[2])
         plot_sticks(run, pngs[3], eq=data.eq)
+        from plot_run import plot_run  # tools/ is on sys.path as the script folder
+        pngs.append(plot_run(out, out / "plot.png"))  # the generic run plot
         print("plots: " + ", ".join(str(p) for p in pngs))
     return 0
 
