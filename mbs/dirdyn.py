@@ -184,75 +184,6 @@ def _first_nonfinite(w, y):
 
 
 # ---------------------------------------------------------------------------------------
-# the same evaluation and loop with plain Python hooks (same compiled pieces, same order)
-# ---------------------------------------------------------------------------------------
-def _evaluate_py(t, y, ydot, mod, hk, w):
-    _load_state(w, y)
-    hk.driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    _set_driven(w)
-    if mod._close_loops(w) < 0:
-        return 2
-    _clear_forces(w)
-    mod._point_kinematics(w)
-    if w.flags[F_EXT]:
-        hk.ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
-        _apply_point_forces(w)
-    if w.flags[F_LINK]:
-        mod._link_kinematics(w)
-        hk.link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
-        _apply_link_forces(w)
-    hk.joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
-    if not mod._solve_accelerations(w):
-        return 3
-    hk.derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
-    _store_derivative(w, ydot)
-    return 0
-
-
-def _post_step_py(t, y, mod, hk, w):
-    _load_state(w, y)
-    hk.driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    _set_driven(w)
-    if mod._close_loops(w) < 0:
-        return 2
-    mod._point_kinematics(w)
-    hk.step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
-    return 0
-
-
-def _run_steps_py(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, K,
-                  mod, hk, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
-    """The compiled _run_steps of the loop template, with Python hooks: same order."""
-    recs = (rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch)
-    n_stages = 4 if method == 0 else 1
-    for s in range(n_steps):
-        step = step0 + s
-        t = t0 + step * dt
-        for j in range(n_stages):
-            tj = _stage_input(j, t, dt, y, K, stage)
-            status = _evaluate_py(tj, stage, K[j], mod, hk, w)
-            if j == 0:
-                if status == 0:
-                    status = _first_nonfinite(w, y)
-                if status != 0:
-                    return status, s
-                if step % save_every == 0:
-                    _record_py(int(counter[0]), t, w, hk, recs)
-                    counter[0] += 1
-                if hk.stop(t, w.q, w.qd, w.ux, w.user):
-                    return 1, s
-            elif status != 0:
-                return status, s
-        _combine(method, y, K, dt)
-        t1 = t0 + (step + 1) * dt
-        if _post_step_py(t1, y, mod, hk, w) != 0:
-            return 2, s
-        if (step + 1) % ctrl_every == 0:
-            hk.controller(t1, w.q, w.qd, w.ux, w.user)
-    return 0, n_steps
-
-
-# ---------------------------------------------------------------------------------------
 # set-up and driver
 # ---------------------------------------------------------------------------------------
 class SimulationError(RuntimeError):
@@ -394,6 +325,22 @@ def loop_module(eq, hooks: Hooks):
     return module
 
 
+COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_solve_accelerations")
+
+
+def python_loop(mod, hooks: Hooks):
+    """The loop template run as plain Python with the (Python) hooks: the same code and
+    order as the compiled loop; the hook-free pieces are the compiled ones of `mod`."""
+    import types
+    namespace = {"njit": lambda *a, **k: (lambda f: f)}
+    exec(compile(mod.__loader__.get_source(mod.__name__).replace("from numba import njit\n", ""),
+                 mod.__file__, "exec"), namespace)
+    namespace.update({name: getattr(mod, name) for name in COMPILED_PIECES})
+    namespace.update({f"hook_{k}": f for k, f in hooks.resolved().items()})
+    return types.SimpleNamespace(**{k: namespace[k] for k in ("_run_steps", "_post_step",
+                                                              "_evaluate", "_record")})
+
+
 def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
     eq = data.eq
     n, npt, nb = eq.nq, eq.npt, eq.nbody
@@ -452,9 +399,12 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     hooks = hooks or Hooks()
     eq = data.eq
     w = make_work(data, hooks)
-    mod = loop_module(eq, hooks)
     hk = HookSet(**hooks.resolved())
     compiled = hooks.compiled if python_hooks is None else not python_hooks
+    # Python hooks run in the template executed as Python; the compiled module then only
+    # provides the hook-free pieces, so it is built with the default hooks
+    mod = loop_module(eq, hooks if compiled else Hooks())
+    loop = mod if compiled else python_loop(mod, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
         t_origin, step0 = data.t_origin, data.step
     else:
@@ -482,11 +432,11 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
                 driven=[eq.joints[i] for i in w.idrv], **(meta or {}))
     wall = time.perf_counter()
     if integrator in ("rk4", "euler"):
-        status, steps = _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every,
+        status, steps = _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every,
                                     ctrl_every, integrator, rec, counter, progress, chunk_steps,
                                     t_origin, step0)
     else:
-        status, steps = _variable_step(data, w, mod, hk, compiled, y, n_steps, dt, save_every,
+        status, steps = _variable_step(data, w, loop, y, n_steps, dt, save_every,
                                        integrator, rec, counter, rtol, atol)
     info["wall_time"] = time.perf_counter() - wall
     k = int(counter[0])
@@ -529,26 +479,14 @@ def _nonfinite_detail(eq, w, y):
     return ""
 
 
-def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, ctrl_every,
+def _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every, ctrl_every,
                 integrator, rec, counter, progress, chunk_steps, t_origin, step0):
     method = 0 if integrator == "rk4" else 1
     stage, K = np.zeros_like(y), np.zeros((4, y.size))
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
-    if compiled:
-        def run(first, n):
-            return mod._run_steps(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
-                                  K, w, *recs, counter)
-        post = lambda t: mod._post_step(t, y, w)  # noqa: E731
-        evaluate = lambda t: mod._evaluate(t, y, K[0], w)  # noqa: E731
-    else:
-        def run(first, n):
-            return _run_steps_py(t_origin, dt, first, n, method, save_every, ctrl_every, y, stage,
-                                 K, mod, hk, w, *recs, counter)
-        post = lambda t: _post_step_py(t, y, mod, hk, w)  # noqa: E731
-        evaluate = lambda t: _evaluate_py(t, y, K[0], mod, hk, w)  # noqa: E731
     # discrete state at the start: kinematics, step_update, controller at t0
     t_start = t_origin + step0 * dt
-    if post(t_start) != 0:
+    if loop._post_step(t_start, y, w) != 0:
         return 2, 0
     if step0 % ctrl_every == 0:
         hk.controller(t_start, w.q, w.qd, w.ux, w.user)
@@ -556,7 +494,9 @@ def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, c
     done = 0
     try:
         while done < n_steps:
-            status, steps = run(step0 + done, min(chunk_steps, n_steps - done))
+            status, steps = loop._run_steps(t_origin, dt, step0 + done, min(chunk_steps, n_steps - done),
+                                            method, save_every, ctrl_every, y, stage, K, w, *recs,
+                                            counter)
             done += steps
             if bar is not None:
                 bar.update(steps)
@@ -565,23 +505,15 @@ def _fixed_step(data, hooks, w, mod, hk, compiled, y, n_steps, dt, save_every, c
         # the final state is recorded too (evaluated for its accelerations)
         if (step0 + done) % save_every == 0 and counter[0] < rec["t"].shape[0]:
             t = t_origin + (step0 + done) * dt
-            status = evaluate(t) or _first_nonfinite(w, y)
+            status = loop._evaluate(t, y, K[0], w) or _first_nonfinite(w, y)
             if status != 0:
                 return status, done
-            _record_py(int(counter[0]), t, w, hk, recs)
+            loop._record(int(counter[0]), t, w, *recs)
             counter[0] += 1
         return 0, done
     finally:
         if bar is not None:
             bar.close()
-
-
-def _record_py(k, t, w, hk, recs):
-    rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch = recs
-    rec_t[k] = t
-    rec_q[k], rec_qd[k], rec_qdd[k] = w.q, w.qd, w.qdd
-    rec_Qq[k], rec_Qc[k], rec_ux[k] = w.Qq, w.Qc, w.ux
-    hk.record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
 
 
 def _progress_bar(progress, n_steps, dt):
@@ -595,15 +527,11 @@ def _progress_bar(progress, n_steps, dt):
                 postfix={"sim s": n_steps * dt})
 
 
-def _variable_step(data, w, mod, hk, compiled, y0, n_steps, dt, save_every, method, rec, counter,
-                   rtol, atol):
+def _variable_step(data, w, loop, y0, n_steps, dt, save_every, method, rec, counter, rtol, atol):
     from scipy.integrate import solve_ivp
-    if compiled:
-        def ev(t, y, ydot):
-            return mod._evaluate(t, y, ydot, w)
-    else:
-        def ev(t, y, ydot):
-            return _evaluate_py(t, y, ydot, mod, hk, w)
+
+    def ev(t, y, ydot):
+        return loop._evaluate(t, y, ydot, w)
     ydot = np.zeros_like(y0)
     state = {"status": 0}
 
@@ -622,8 +550,8 @@ def _variable_step(data, w, mod, hk, compiled, y0, n_steps, dt, save_every, meth
     for k in range(sol.y.shape[1]):
         yk = np.ascontiguousarray(sol.y[:, k])
         ev(sol.t[k], yk, ydot)
-        _record_py(k, sol.t[k], w, hk, (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"],
-                                        rec["Qc"], rec["ux"], rec["ch"]))
+        loop._record(k, sol.t[k], w, rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"],
+                     rec["Qc"], rec["ux"], rec["ch"])
     counter[0] = sol.y.shape[1]
     y0[:] = sol.y[:, -1] if sol.y.shape[1] else y0
     return state["status"], int(round((sol.t[-1] - data.t) / dt)) if sol.t.size else 0

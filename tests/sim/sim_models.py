@@ -65,59 +65,74 @@ def linked_pendulum(name="sim_link"):
 
 
 # ---- hooks ---------------------------------------------------------------------------
+# One hook set for every test: the behaviour is chosen by entries of `user`, so that all
+# tests on a model share one compiled loop (numba compiles one loop per model and hooks).
+U_K, U_D, U_EXPLODE, U_LINK_K, U_LINK_Z0, U_DRIVE_W, U_STOP, U_STOP_ON, U_HOLD, U_COUNT = range(10)
+N_USER = 10
+
+
+def user(**values):
+    """The user array with named entries set: user(K=2.0, STOP_ON=1, STOP=0.0)."""
+    u = np.zeros(N_USER)
+    u[U_EXPLODE] = np.inf
+    for k, v in values.items():
+        u[globals()[f"U_{k}"]] = v
+    return u
+
+
 @njit(cache=True)
-def joint_springs(t, q, qd, ux, user, Qq):
+def joint_forces(t, q, qd, ux, user, Qq):
     for i in range(q.shape[0]):
-        Qq[i] = -user[0] * q[i] - user[1] * qd[i]
-
-
-@njit(cache=True)
-def link_spring(t, Z, Zd, ux, user, Fl):
-    for k in range(Z.shape[0]):
-        Fl[k] = user[0] * (Z[k] - user[1])
-
-
-def link_spring_py(t, Z, Zd, ux, user, Fl):
-    for k in range(Z.shape[0]):
-        Fl[k] = user[0] * (Z[k] - user[1])
-
-
-def joint_springs_py(t, q, qd, ux, user, Qq):
-    for i in range(q.shape[0]):
-        Qq[i] = -user[0] * q[i] - user[1] * qd[i]
-
-
-@njit(cache=True)
-def drive_first_joint(t, user, qc, qdc, qddc):
-    w = user[0]
-    qc[0] = 0.4 * np.sin(w * t)
-    qdc[0] = 0.4 * w * np.cos(w * t)
-    qddc[0] = -0.4 * w * w * np.sin(w * t)
-
-
-@njit(cache=True)
-def stop_when_first_below(t, q, qd, ux, user):
-    return q[0] < user[0]
-
-
-@njit(cache=True)
-def explode_after(t, q, qd, ux, user, Qq):
-    if t >= user[0]:
+        Qq[i] = -user[U_K] * q[i] - user[U_D] * qd[i]
+    if t >= user[U_EXPLODE]:
         Qq[0] = np.nan
 
 
 @njit(cache=True)
-def record_tip_height(t, q, qd, ux, user, row):
+def link_forces(t, Z, Zd, ux, user, Fl):
+    for k in range(Z.shape[0]):
+        Fl[k] = user[U_LINK_K] * (Z[k] - user[U_LINK_Z0])
+
+
+@njit(cache=True)
+def driven_joints(t, user, qc, qdc, qddc):
+    w = user[U_DRIVE_W]
+    for k in range(qc.shape[0]):
+        qc[k] = 0.4 * np.sin(w * t)
+        qdc[k] = 0.4 * w * np.cos(w * t)
+        qddc[k] = -0.4 * w * w * np.sin(w * t)
+
+
+@njit(cache=True)
+def stop(t, q, qd, ux, user):
+    return user[U_STOP_ON] > 0.0 and q[0] < user[U_STOP]
+
+
+@njit(cache=True)
+def record(t, q, qd, ux, user, row):
     row[0] = t
     row[1] = q[0] + q[1]
 
 
 @njit(cache=True)
-def first_order_lag(t, q, qd, ux, user, uxd):
-    uxd[0] = (q[0] - ux[0]) / 0.05
+def derivatives(t, q, qd, ux, user, uxd):
+    for k in range(ux.shape[0]):
+        uxd[k] = (q[0] - ux[k]) / 0.05
 
 
 @njit(cache=True)
-def sample_and_hold(t, q, qd, ux, user):
-    user[2] = q[0]
-    user[3] += 1.0
+def controller(t, q, qd, ux, user):
+    user[U_HOLD] = q[0]
+    user[U_COUNT] += 1.0
+
+
+HOOKS = dict(joint_forces=joint_forces, link_forces=link_forces, driven_joints=driven_joints,
+             stop=stop, record=record, derivatives=derivatives, controller=controller)
+CHANNELS = {"time_copy": 1, "sum": 1}
+
+
+def hooks(u, python=False, **options):
+    """The test hook set (numba functions, or the same code as plain Python)."""
+    from mbs.hooks import Hooks
+    fns = {k: (f.py_func if python else f) for k, f in HOOKS.items()}
+    return Hooks(**fns, user=u, channels=CHANNELS, **options)

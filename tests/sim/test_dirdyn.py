@@ -5,7 +5,6 @@ import pytest
 
 from mbs.data import MbsData
 from mbs.dirdyn import SimulationError, simulate
-from mbs.hooks import Hooks
 from mbs.results import load_run, load_state, save_state, state_at
 
 import sim_models as sm
@@ -27,12 +26,13 @@ def test_energy_conservation_rk4(load):
     """RK4's local error is O(dt^5): with the tree's fastest motion near 10 rad/s and
     dt = 1 ms, (w dt)^4 ~ 1e-8 per unit time, so 3 s may drift ~1e-7 relative, far above
     round-off; a wrong force term (e.g. a missing Coriolis term) drifts by percent."""
-    eq = load(sm.spatial_tree())
+    eq = load(sm.spatial_tree("sim_tree_locked", locked=True))
     data = MbsData(eq)
+    data.free("f3")
     rng = np.random.default_rng(0)
     data.q[:] = rng.normal(scale=0.5, size=eq.nq)
     data.qd[:] = rng.normal(scale=1.0, size=eq.nq)
-    run = simulate(data, t_end=3.0, dt=1e-3, save_every=100)
+    run = simulate(data, sm.hooks(sm.user()), t_end=3.0, dt=1e-3, save_every=100)
     E = np.array([energy(eq, q, qd) for q, qd in zip(run.q, run.qd)])
     scale = 0.5 * run.qd[0] @ eq.mass_matrix(run.q[0]) @ run.qd[0]
     assert np.abs(E - E[0]).max() < 1e-6 * scale
@@ -41,11 +41,12 @@ def test_energy_conservation_rk4(load):
 
 
 def test_double_pendulum_matches_dop853(load):
-    eq = load(sm.double_pendulum())
+    eq = load(sm.linked_pendulum())
     d1, d2 = MbsData(eq), MbsData(eq)
     d1.q[:] = d2.q[:] = [1.0, -0.5]
-    r1 = simulate(d1, t_end=2.0, dt=5e-4, save_every=20)
-    r2 = simulate(d2, t_end=2.0, dt=5e-4, save_every=20, integrator="DOP853", rtol=1e-12, atol=1e-12)
+    h = sm.hooks(sm.user())  # link stiffness 0: a plain double pendulum
+    r1 = simulate(d1, h, t_end=2.0, dt=5e-4, save_every=20)
+    r2 = simulate(d2, h, t_end=2.0, dt=5e-4, save_every=20, integrator="DOP853", rtol=1e-12, atol=1e-12)
     assert r1.t.shape == r2.t.shape and np.allclose(r1.t, r2.t)
     assert np.abs(r1.q - r2.q).max() < 1e-8
     assert np.abs(r1.q[-1] - r1.q[0]).max() > 0.5  # it swung
@@ -56,7 +57,7 @@ def test_rod_pendulum_keeps_constraint(load):
     data = MbsData(eq)
     data.set(x=0.45, pitch=0.2)  # off the circle: assembly moves z back onto it
     data.set_dependent("z")
-    run = simulate(data, t_end=10.0, dt=1e-3, save_every=10)
+    run = simulate(data, sm.hooks(sm.user()), t_end=10.0, dt=1e-3, save_every=10)
     h = np.array([eq.constraints(q, qd)[0] for q, qd in zip(run.q, run.qd)])
     Jqd = np.array([eq.constraints(q, qd)[1] @ qd for q, qd in zip(run.q, run.qd)])
     assert np.abs(h).max() < 1e-10 and np.abs(Jqd).max() < 1e-9
@@ -78,19 +79,18 @@ def test_locked_joint_equals_frozen_model(load):
     d_frozen.q[:] = qf
     d_full.q[keep] = qf
     d_full.q[full.joint_index("f3")] = 0.3
-    r_full = simulate(d_full, t_end=1.0, dt=1e-3, save_every=50)
-    r_frozen = simulate(d_frozen, t_end=1.0, dt=1e-3, save_every=50)
+    r_full = simulate(d_full, sm.hooks(sm.user()), t_end=1.0, dt=1e-3, save_every=50)
+    r_frozen = simulate(d_frozen, sm.hooks(sm.user()), t_end=1.0, dt=1e-3, save_every=50)
     assert np.abs(r_full.q[:, keep] - r_frozen.q).max() < 1e-10
     assert np.all(r_full.joint("f3") == 0.3)
 
 
 def test_driven_joint_follows_and_reports_force(load):
-    eq = load(sm.double_pendulum("sim_pend2_driven"))
+    eq = load(sm.linked_pendulum())
     data = MbsData(eq)
     data.drive("j1")
     w = 3.0
-    hooks = Hooks(driven_joints=sm.drive_first_joint, user=np.array([w]))
-    run = simulate(data, hooks, t_end=2.0, dt=1e-3, save_every=10)
+    run = simulate(data, sm.hooks(sm.user(DRIVE_W=w)), t_end=2.0, dt=1e-3, save_every=10)
     assert np.abs(run.joint("j1") - 0.4 * np.sin(w * run.t)).max() < 1e-14
     for k in range(0, len(run.t), 17):
         Q = eq.inverse_dynamics(run.q[k], run.qd[k], run.qdd[k])
@@ -105,8 +105,7 @@ def test_link_force_equals_jacobian_transpose(load):
     data.q[:] = [0.4, -0.3]
     data.qd[:] = [0.5, 1.0]
     k, z0 = 30.0, 0.5
-    hooks = Hooks(link_forces=sm.link_spring, user=np.array([k, z0]))
-    run = simulate(data, hooks, t_end=1e-3, dt=1e-3, integrator="euler")
+    run = simulate(data, sm.hooks(sm.user(LINK_K=k, LINK_Z0=z0)), t_end=1e-3, dt=1e-3, integrator="euler")
     q, qd = run.q[0], run.qd[0]
     Z, Zd, JZ = eq.link_kinematics(q, qd)
     Fl = k * (Z - z0)
@@ -120,22 +119,20 @@ def test_link_force_equals_jacobian_transpose(load):
 def test_numba_and_python_hooks_identical(load):
     eq = load(sm.linked_pendulum())
     out = []
-    for jf, lf in ((sm.joint_springs, sm.link_spring), (sm.joint_springs_py, sm.link_spring_py)):
+    for python in (False, True):
         data = MbsData(eq)
         data.q[:] = [0.4, -0.3]
-        hooks = Hooks(joint_forces=jf, link_forces=lf, user=np.array([5.0, 0.2]))
-        out.append(simulate(data, hooks, t_end=0.5, dt=1e-3))
+        u = sm.user(K=5.0, D=0.2, LINK_K=20.0, LINK_Z0=0.3)
+        out.append(simulate(data, sm.hooks(u, python=python), t_end=0.5, dt=1e-3))
     assert out[0].meta["compiled_hooks"] and not out[1].meta["compiled_hooks"]
     assert np.array_equal(out[0].q, out[1].q) and np.array_equal(out[0].qdd, out[1].qdd)
 
 
 def test_stop_condition_keeps_steps(load, tmp_path):
-    eq = load(sm.double_pendulum())
+    eq = load(sm.linked_pendulum())
     data = MbsData(eq)
     data.q[:] = [1.0, 0.0]
-    hooks = Hooks(stop=sm.stop_when_first_below, user=np.array([0.0]),
-                  record=sm.record_tip_height, channels={"time_copy": 1, "sum": 1})
-    run = simulate(data, hooks, t_end=5.0, dt=1e-3, out=tmp_path / "run")
+    run = simulate(data, sm.hooks(sm.user(STOP_ON=1.0, STOP=0.0)), t_end=5.0, dt=1e-3, out=tmp_path / "run")
     assert run.stop_reason == "stop condition"
     assert run.q[-1, 0] < 0.0 <= run.q[-2, 0]  # stopped at the first step below
     assert np.all(np.diff(run.t) > 0) and np.allclose(np.diff(run.t), 1e-3)
@@ -146,12 +143,11 @@ def test_stop_condition_keeps_steps(load, tmp_path):
 
 
 def test_nan_guard_names_time_and_keeps_record(load, tmp_path):
-    eq = load(sm.double_pendulum())
+    eq = load(sm.linked_pendulum())
     data = MbsData(eq)
     data.q[:] = [0.5, 0.0]
-    hooks = Hooks(joint_forces=sm.explode_after, user=np.array([0.25]))
     with pytest.raises(SimulationError) as err:
-        simulate(data, hooks, t_end=1.0, dt=1e-3, out=tmp_path / "bad")
+        simulate(data, sm.hooks(sm.user(EXPLODE=0.25)), t_end=1.0, dt=1e-3, out=tmp_path / "bad")
     msg = str(err.value)
     # the NaN force enters in the last RK4 stage of step 249, so the state at step 250 is
     # the first non-finite quantity the guard sees
@@ -162,8 +158,8 @@ def test_nan_guard_names_time_and_keeps_record(load, tmp_path):
 
 
 def test_save_load_state_continues_bit_identically(load, tmp_path):
-    eq = load(sm.double_pendulum())
-    hooks = Hooks(joint_forces=sm.joint_springs, user=np.array([2.0, 0.1]))
+    eq = load(sm.linked_pendulum())
+    hooks = sm.hooks(sm.user(K=2.0, D=0.1))
     d = MbsData(eq)
     d.q[:] = [1.0, -0.5]
     whole = simulate(d, hooks, t_end=1.0, dt=1e-3)
@@ -180,23 +176,21 @@ def test_save_load_state_continues_bit_identically(load, tmp_path):
 
 
 def test_user_states_controller_and_euler(load):
-    eq = load(sm.double_pendulum())
-    user = np.zeros(4)
+    eq = load(sm.linked_pendulum())
+    user = sm.user()
     d = MbsData(eq)
     d.q[:] = [0.3, 0.0]
-    hooks = Hooks(derivatives=sm.first_order_lag, controller=sm.sample_and_hold,
-                  controller_period=0.01, user=user, n_ux=1)
+    hooks = sm.hooks(user, controller_period=0.01, n_ux=1)
     run = simulate(d, hooks, t_end=1.0, dt=1e-3, integrator="euler")
-    assert user[3] == 101  # at t = 0 and after every 10 steps
+    assert user[sm.U_COUNT] == 101  # at t = 0 and after every 10 steps
     lag = run.ux[:, 0]
     assert abs(lag[-1] - run.q[-50:, 0].mean()) < 0.1 and lag[0] == 0.0
-    assert np.isclose(user[2], run.q[-1, 0])
+    assert np.isclose(user[sm.U_HOLD], run.q[-1, 0])
 
 
 def test_bad_inputs_are_named(load):
-    eq = load(sm.double_pendulum())
+    eq = load(sm.linked_pendulum())
     with pytest.raises(Exception, match="nope"):
         MbsData(eq).set(nope=1.0)
     with pytest.raises(Exception, match="controller_period"):
-        simulate(MbsData(eq), Hooks(controller=sm.sample_and_hold, controller_period=0.0015,
-                                    user=np.zeros(4)), t_end=0.01, dt=1e-3)
+        simulate(MbsData(eq), sm.hooks(sm.user(), controller_period=0.0015), t_end=0.01, dt=1e-3)
