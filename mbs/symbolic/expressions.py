@@ -115,7 +115,8 @@ def to_code(expr) -> str:
     if expr.is_Pow:
         return _pow(expr)
     if isinstance(expr, sp.Function):
-        name = type(expr).__name__
+        # sqrt(x**2) of a real x comes back from sympy as Abs(x)
+        name = {"Abs": "abs"}.get(type(expr).__name__, type(expr).__name__)
         return f"{name}({to_code(expr.args[0])})"
     raise TypeError(f"cannot print {expr!r}")
 
