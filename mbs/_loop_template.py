@@ -79,8 +79,9 @@ def _solve_accelerations(w):
                 w.B[a, k] = w.tmp[a]
     for i in range(n):
         s = w.Qq[i] - w.c[i]
-        for j in range(n):
-            s -= w.M[i, j] * w.qdd[j]
+        if nc > 0 or nv > 0:  # qdd holds only the imposed (c) and bv (v) parts here
+            for j in range(n):
+                s -= w.M[i, j] * w.qdd[j]
         w.r[i] = s
     if nv == 0:
         for a in range(nu):
@@ -119,6 +120,8 @@ def _solve_accelerations(w):
         for k in range(nu):
             s += w.B[a, k] * w.tmp[k]
         w.qdd[w.iv[a]] = s
+    if nc == 0:
+        return True
     # forces needed at locked/driven joints (constraint reactions removed)
     for i in range(n):
         s = w.c[i] - w.Qq[i]
