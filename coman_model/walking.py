@@ -39,7 +39,6 @@ Set-up
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 

@@ -18,7 +18,7 @@ from numba import njit
 
 from .data import MbsData
 from .hooks import Hooks
-from .linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve, reduced_parent
+from .linalg import reduced_parent
 from .model import ModelError
 from . import results as _results
 
@@ -415,7 +415,6 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     ctrl_every = max(1, int(round(hooks.controller_period / dt)))
     if abs(ctrl_every * dt - hooks.controller_period) > 1e-9 * hooks.controller_period and hooks.is_set("controller"):
         raise ModelError(f"controller_period {hooks.controller_period} is not a multiple of dt {dt}")
-    nu = len(w.iu)
     y = np.concatenate([w.q[w.iu], w.qd[w.iu], w.ux])
     width = int(sum(hooks.channels.values()))
     n_rec = n_steps // save_every + 1

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .expressions import Recorder, count_ops, is_trivial, to_code
+from .expressions import Recorder, count_ops, to_code
 
 CHUNK_LINES = 250
 

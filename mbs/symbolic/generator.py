@@ -182,7 +182,6 @@ FUNCTIONS = {
 
 def metadata(model: Model, tree: Tree, ops: dict) -> dict:
     coords = [model.joint(n.name) for n in tree.nodes]
-    body_index = {b.name: i for i, b in enumerate(tree.bodies)}
     pindex = {n: i for i, n in enumerate(tree.params.names)}
     return {
         "format": FORMAT_VERSION,
