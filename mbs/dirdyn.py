@@ -35,7 +35,7 @@ Work = namedtuple("Work", [
 ])
 
 # flags
-F_EXT, F_LINK, F_CONS, F_KIN = 0, 1, 2, 3
+F_EXT, F_LINK, F_KIN = 0, 1, 2
 NR_MAX_ITER = 20
 
 
@@ -358,10 +358,9 @@ def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
         data.uxd = np.zeros(hooks.n_ux)
     pidx = {p: i for i, p in enumerate(eq.points)}
     link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
-    flags = np.zeros(4, dtype=np.int64)
+    flags = np.zeros(3, dtype=np.int64)
     flags[F_EXT] = hooks.is_set("ext_forces")
     flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
-    flags[F_CONS] = nv > 0
     flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
     m = max(n, 1)
     return Work(

@@ -86,9 +86,7 @@ def mat_t_vec(m, v):
 
 # ---- printing ------------------------------------------------------------------------
 def _num(x) -> str:
-    value = float(x)
-    text = repr(value)
-    return text
+    return repr(float(x))
 
 
 def to_code(expr) -> str:

@@ -30,12 +30,11 @@ def identifier(name: str) -> str:
 
 
 class ParamLayout:
-    """Names, default values and symbols of the flat parameter array."""
+    """Names, default values and symbol sources of the flat parameter array."""
 
     def __init__(self):
         self.names: list[str] = []
         self.values: list[float] = []
-        self.symbols: dict[str, sp.Expr] = {}
         self.sources: dict[sp.Symbol, str] = {}  # symbol -> "params[k]"
         self.identifiers: set[str] = set()  # symbol names in use (distinct per parameter)
 
@@ -50,7 +49,6 @@ class ParamLayout:
             ident = f"{identifier(name)}__{k}"
         self.identifiers.add(ident)
         sym = sp.Integer(0) if value == 0.0 else sp.Symbol(ident, real=True)
-        self.symbols[name] = sym
         if value != 0.0:
             self.sources[sym] = f"params[{index}]"
         return sym
@@ -158,7 +156,6 @@ class Tree:
             self.bodies.append(att)
             if node >= 0:
                 self.nodes[node].bodies.append(att)
-        self._attach = attach
         body_index = {b.name: b.index for b in self.bodies}
         for p in self.model.points:
             node, r, R = attach[p.body]
