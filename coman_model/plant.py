@@ -49,14 +49,18 @@ from numba import njit
 
 
 def _drop_stale_numba_cache() -> None:
-    """numba's cache=True keys a function on its own file only: the cached plant hooks
-    (and the mbs loop module compiled around them, keyed on plant.py's text) would keep
-    old sea/ground code after an edit of sea.py or ground.py. When any of the three
-    sources changed, remove their numba cache files and the mbs loop files importing
+    """numba's cache=True keys a function on its own file only: the cached plant and
+    interface hooks (and the mbs loop module compiled around them) would keep old
+    sea/ground/controller code after an edit of sea.py, ground.py or any controller
+    module (the interface inlines controller.step). When any of these sources changed,
+    remove the numba cache files of the plant modules and the mbs loop files importing
     this module (they are rewritten and recompiled on the next run)."""
     here = Path(__file__).resolve().parent
-    names = ("ground", "plant", "sea")
-    digest = hashlib.sha256(b"".join((here / f"{n}.py").read_bytes() for n in names)).hexdigest()
+    names = ("ground", "plant", "sea", "interface")
+    sources = [here / f"{n}.py" for n in names]
+    sources += sorted((here.parent / "controller").glob("*.py"))
+    digest = hashlib.sha256(b"".join(f.name.encode() + f.read_bytes()
+                                     for f in sources if f.exists())).hexdigest()
     stamp = here / "__pycache__" / "plant_sources.sha256"
     try:
         if stamp.read_text().strip() == digest:

@@ -122,6 +122,34 @@ def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARG
     return q, qd
 
 
+def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.0,
+             fall_z=plant.FALL_Z, controller_dt=1e-3):
+    """(data, hooks) of a reflex-controlled walk of any planar walker model: the plant
+    (actuators ``acts`` as for :func:`plant.make_user`, ground contact ``contacts`` with
+    ``ground_params``), the controller (flat ``params`` of controller.build_params) wired
+    through :mod:`coman_model.interface`, initial state (q0, qd0), motors (if any) at
+    their joints and moving with them."""
+    user, n_ux = plant.make_user(eq, acts, contacts, ground_params, fall_z=fall_z,
+                                 extra=interface.WALK_EXTRA)
+    interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    data = MbsData(eq, n_ux)
+    data.q[:] = q0
+    data.qd[:] = qd0
+    ux = plant.initial_motor_states(user, data.q, n_ux)
+    for a in range(int(user[plant.U_NACT])):  # motors moving with their joints
+        b = plant.ACT0 + a * sea.ACT_W
+        u = int(user[b + sea.A_UX])
+        if u >= 0:
+            ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
+    data.ux = ux
+    hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
+                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
+                  controller=interface.walk_controller, record=interface.record_walk,
+                  stop=interface.walk_stop, controller_period=controller_dt,
+                  channels=interface.channels(len(acts), len(contacts)), user=user, n_ux=n_ux)
+    return data, hooks
+
+
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2):
@@ -142,7 +170,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     cfg = config if config is not None else ctrl.ControllerConfig()
     if not noise:
         cfg = ctrl.ControllerConfig.from_dict({**cfg.to_dict(), "noise_amp": 0.0})
-    reflex = ctrl.default_reflex_params() if reflex is None else ctrl.validate_reflex_params(reflex)
+    reflex = (ctrl.default_reflex_params(cfg.rules) if reflex is None
+              else ctrl.validate_reflex_params(reflex, cfg.rules))
     params = ctrl.build_params(reflex, cfg)
 
     gp = ground.ground_params(ground_kind)
@@ -160,25 +189,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
     acts = _actuators(eq, q0, hold > 0.0)
-    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z,
-                                 extra=interface.WALK_EXTRA)
-    interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
-    data = MbsData(eq, n_ux)
-    data.q[:] = q0
-    data.qd[:] = qd0
-    ux = plant.initial_motor_states(user, data.q, n_ux)
-    for a in range(int(user[plant.U_NACT])):  # motors moving with their joints
-        b = plant.ACT0 + a * sea.ACT_W
-        u = int(user[b + sea.A_UX])
-        if u >= 0:
-            ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
-    data.ux = ux
-    n_act = len(acts)
-    hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
-                  controller=interface.walk_controller, record=interface.record_walk,
-                  stop=interface.walk_stop, controller_period=cfg.dt,
-                  channels=interface.channels(n_act, n_pts), user=user, n_ux=n_ux)
+    data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
+                           fall_z=fall_z, controller_dt=cfg.dt)
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts],
@@ -241,3 +253,44 @@ def summarize(run, min_stance=0.05, min_swing=0.05):
                 min_waist_z=float(z.min()) if t.size else float("nan"),
                 strike_times=[s[0] for s in strikes],
                 strike_legs=["right" if s[1] == 0 else "left" for s in strikes])
+
+
+def run_walk(data, hooks, meta, t_end, dt=5e-4, out=None, record_dt=0.002):
+    """Simulate a walk set up by :func:`walk` (or :func:`coman_model.human.walk_human`)
+    and summarise it: returns (run, summary). With ``out``, writes the run folder and
+    ``summary.json``. A diverging simulation keeps its record (the summary says so)."""
+    import json
+    from pathlib import Path
+    from mbs.dirdyn import SimulationError, simulate
+    save_every = max(1, int(round(record_dt / dt)))
+    diverged = None
+    try:
+        run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=save_every, out=out,
+                       meta=meta)
+    except SimulationError as exc:
+        diverged = str(exc)
+        run = exc.result
+        if run is None or len(run.t) == 0:
+            raise
+        if out is not None:
+            run.save(out)
+    s = summarize(run)
+    m = run.meta
+    stopped = m["stop_reason"] == "stop condition"
+    z_final = m["final_state"]["q"][data.eq.joint_index("FB_T3")]
+    fell = stopped and z_final < m["fall_z"]
+    if diverged:
+        outcome = f"simulation diverged at t = {m['t_stop']:.3f} s"
+    elif fell:
+        outcome = f"fell at t = {m['t_stop']:.3f} s"
+    elif stopped:
+        outcome = f"stopped at t = {m['t_stop']:.3f} s (non-finite controller torque)"
+    else:
+        outcome = f"walked {t_end:g} s without falling"
+    s.update(outcome=outcome, fell=bool(fell), walked=not (fell or diverged or stopped),
+             diverged=diverged,
+             t_stop=m["t_stop"], stop_reason=m["stop_reason"], wall_time=m["wall_time"])
+    if out is not None:
+        (Path(out) / "summary.json").write_text(json.dumps(
+            {k: v for k, v in s.items() if k != "strike_times"}, indent=2) + "\n")
+    return run, s

@@ -15,8 +15,10 @@ Order of one period (report s.3.1.1 list, appendix A):
  1. l_mtu of the 14 muscles from the joint angles of this period;
  2. sensed MTU forces and CE lengths (from l_ce of the end of the previous period)
     and the other sensors are written into the delay lines;
- 3. stance / double-support flags from the current foot forces; delayed signals are
-    read; stimulations from the reflex rules (controller.reflexes);
+ 3. stance flags from the foot forces (delayed by stance_delay, GH2010's 10 ms, or
+    not), double-support flags (report's lower-force rule or GH2010's latch); delayed
+    signals are read (the load from the foot forces low-passed by load_tau); the
+    stimulations from the rule set's rules (controller.reflexes: coman2013, gh2010);
  4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
     held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
  5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
@@ -42,14 +44,17 @@ from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S
                      P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU, P_ANK_LOW, P_ANK_UP, P_KNEE_LOW,
                      P_KNEE_UP, P_HIP_LOW, P_HIP_UP, P_TORQUE_LIMIT, P_PHI_KNEE_OFF,
                      P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
-                     N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params)
+                     N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params,
+                     P_RULES, RULES_GH2010, P_DS_RULE, DS_LATCHED, P_LOAD_TAU,
+                     P_STANCE_DELAY, P_LMTU_INTERP)
 from .muscles import (ACT_MIN, f_se, fused_euler, activation_step, clip_stim,
                       equilibrium_l_ce)
 from .geometry import leg_lengths, leg_torques
 from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA, D_F_VAS,
                        D_PHIK, D_DPHIK, D_F_HAM, D_F_GLU, D_L_HFL, D_L_HAM, D_GRF, D_THETA,
-                       D_DTHETA, delay_push, delay_read, delay_fill, phases,
-                       knee_overextension, leg_stimulation)
+                       D_DTHETA, D_STANCE, delay_push, delay_read, delay_fill,
+                       double_support_latched, double_support_lower_force,
+                       knee_overextension, leg_stimulation, leg_stimulation_gh2010)
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
@@ -80,7 +85,9 @@ S_INV_LOPT = S_TAU_SOFT_F + N_OUT  # scratch: 1/l_opt per muscle [1/m]
 S_INV_LSLACK = S_INV_LOPT + N_LANES  # scratch: 1/l_slack [1/m]
 S_VL = S_INV_LSLACK + N_LANES     # scratch: v_max l_opt [m/s]
 S_N_MUS = S_VL + N_LANES          # number of lanes (16), written by reset (see lower_steps)
-S_DELAY = S_N_MUS + 1             # delay lines: N_DSIG x N_DELAY_BUF
+S_GRF_F = S_N_MUS + 1             # load signal per leg: foot force low-passed by load_tau [N]
+S_DL_MTU = S_GRF_F + 2            # l_mtu rate over the sub-steps (lmtu_interp) [m/s]
+S_DELAY = S_DL_MTU + N_LANES      # delay lines: N_DSIG x N_DELAY_BUF
 N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
 
 _U32 = 4294967296  # 2^32
@@ -150,6 +157,27 @@ def _lengths(inputs, state, params):
 
 
 @_jit
+def _length_rates(inputs, state, params, dt):
+    """l_mtu rates [m/s] into state[S_DL_MTU] when lmtu_interp is on: the lengths at the
+    angles extrapolated by one period with the joint rates, minus the current ones, over
+    dt. The muscle sub-steps then move l_mtu linearly instead of holding it. Off: 0."""
+    on = params[P_LMTU_INTERP] > 0.0
+    for leg in range(2):
+        o = S_DL_MTU + N_MUSCLES_LEG * leg
+        if on:
+            j = IN_Q + 3 * leg
+            jd = IN_QD + 3 * leg
+            leg_lengths(inputs[j] + dt * inputs[jd], inputs[j + 1] + dt * inputs[jd + 1],
+                        inputs[j + 2] + dt * inputs[jd + 2], params, state, o)
+            for m in range(N_MUSCLES_LEG):
+                i = N_MUSCLES_LEG * leg + m
+                state[o + m] = (state[o + m] - state[S_L_MTU + i]) / dt
+        else:
+            for m in range(N_MUSCLES_LEG):
+                state[o + m] = 0.0
+
+
+@_jit
 def _sense(state, params):
     """MTU forces from l_mtu and the current l_ce -> state[S_F_SENSE]."""
     for i in range(N_MUSCLES):
@@ -189,8 +217,10 @@ def _write_delays(inputs, state, params, k, fill):
                 v = inputs[q + 1]
             elif d == D_DPHIK:
                 v = inputs[IN_QD + 3 * leg + 1]
-            else:  # D_GRF
-                v = inputs[IN_GRF + leg]
+            elif d == D_GRF:
+                v = state[S_GRF_F + leg]
+            else:  # D_STANCE: written by _stance_flags
+                continue
             sig = d + N_DSIG_LEG * leg
             if fill:
                 delay_fill(state, S_DELAY, sig, v)
@@ -212,6 +242,7 @@ def hg_main_lower_step(state, h, alpha):
     activation update; l_mtu and S held (zero-order hold over the period)."""
     n_mus = int(state[S_N_MUS])
     for i in range(n_mus):
+        state[S_L_MTU + i] += state[S_DL_MTU + i] * h
         a = state[S_ACT + i]
         state[S_L_CE + i] = fused_euler(state[S_L_CE + i], state[S_L_MTU + i], a,
                                         state[S_INV_LOPT + i], state[S_INV_LSLACK + i],
@@ -232,6 +263,47 @@ def lower_steps(state, n_lower, h, alpha):
     """
     for _ in range(n_lower):
         hg_main_lower_step(state, h, alpha)
+
+
+@_jit
+def _filter_load(inputs, state, params, dt):
+    """Low-pass the foot forces into state[S_GRF_F] (GH2010 [NMC]: 20 ms before the
+    short delay); load_tau = 0 passes them through."""
+    tau = params[P_LOAD_TAU]
+    for leg in range(2):
+        f = inputs[IN_GRF + leg]
+        if tau > 0.0:
+            g = state[S_GRF_F + leg]
+            f = g + (f - g) * (1.0 - math.exp(-dt / tau))
+        state[S_GRF_F + leg] = f
+
+
+@_jit
+def _stance_flags(inputs, state, params, k, dt):
+    """Stance and double-support flags of this period into state[S_STANCE], S_DS.
+
+    Stance: foot force above f_stance, delayed by stance_delay (GH2010 [NMC]: 10 ms;
+    0: undelayed, the report). Double support (both flags set): ``ds_rule`` selects the
+    report's lower-force rule or GH2010's latched trailing-leg flag."""
+    f_st = params[P_F_STANCE]
+    n = delay_samples(params[P_STANCE_DELAY], dt)
+    prev_r = state[S_STANCE]
+    prev_l = state[S_STANCE + 1]
+    for leg in range(2):
+        raw = 1.0 if inputs[IN_GRF + leg] > f_st else 0.0
+        sig = D_STANCE + N_DSIG_LEG * leg
+        delay_push(state, S_DELAY, sig, k, raw)
+        state[S_STANCE + leg] = delay_read(state, S_DELAY, sig, k, n)
+    st_r = state[S_STANCE]
+    st_l = state[S_STANCE + 1]
+    if int(params[P_DS_RULE]) == DS_LATCHED:
+        ds_r, ds_l = double_support_latched(st_r, st_l, prev_r, prev_l,
+                                            state[S_DS], state[S_DS + 1])
+    else:
+        ds_r, ds_l = double_support_lower_force(st_r, st_l, inputs[IN_GRF_R],
+                                                inputs[IN_GRF_L])
+    state[S_DS] = ds_r
+    state[S_DS + 1] = ds_l
 
 
 # ---- reset and step ---------------------------------------------------------------------
@@ -268,6 +340,11 @@ def reset(inputs, state, params, seed):
     _sense(state, params)
     for i in range(N_MUSCLES):
         state[S_F_MTU + i] = state[S_F_SENSE + i]
+    for leg in range(2):
+        state[S_GRF_F + leg] = inputs[IN_GRF + leg]
+        st = 1.0 if inputs[IN_GRF + leg] > params[P_F_STANCE] else 0.0
+        delay_fill(state, S_DELAY, D_STANCE + N_DSIG_LEG * leg, st)
+        state[S_STANCE + leg] = st
     _write_delays(inputs, state, params, 0, True)
     th = inputs[IN_THETA] + params[P_THETA_OFFSET]
     state[S_LEAN_TO] = th - params[P_THETA_REF]
@@ -285,17 +362,16 @@ def step(inputs, state, params, out):
     h = dt / n_lower
     state[S_TIME] = inputs[IN_TIME]
 
-    # 1-2. lengths, sensed forces, delay lines
+    # 1-2. lengths (and their rates), sensed forces, load filter, delay lines
     _lengths(inputs, state, p)
+    _length_rates(inputs, state, p, dt)
     _sense(state, p)
+    _filter_load(inputs, state, p, dt)
     _write_delays(inputs, state, p, k, False)
 
     # 3. phases and reflexes
-    st_r, st_l, ds_r, ds_l = phases(inputs[IN_GRF_R], inputs[IN_GRF_L], p[P_F_STANCE])
-    state[S_STANCE] = st_r
-    state[S_STANCE + 1] = st_l
-    state[S_DS] = ds_r
-    state[S_DS + 1] = ds_l
+    _stance_flags(inputs, state, p, k, dt)
+    gh2010 = int(p[P_RULES]) == RULES_GH2010
     nL = delay_samples(p[P_DELAY_L], dt)
     nM = delay_samples(p[P_DELAY_M], dt)
     nS = delay_samples(p[P_DELAY_S], dt)
@@ -311,20 +387,25 @@ def step(inputs, state, params, out):
         dphik = knee_overextension(delay_read(state, S_DELAY, b + D_PHIK, k, nM),
                                    delay_read(state, S_DELAY, b + D_DPHIK, k, nM),
                                    p[P_PHI_KNEE_OFF])
-        s = leg_stimulation(
-            stance, state[S_DS + leg],
-            delay_read(state, S_DELAY, b + D_F_SOL, k, nL),
-            delay_read(state, S_DELAY, b + D_F_GAS, k, nL),
-            delay_read(state, S_DELAY, b + D_L_TA, k, nL),
-            delay_read(state, S_DELAY, b + D_F_VAS, k, nM),
-            dphik,
-            delay_read(state, S_DELAY, b + D_F_HAM, k, nS),
-            delay_read(state, S_DELAY, b + D_F_GLU, k, nS),
-            delay_read(state, S_DELAY, b + D_L_HFL, k, nS),
-            delay_read(state, S_DELAY, b + D_L_HAM, k, nS),
-            delay_read(state, S_DELAY, b + D_GRF, k, nS),
-            delay_read(state, S_DELAY, bc + D_GRF, k, nS),
-            theta_d, dtheta_d, state[S_LEAN_TO + leg], p)
+        f_sol = delay_read(state, S_DELAY, b + D_F_SOL, k, nL)
+        f_gas = delay_read(state, S_DELAY, b + D_F_GAS, k, nL)
+        l_ta = delay_read(state, S_DELAY, b + D_L_TA, k, nL)
+        f_vas = delay_read(state, S_DELAY, b + D_F_VAS, k, nM)
+        f_ham = delay_read(state, S_DELAY, b + D_F_HAM, k, nS)
+        f_glu = delay_read(state, S_DELAY, b + D_F_GLU, k, nS)
+        l_hfl = delay_read(state, S_DELAY, b + D_L_HFL, k, nS)
+        l_ham = delay_read(state, S_DELAY, b + D_L_HAM, k, nS)
+        grf_i = delay_read(state, S_DELAY, b + D_GRF, k, nS)
+        grf_c = delay_read(state, S_DELAY, bc + D_GRF, k, nS)
+        ds = state[S_DS + leg]
+        lean = state[S_LEAN_TO + leg]
+        if gh2010:
+            s = leg_stimulation_gh2010(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham,
+                                       f_glu, l_hfl, l_ham, grf_i, grf_c, theta_d, dtheta_d,
+                                       lean, p)
+        else:
+            s = leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
+                                l_hfl, l_ham, grf_i, grf_c, theta_d, dtheta_d, lean, p)
         state[S_STIM_RAW + o + SOL] = s[0]
         state[S_STIM_RAW + o + TA] = s[1]
         state[S_STIM_RAW + o + GAS] = s[2]
@@ -348,7 +429,8 @@ def step(inputs, state, params, out):
     for i in range(N_MUSCLES):
         state[S_STIM + i] = clip_stim(state[S_STIM_RAW + i] * (1.0 + state[S_NOISE + i]))
 
-    # 5. lower steps. Muscles are independent within a period (l_mtu and S held), and
+    # 5. lower steps. Muscles are independent within a period (S held; l_mtu held, or
+    # moved with the joint rates under lmtu_interp), and
     # the muscle loop is innermost so the 14 Euler chains overlap (and vectorise).
     alpha = 1.0 - math.exp(-h / p[P_TAU_ACT])
     for i in range(N_MUSCLES):

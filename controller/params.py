@@ -115,11 +115,101 @@ _TABLE_5_2 = (
     ("delta_S", 0.8862, 0.1, 1.4),
     ("theta_ref", 0.0492, 0.017, 0.11),   # rad
 )
-REFLEX_PARAM_NAMES = tuple(r[0] for r in _TABLE_5_2)
+# Geyer & Herr 2010's own rule set (controller.reflexes.leg_stimulation_gh2010). The
+# vector has the same 27 slots as Table 3.1; only slot 21 differs in meaning: k_bw
+# (report) there, the balance pre-stimulation S0_BAL (inside the load gate) here.
+# Values: Geyer's 2006 control file [GC] (nms_model_ControlInit.m, "H.Geyer, 5 October
+# 2006"), the working set of the published 80 kg model; where Geijtenbeek's GH2010 port
+# [SC] differs, its value is given in the comment. [GC] is chosen because it is the set
+# that produced walking with exactly this mechanics file and initial state (issue 9's
+# "published numbers, no tuning"); docs/validation.md measures both.
+# Bounds: [SC]'s authored ranges (the only published ones, spec s.4.4), restricted to
+# >= 0 for gains, pre-stimulations and delta_S because the signs are structural in our
+# rules; phi_knee_off as an absolute knee angle within 1 rad of straight ([SC]: -1..0
+# rad of flexion).
+_GH2010 = (
+    ("S0_SOL", 0.01, 0.0, 1.0),      # [GC] PreStimSOL
+    ("S0_TA", 0.01, 0.0, 1.0),       # [GC] PreStimTA
+    ("S0_GAS", 0.01, 0.0, 1.0),      # [GC] PreStimGAS
+    ("S0_VAS", 0.08, 0.0, 1.0),      # [GC] PreStimVAS ([SC] 0.09)
+    ("S0_HAM", 0.01, 0.0, 1.0),      # [GC] PreStimHAM (swing only)
+    ("S0_GLU", 0.01, 0.0, 1.0),      # [GC] PreStimGLU (swing only)
+    ("S0_HFL", 0.01, 0.0, 1.0),      # [GC] PreStimHFL (swing only)
+    ("G_SOL", 1.2, 0.0, 10.0),       # [GC] GainSOL x FmaxSOL
+    ("G_TA", 1.1, 0.0, 10.0),        # [GC] GainTA
+    ("G_SOL_TA", 0.4, 0.0, 10.0),    # [GC] GainSOLTA x FmaxSOL ([SC] 0.3)
+    ("G_GAS", 1.1, 0.0, 10.0),       # [GC] GainGAS x FmaxGAS
+    ("G_VAS", 1.2, 0.0, 10.0),       # [GC] GainVAS x FmaxVAS ([SC] 1.15)
+    ("G_HAM", 0.65, 0.0, 10.0),      # [GC] GainHAM x FmaxHAM
+    ("G_GLU", 0.5, 0.0, 10.0),       # [GC] GainGLU x FmaxGLU ([SC] 0.4)
+    ("G_HFL", 0.5, 0.0, 10.0),       # [GC] GainHFL ([SC] 0.35)
+    ("G_HAM_HFL", 4.0, 0.0, 10.0),   # [GC] GainHAMHFL
+    ("l_off_TA", 0.72, 0.0, 2.0),    # [GC] LceOffsetTA = 1 - 0.5 w ([SC] 0.71)
+    ("phi_knee_off", 170 * _D, math.pi - 1.0, math.pi),  # [GC] KneePh23Offset [rad]
+    ("l_off_HFL", 0.65, 0.0, 2.0),   # [GC] LceOffsetHFL ([SC] 0.60)
+    ("l_off_HAM", 0.85, 0.0, 2.0),   # [GC] LceOffsetHAM
+    ("k_phi", 2.0, 0.0, 10.0),       # [GC] GainKneOverExt [1/rad]
+    ("S0_BAL", 0.05, 0.0, 1.0),      # [GC] PreStimGG (slot of k_bw)
+    ("k_p", 1.0 / (30 * _D), 0.0, 10.0),  # [GC] PosGainGG [1/rad]
+    ("k_d", 0.2, 0.0, 10.0),         # [GC] SpeedGainGG [s/rad] ([SC] 0.25)
+    ("k_lean", 2.0 / 100 * 180 / math.pi, 0.0, 10.0),  # [GC] GainDeltaTheta [1/rad]
+    ("delta_S", 0.25, 0.0, 1.0),     # [GC] K_swing
+    ("theta_ref", 6 * _D, -1.0, 1.0),  # [GC] Theta0 [rad]
+)
+
+
+@dataclass(frozen=True)
+class RuleSet:
+    """The reflex parameter vector of one rule set: names (slot order), defaults, bounds."""
+    name: str
+    names: tuple
+    defaults: dict
+    bounds: dict
+    description: str
+
+
+def _rule_set(name, table, description):
+    assert len(table) == 27
+    return RuleSet(name, tuple(r[0] for r in table), {r[0]: r[1] for r in table},
+                   {r[0]: (r[2], r[3]) for r in table}, description)
+
+
+RULE_SETS = {
+    "coman2013": _rule_set("coman2013", _TABLE_5_2,
+                           "the report's rules (Table 3.1), Table 5.2 values and bounds"),
+    "gh2010": _rule_set("gh2010", _GH2010,
+                        "Geyer & Herr 2010's rules, Geyer's 2006 nominal values"),
+}
+RULES_ID = {"coman2013": 0, "gh2010": 1}
+RULES_COMAN2013, RULES_GH2010 = 0, 1
+#: double-support flag: "lower_force" (report s.3.2.2: the leg with the lower foot
+#: force is finishing its stance) or "latched" (GH2010 [NMC FootSensor]: set on the
+#: trailing leg at the contralateral touch-down, held until double support ends)
+DS_RULES = {"lower_force": 0, "latched": 1}
+DS_LOWER_FORCE, DS_LATCHED = 0, 1
+
+REFLEX_PARAM_NAMES = RULE_SETS["coman2013"].names
 N_REFLEX = len(REFLEX_PARAM_NAMES)
 assert N_REFLEX == 27
-REFLEX_DEFAULTS = {r[0]: r[1] for r in _TABLE_5_2}
-REFLEX_BOUNDS = {r[0]: (r[2], r[3]) for r in _TABLE_5_2}
+REFLEX_DEFAULTS = RULE_SETS["coman2013"].defaults
+REFLEX_BOUNDS = RULE_SETS["coman2013"].bounds
+
+
+def rule_set(rules: str) -> RuleSet:
+    """The RuleSet named `rules` ('coman2013' or 'gh2010'); ParameterError otherwise."""
+    try:
+        return RULE_SETS[rules]
+    except (KeyError, TypeError):
+        raise ParameterError(f"unknown rule set {rules!r} (have {sorted(RULE_SETS)})") from None
+
+
+def detect_rules(d: dict) -> str:
+    """The rule set a {name: value} dict is written for: gh2010 when it names S0_BAL and
+    not k_bw, else coman2013 (whose validation then names what is missing or unknown)."""
+    if isinstance(d, dict) and "S0_BAL" in d and "k_bw" not in d:
+        return "gh2010"
+    return "coman2013"
+
 
 (P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
  P_G_SOL, P_G_TA, P_G_SOL_TA, P_G_GAS, P_G_VAS, P_G_HAM, P_G_GLU, P_G_HFL, P_G_HAM_HFL,
@@ -127,6 +217,7 @@ REFLEX_BOUNDS = {r[0]: (r[2], r[3]) for r in _TABLE_5_2}
  P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN,
  P_DELTA_S, P_THETA_REF) = range(27)
 # S0 of muscle m is params[P_S0_SOL + m] (same order as MUSCLE_NAMES).
+P_S0_BAL = P_K_BW   # gh2010 reads slot 21 as its balance pre-stimulation
 
 # Non-optimised settings, after the 27 reflex parameters.
 _CFG_NAMES = (
@@ -147,11 +238,19 @@ _CFG_NAMES = (
     "soft_tau",       # soft-limit torque low-pass time constant [s]
     "ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up",  # [rad]
     "torque_limit",   # |torque reference| bound [N m]; <= 0 disables
+    "rules",          # RULES_ID of the rule set
+    "ds_rule",        # DS_RULES of the double-support flag
+    "load_tau",       # low-pass time constant of the load signal [s]; 0: unfiltered
+    "stance_delay",   # delay of the stance flag [s]; 0: undelayed
+    "load_offset",    # gh2010 load L = [GRF - load_offset]+ / load_norm: offset [N]
+    "load_norm",      # ... and normaliser [N]
+    "lmtu_interp",    # 1: l_mtu follows the joint rates over the muscle sub-steps
 )
 (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S, P_F_STANCE, P_BODY_WEIGHT,
  P_K_GLU, P_THETA_OFFSET, P_NOISE_AMP, P_NOISE_HOLD, P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU,
  P_ANK_LOW, P_ANK_UP, P_KNEE_LOW, P_KNEE_UP, P_HIP_LOW, P_HIP_UP,
- P_TORQUE_LIMIT) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
+ P_TORQUE_LIMIT, P_RULES, P_DS_RULE, P_LOAD_TAU,
+ P_STANCE_DELAY, P_LOAD_OFFSET, P_LOAD_NORM, P_LMTU_INTERP) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
 P_MUSCLE = N_REFLEX + len(_CFG_NAMES)          # muscle block: params[P_MUSCLE + 4*m + MD_*]
 P_GEOM = P_MUSCLE + N_MUSCLES_LEG * N_MD        # geometry block: params[P_GEOM + 4*pair + G_*]
 N_PARAMS = P_GEOM + N_PAIRS * N_G
@@ -252,6 +351,26 @@ class ControllerConfig:
     hip_low: float = -math.inf
     hip_up: float = 230 * _D
     torque_limit: float = 0.0      # off by default; the CoMan actuators stop at 50 N m
+    # Rule set of the 27 parameters (RULE_SETS): "coman2013" the report's (Table 3.1),
+    # "gh2010" Geyer & Herr's (controller.reflexes.leg_stimulation_gh2010).
+    rules: str = "coman2013"
+    # Double-support flag (DS_RULES): "lower_force" is the report's literal rule (s.3.2.2);
+    # "latched" is GH2010's [NMC FootSensor] (trailing leg, held until double support ends).
+    double_support: str = "lower_force"
+    # GH2010 [NMC]: the load signal is low-pass filtered (20 ms) before its short delay,
+    # and the stance flag is delayed by 10 ms. 0 = the report's unfiltered/undelayed use.
+    load_tau: float = 0.0
+    stance_delay: float = 0.0
+    # gh2010's load L = [GRF - load_offset]+ / load_norm (GH2010's thigh pressure-sheet
+    # force over m_HAT g, from the foot force): load_offset [N] the weight of the leg
+    # below the sheet, load_norm [N] (<= 0: the body weight). Both x lambda_M.
+    load_offset: float = 0.0
+    load_norm: float = 0.0
+    # Muscle lengths inside the period: False holds l_mtu over the n_lower sub-steps
+    # (zero-order hold, [M]); True moves it with the joint rates of the period (a
+    # first-order extrapolation of the joint angles), so the tendon sees no length step
+    # every period.
+    lmtu_interp: bool = False
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -264,24 +383,56 @@ class ControllerConfig:
             raise ParameterError(f"unknown controller config keys: {sorted(unknown)}")
         return cls(**d)
 
+    def replace(self, **changes) -> "ControllerConfig":
+        """A copy with some fields changed (unknown names: ParameterError)."""
+        return ControllerConfig.from_dict({**self.to_dict(), **changes})
 
-def validate_reflex_params(d: dict) -> dict:
-    """Check a {name: value} dict of the 27 reflex parameters; return a clean copy.
+
+def gh2010_config(**changes) -> ControllerConfig:
+    """Geyer & Herr's 80 kg walker: unscaled muscles, GH2010 rules with their latched
+    double support, 20 ms load filter and 10 ms stance delay [NMC], no virtual-trunk
+    offset (the human HAT's CoM is on the hip-trunk line), no soft-limit filter (GH2010
+    applies its limits in the mechanics, unfiltered), no noise, no torque limit.
+
+    Stance threshold: GH2010's stance is "heel or ball in contact"; a force threshold of
+    1 % of body weight (7.8 N) stands for it (a choice: the ground law gives exactly
+    zero force out of contact, so any small positive threshold detects contact).
+
+    Load: GH2010 measures the leg load with a compliant "pressure sheet" 4/5 up the
+    thigh, normalised by the HAT weight [GM]; in single support it reads (HAT + swing
+    leg + upper thigh) / HAT = 1.28, not 1. Statically the sheet force is the foot
+    force less the weight below the sheet (foot, shank, 4/5 of the thigh: 11.55 kg),
+    so L = [GRF - 11.55 g]+ / (53.5 g) reproduces it from the foot force sensor alone
+    (the dynamic part, the acceleration of the lower leg, is neglected)."""
+    g = 9.81
+    base = dict(lambda_L=1.0, lambda_M=1.0, rules="gh2010", double_support="latched",
+                load_tau=0.02, stance_delay=0.01, theta_offset=0.0, soft_tau=0.0,
+                noise_amp=0.0, f_stance=0.01 * 80.0 * g,
+                load_offset=(1.25 + 3.5 + 0.8 * 8.5) * g, load_norm=53.5 * g)
+    base.update(changes)
+    return ControllerConfig(**base)
+
+
+def validate_reflex_params(d: dict, rules: str = "coman2013") -> dict:
+    """Check a {name: value} dict of the 27 reflex parameters of rule set `rules`;
+    return a clean copy.
 
     Raises ParameterError naming every unknown, missing, non-numeric, non-finite or
-    out-of-bounds entry (bounds: report Table 5.2, inclusive).
+    out-of-bounds entry (bounds of the rule set, inclusive: report Table 5.2 for
+    coman2013).
     """
+    rs = rule_set(rules)
     if not isinstance(d, dict):
         raise ParameterError(f"reflex parameters must be a dict, got {type(d).__name__}")
     errors = []
-    unknown = sorted(set(d) - set(REFLEX_PARAM_NAMES))
-    missing = [n for n in REFLEX_PARAM_NAMES if n not in d]
+    unknown = sorted(set(d) - set(rs.names))
+    missing = [n for n in rs.names if n not in d]
     if unknown:
         errors.append(f"unknown parameters: {unknown}")
     if missing:
         errors.append(f"missing parameters: {missing}")
     out = {}
-    for n in REFLEX_PARAM_NAMES:
+    for n in rs.names:
         if n not in d:
             continue
         v = d[n]
@@ -289,66 +440,83 @@ def validate_reflex_params(d: dict) -> dict:
             errors.append(f"{n}: not a number ({v!r})")
             continue
         v = float(v)
-        lo, hi = REFLEX_BOUNDS[n]
+        lo, hi = rs.bounds[n]
         if not math.isfinite(v):
             errors.append(f"{n}: not finite ({v})")
         elif v < lo or v > hi:
             errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
         out[n] = v
     if errors:
-        raise ParameterError("; ".join(errors))
+        raise ParameterError(f"{rules} parameters: " + "; ".join(errors))
     return out
 
 
-def default_reflex_params() -> dict:
-    """The report's optimised set (Table 5.2)."""
-    return dict(REFLEX_DEFAULTS)
+def default_reflex_params(rules: str = "coman2013") -> dict:
+    """The nominal set of a rule set: the report's optimised Table 5.2 (coman2013) or
+    Geyer's 2006 values (gh2010)."""
+    return dict(rule_set(rules).defaults)
 
 
-def save_reflex_params(path, d: dict) -> None:
-    """Validate and write the 27 parameters as a JSON object {name: value}."""
-    clean = validate_reflex_params(d)
+def save_reflex_params(path, d: dict, rules: str | None = None) -> None:
+    """Validate and write the 27 parameters as a JSON object {name: value} (rules None:
+    told by the names)."""
+    clean = validate_reflex_params(d, rules or detect_rules(d))
     Path(path).write_text(json.dumps(clean, indent=2) + "\n")
 
 
-def load_reflex_params(path) -> dict:
-    """Read and validate a JSON object of the 27 parameters."""
+def load_reflex_params(path, rules: str | None = None) -> dict:
+    """Read and validate a JSON object of the 27 parameters. A file may also hold
+    {"reflex": {...}, ...} (a parameter file with provenance). rules None: told by the
+    names (k_bw: coman2013, S0_BAL: gh2010)."""
     try:
         d = json.loads(Path(path).read_text())
     except json.JSONDecodeError as e:
         raise ParameterError(f"{path}: invalid JSON: {e}") from e
-    return validate_reflex_params(d)
+    if isinstance(d, dict) and isinstance(d.get("reflex"), dict):
+        d = d["reflex"]
+    try:
+        return validate_reflex_params(d, rules or detect_rules(d))
+    except ParameterError as e:
+        raise ParameterError(f"{path}: {e}") from None
 
 
-def reflex_vector(d: dict) -> np.ndarray:
-    """27-vector in Table 3.1 order from a validated dict."""
-    clean = validate_reflex_params(d)
-    return np.array([clean[n] for n in REFLEX_PARAM_NAMES])
+def reflex_vector(d: dict, rules: str = "coman2013") -> np.ndarray:
+    """27-vector in slot order (Table 3.1 for coman2013) from a validated dict."""
+    clean = validate_reflex_params(d, rules)
+    return np.array([clean[n] for n in rule_set(rules).names])
 
 
-def reflex_dict(vec) -> dict:
+def reflex_dict(vec, rules: str = "coman2013") -> dict:
     vec = np.asarray(vec, dtype=float)
     if vec.shape != (N_REFLEX,):
         raise ParameterError(f"expected {N_REFLEX} values, got shape {vec.shape}")
-    return validate_reflex_params({n: float(v) for n, v in zip(REFLEX_PARAM_NAMES, vec)})
+    return validate_reflex_params({n: float(v) for n, v in zip(rule_set(rules).names, vec)},
+                                  rules)
 
 
 def build_params(reflex: dict | None = None, config: ControllerConfig | None = None) -> np.ndarray:
     """Flat float64 array (length N_PARAMS) read by the compiled controller.
 
-    reflex: the 27 parameters (default: Table 5.2); config: ControllerConfig
-    (default: CoMan). Muscle data and geometry are Geyer's 80 kg values scaled with
-    config.lambda_L / lambda_M.
+    reflex: the 27 parameters of config.rules (default: that rule set's nominal values,
+    Table 5.2 for coman2013); config: ControllerConfig (default: CoMan). Muscle data and
+    geometry are Geyer's 80 kg values scaled with config.lambda_L / lambda_M.
     """
-    if reflex is None:
-        reflex = default_reflex_params()
     if config is None:
         config = ControllerConfig()
     c = config
+    if reflex is None:
+        reflex = default_reflex_params(c.rules)
     if c.dt <= 0 or int(c.n_lower) < 1 or c.tau_act <= 0:
         raise ParameterError("dt, tau_act must be > 0 and n_lower >= 1")
+    if c.double_support not in DS_RULES:
+        raise ParameterError(f"double_support must be one of {sorted(DS_RULES)}, "
+                             f"got {c.double_support!r}")
+    if not (c.load_tau >= 0 and c.stance_delay >= 0 and c.soft_tau >= 0):
+        raise ParameterError("load_tau, stance_delay and soft_tau must be >= 0")
     p = np.zeros(N_PARAMS)
-    p[:N_REFLEX] = reflex_vector(reflex)
+    p[:N_REFLEX] = reflex_vector(reflex, c.rules)
+    p[P_RULES] = RULES_ID[c.rules]
+    p[P_DS_RULE] = DS_RULES[c.double_support]
     lL, lM = c.lambda_L, c.lambda_M
     t_fac = scale_factor(DIMENSIONS["time"], lL, lM) if c.scale_time else 1.0
     p[P_DT] = c.dt
@@ -358,7 +526,14 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_DELAY_M] = c.delay_medium * t_fac
     p[P_DELAY_S] = c.delay_short * t_fac
     from .reflexes import N_DELAY_BUF  # local import: avoids a cycle at module load
-    for i in (P_DELAY_L, P_DELAY_M, P_DELAY_S):
+    p[P_LMTU_INTERP] = 1.0 if c.lmtu_interp else 0.0
+    p[P_LOAD_TAU] = c.load_tau * t_fac
+    m_fac = scale_factor((1, 0, 0), lL, lM)
+    p[P_LOAD_OFFSET] = c.load_offset * m_fac
+    p[P_LOAD_NORM] = (c.load_norm * m_fac if c.load_norm > 0
+                      else c.body_mass_80kg * c.g * m_fac)
+    p[P_STANCE_DELAY] = c.stance_delay * t_fac
+    for i in (P_DELAY_L, P_DELAY_M, P_DELAY_S, P_STANCE_DELAY):
         n = int(round(p[i] / c.dt))
         if n < 0 or n >= N_DELAY_BUF:
             raise ParameterError(

@@ -1,4 +1,9 @@
-"""Geyer-Herr stimulation rules (GH2010 as used in the 2013 CoMan report).
+"""Geyer-Herr stimulation rules: two rule sets.
+
+* ``coman2013`` (:func:`leg_stimulation`): GH2010 as the 2013 CoMan report uses it
+  (Table 3.1 layout), documented below;
+* ``gh2010`` (:func:`leg_stimulation_gh2010`): Geyer & Herr 2010's own structure,
+  documented in that function (ControllerConfig(rules="gh2010")).
 
 Per leg, seven muscles; stance and swing rules; neural delays implemented as ring
 buffers inside the flat state array; stance and double-support detection from the
@@ -55,11 +60,12 @@ from __future__ import annotations
 
 import numba
 
-from .params import (P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
+from .params import (P_S0_BAL, P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
                      P_G_SOL, P_G_TA, P_G_SOL_TA, P_G_GAS, P_G_VAS, P_G_HAM, P_G_GLU,
                      P_G_HFL, P_G_HAM_HFL, P_L_OFF_TA, P_PHI_KNEE_OFF, P_L_OFF_HFL,
                      P_L_OFF_HAM, P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN, P_DELTA_S,
-                     P_THETA_REF, P_K_GLU, P_BODY_WEIGHT, P_F_STANCE)
+                     P_THETA_REF, P_K_GLU, P_BODY_WEIGHT, P_F_STANCE,
+                     P_LOAD_OFFSET, P_LOAD_NORM)
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
@@ -70,8 +76,9 @@ N_DELAY_BUF = 64   # slots per signal: delays up to 63 controller periods
 # delayed signals of one leg (index d + N_DSIG_LEG * leg)
 (D_F_SOL, D_F_GAS, D_L_TA,            # long delay
  D_F_VAS, D_PHIK, D_DPHIK,            # medium delay
- D_F_HAM, D_F_GLU, D_L_HFL, D_L_HAM, D_GRF) = range(11)  # short delay
-N_DSIG_LEG = 11
+ D_F_HAM, D_F_GLU, D_L_HFL, D_L_HAM, D_GRF,  # short delay (D_GRF: filtered when load_tau > 0)
+ D_STANCE) = range(12)                # stance flag, delayed by stance_delay
+N_DSIG_LEG = 12
 D_THETA = 2 * N_DSIG_LEG          # short delay, shared by both legs
 D_DTHETA = D_THETA + 1
 N_DSIG = D_DTHETA + 1
@@ -131,14 +138,36 @@ def phases(grf_r, grf_l, f_stance):
     """
     st_r = 1.0 if grf_r > f_stance else 0.0
     st_l = 1.0 if grf_l > f_stance else 0.0
-    ds_r = 0.0
-    ds_l = 0.0
+    ds_r, ds_l = double_support_lower_force(st_r, st_l, grf_r, grf_l)
+    return st_r, st_l, ds_r, ds_l
+
+
+@_jit
+def double_support_latched(st_r, st_l, prev_r, prev_l, ds_r, ds_l):
+    """GH2010's double-support flags [NMC FootSensor]: a leg in stance is flagged
+    (finishing its stance, trailing) on the rising edge of the contralateral stance,
+    and the flag holds until double support ends. st_*: stance flags of this period,
+    prev_*: of the previous period, ds_*: flags of the previous period (all 0.0/1.0).
+    Both legs landing in the same period flag neither. Returns (ds_r, ds_l)."""
+    if st_r == 0.0 or st_l == 0.0:
+        return 0.0, 0.0
+    if prev_l == 0.0 and prev_r > 0.0:   # left touched down, right was in stance
+        return 1.0, 0.0
+    if prev_r == 0.0 and prev_l > 0.0:
+        return 0.0, 1.0
+    return ds_r, ds_l
+
+
+@_jit
+def double_support_lower_force(st_r, st_l, grf_r, grf_l):
+    """The report's rule (s.3.2.2): in double support, the leg with the lower foot
+    force is finishing its stance; an exact tie flags neither. Returns (ds_r, ds_l)."""
     if st_r > 0.0 and st_l > 0.0:
         if grf_r < grf_l:
-            ds_r = 1.0
-        elif grf_l < grf_r:
-            ds_l = 1.0
-    return st_r, st_l, ds_r, ds_l
+            return 1.0, 0.0
+        if grf_l < grf_r:
+            return 0.0, 1.0
+    return 0.0, 0.0
 
 
 @_jit
@@ -177,6 +206,57 @@ def leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
         s_ta = p[P_S0_TA] + ta_len
         s_gas = p[P_S0_GAS]
         s_vas = p[P_S0_VAS]
+        s_ham = p[P_S0_HAM] + p[P_G_HAM] * f_ham
+        s_glu = p[P_S0_GLU] + p[P_G_GLU] * f_glu
+        s_hfl = (p[P_S0_HFL] + p[P_K_LEAN] * lean_to
+                 + p[P_G_HFL] * pos(l_hfl - p[P_L_OFF_HFL])
+                 - p[P_G_HAM_HFL] * pos(l_ham - p[P_L_OFF_HAM]))
+    return s_sol, s_ta, s_gas, s_vas, s_ham, s_glu, s_hfl
+
+
+@_jit
+def leg_stimulation_gh2010(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
+                           l_hfl, l_ham, grf_ipsi, grf_contra, theta, dtheta, lean_to, p):
+    """Geyer & Herr 2010's unclipped stimulations (SOL, TA, GAS, VAS, HAM, GLU, HFL) of
+    one leg; same arguments as :func:`leg_stimulation` (grf: the filtered, delayed
+    foot forces [N]).
+
+    Structure of GH2010 as in Geyer's Simulink model [SLX], where the stance and swing
+    parts output 0 while disabled and their sum is clipped to [0.01, 1] (hg_main):
+
+    * load L = [GRF - load_offset]+ / load_norm, no separate gain: the foot force
+      stands for GH2010's thigh pressure sheet (controller.params.gh2010_config says
+      how the two constants make it read 1.28 in single support as the sheet does);
+    * stance: SOL = S0 + G_SOL F_SOL; TA = S0 + G_TA [l_TA - l_off]+ - G_SOL_TA F_SOL;
+      GAS = S0 + G_GAS F_GAS; VAS = S0_VAS + G_VAS F_VAS - k_phi dphi_k - DS L_contra;
+      HAM = clip01((S0_BAL + [P]+) L); GLU = 0.7 (clip01((S0_BAL + [P]+) L) - delta_S
+      DS) ([SLX]/[TH] K_glu); HFL = clip01((S0_BAL + [-P]+) L) + delta_S DS: the
+      balance pre-stimulation S0_BAL sits inside the load gate, and the per-muscle S0
+      of HAM, GLU, HFL belongs to the swing rules only;
+    * swing: SOL = S0, GAS = S0, TA = S0 + G_TA [l_TA - l_off]+, VAS = 0 (silent),
+      HAM = S0 + G_HAM F_HAM, GLU = S0 + G_GLU F_GLU, HFL = S0 + k_lean (theta -
+      theta_ref)_TO + G_HFL [l_HFL - l_off]+ - G_HAM_HFL [l_HAM - l_off,HAM]+.
+    """
+    ta_len = p[P_G_TA] * pos(l_ta - p[P_L_OFF_TA])
+    if stance > 0.0:
+        L_i = pos(grf_ipsi - p[P_LOAD_OFFSET]) / p[P_LOAD_NORM]
+        L_c = pos(grf_contra - p[P_LOAD_OFFSET]) / p[P_LOAD_NORM]
+        P = p[P_K_P] * (theta - p[P_THETA_REF]) + p[P_K_D] * dtheta
+        ext = clip01((p[P_S0_BAL] + pos(P)) * L_i)
+        flx = clip01((p[P_S0_BAL] + pos(-P)) * L_i)
+        dS = p[P_DELTA_S] * ds
+        s_sol = p[P_S0_SOL] + p[P_G_SOL] * f_sol
+        s_ta = p[P_S0_TA] + ta_len - p[P_G_SOL_TA] * f_sol
+        s_gas = p[P_S0_GAS] + p[P_G_GAS] * f_gas
+        s_vas = p[P_S0_VAS] + p[P_G_VAS] * f_vas - p[P_K_PHI] * dphik - ds * L_c
+        s_ham = ext
+        s_glu = p[P_K_GLU] * (ext - dS)
+        s_hfl = flx + dS
+    else:
+        s_sol = p[P_S0_SOL]
+        s_ta = p[P_S0_TA] + ta_len
+        s_gas = p[P_S0_GAS]
+        s_vas = 0.0
         s_ham = p[P_S0_HAM] + p[P_G_HAM] * f_ham
         s_glu = p[P_S0_GLU] + p[P_G_GLU] * f_glu
         s_hfl = (p[P_S0_HFL] + p[P_K_LEAN] * lean_to

@@ -158,19 +158,26 @@ def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
     a second panel with every posture at its true x."""
     import mbs
     eq = eq or mbs.load(run.meta["model"])
-    names = {p for seg in _STICK for p in seg} - {"r_knee", "l_knee"}
+    knee_points = all(f"{s}_knee" in eq.points for s in "rl")  # the human has them
+    names = {p for seg in _STICK for p in seg}
+    if not knee_points:
+        names -= {"r_knee", "l_knee"}
     t = run.t
     if len(t) == 0:
         return
     idx = np.unique(np.linspace(0, len(t) - 1, n_frames).round().astype(int))
+    S0 = eq.all_sensors(run.q[0], np.zeros(eq.nq))
+    top = max(1.0, float(S0["P"][:, 2].max()) + 0.1)   # 1 m for the CoMan, more for the human
+    spacing = spacing * top
     fig, (ax, axt) = plt.subplots(2, 1, figsize=(15, 6.5),
                                   gridspec_kw=dict(height_ratios=(1.0, 1.0)))
     for n, i in enumerate(idx):
         q = run.q[i]
         S = eq.all_sensors(q, np.zeros(eq.nq))
         P = {p: S["P"][eq.point_index(p)][[0, 2]] for p in names}
-        for side in "rl":  # the knee is not a model point
-            P[f"{side}_knee"] = _knee(eq, q, side, P[f"{side}_hip"])
+        for side in "rl":  # the CoMan's knee is not a model point
+            if not knee_points:
+                P[f"{side}_knee"] = _knee(eq, q, side, P[f"{side}_hip"])
         x_w = P["hip_centre"][0]
         frac = n / max(1, len(idx) - 1)
         for axis, dx, alpha in ((ax, n * spacing - x_w, 1.0), (axt, 0.0, 0.3 + 0.7 * frac)):
@@ -180,17 +187,18 @@ def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
                 axis.plot([P[a][0] + dx, P[b][0] + dx], [P[a][1], P[b][1]], color=col,
                           lw=1.5, alpha=alpha)
         ax.plot([n * spacing - 0.2, n * spacing + 0.2], [0, 0], color="k", lw=0.8)
-        ax.text(n * spacing, 0.93, f"t={t[i]:.2f}\nx={x_w:.2f}", ha="center", fontsize=7)
+        ax.text(n * spacing, top - 0.12 * top, f"t={t[i]:.2f}\nx={x_w:.2f}", ha="center",
+                fontsize=7)
     ax.set_aspect("equal")
     ax.set_xlim(-0.3, (len(idx) - 1) * spacing + 0.3)
-    ax.set_ylim(-0.05, 1.05)
+    ax.set_ylim(-0.05, top + 0.05)
     ax.set_xticks([]), ax.set_ylabel("z [m]")
     ax.set_title("gait snapshots (red: right leg, blue: left leg; t [s], waist x [m])", fontsize=9)
     axt.axhline(0.0, color="k", lw=0.8)
     axt.set_aspect("equal")
     xw = run["waist_pos"][:, 0]
     axt.set_xlim(xw.min() - 0.3, xw.max() + 0.4)
-    axt.set_ylim(-0.05, 1.0)
+    axt.set_ylim(-0.05, top)
     axt.set_xlabel("x [m]"), axt.set_ylabel("z [m]")
     axt.set_title("the same postures at their true forward position (later = darker)", fontsize=9)
     fig.tight_layout()
@@ -236,8 +244,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     import controller
-    from coman_model.walking import walk, summarize
-    from mbs.dirdyn import SimulationError, simulate
+    from coman_model.walking import walk, run_walk
+    from mbs.dirdyn import SimulationError
 
     reflex = None
     if args.params:
@@ -254,38 +262,16 @@ def main(argv=None):
     data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,
                              noise=not args.no_noise, start=args.start,
                              initial_speed=args.initial_speed, hold=args.hold)
-    save_every = max(1, int(round(0.002 / args.dt)))  # 500 Hz records
     print(f"walk: {args.model}, t_end {args.t_end} s, dt {args.dt}, seed {args.seed}, "
           f"noise {'off' if args.no_noise else 'on'}, params "
           f"{args.params or 'Table 5.2'} (first run compiles for 1-3 min)", flush=True)
-    diverged = None
     try:
-        run = simulate(data, hooks, t_end=args.t_end, dt=args.dt, save_every=save_every,
-                       out=out, meta=meta)
+        run, s = run_walk(data, hooks, meta, args.t_end, dt=args.dt, out=out)
     except SimulationError as exc:
-        diverged = str(exc)
-        run = exc.result
-        if run is None or len(run.t) == 0:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        run.save(out)
-    s = summarize(run)
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     m = run.meta
-    stopped = m["stop_reason"] == "stop condition"
-    z_final = m["final_state"]["q"][data.eq.joint_index("FB_T3")]
-    fell = stopped and z_final < m["fall_z"]
-    if diverged:
-        outcome = f"simulation diverged at t = {m['t_stop']:.3f} s"
-    elif fell:
-        outcome = f"fell at t = {m['t_stop']:.3f} s"
-    elif stopped:
-        outcome = f"stopped at t = {m['t_stop']:.3f} s (non-finite controller torque)"
-    else:
-        outcome = f"walked {args.t_end:g} s without falling"
-    s.update(outcome=outcome, fell=bool(fell), diverged=diverged, t_stop=m["t_stop"],
-             stop_reason=m["stop_reason"], wall_time=m["wall_time"])
-    (out / "summary.json").write_text(json.dumps({k: v for k, v in s.items() if k != "strike_times"},
-                                                 indent=2) + "\n")
+    outcome = s["outcome"]
     print(f"{outcome}: distance {s['distance']:.3f} m, mean speed {s['mean_speed']:.3f} m/s, "
           f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; "
           f"loop {m['wall_time']:.1f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
