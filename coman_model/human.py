@@ -41,6 +41,7 @@ foot    0.20      1.25      0.14 m behind the ball        0.005
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -116,7 +117,7 @@ def geyer_to_robot(ankle, knee, hip):
     return hip - math.pi, math.pi - knee, ankle - 0.5 * math.pi
 
 
-def initial_state(eq, speed=INITIAL_SPEED, sink=0.0, stance="l"):
+def initial_state(eq, speed=INITIAL_SPEED, sink=0.0, stance="l", params=None):
     """(q, qd) of GH2010's start [GC]: left leg in stance at (ankle, knee, hip) = (85,
     175, 175) deg, right leg swinging forward at (90, 175, 140) deg, forward speed 1.3 m/s.
 
@@ -131,6 +132,10 @@ def initial_state(eq, speed=INITIAL_SPEED, sink=0.0, stance="l"):
       swing leg moves with the HAT (its joint rates are zero), so nothing slides or hits
       at t = 0. With the stance thigh vertical, this is mid-stance of the left leg and
       late swing of the right one.
+
+    Works for any planar walker with the GroundWalker's coordinate names and
+    ``{r,l}_heel``/``_ball``/``_sole`` points (the CoMan GroundWalker too); params: the
+    model parameters (default the model's).
     """
     q = np.zeros(eq.nq)
     qd = np.zeros(eq.nq)
@@ -142,17 +147,79 @@ def initial_state(eq, speed=INITIAL_SPEED, sink=0.0, stance="l"):
     # stance foot flat: the pitch angles along the chain add up to zero
     q[j("FB_R2")] = -(q[j(f"{st}HipSag")] + q[j(f"{st}KneeSag")] + q[j(f"{st}AnkSag")])
     s = st.lower()
-    S_ = eq.all_sensors(q, qd)
+    S_ = eq.all_sensors(q, qd, params)
     z = min(S_["P"][eq.point_index(f"{s}_{p}")][2] for p in ("heel", "ball"))
     q[j("FB_T3")] -= z + sink
     qd[j("FB_T1")] = speed
-    S_ = eq.all_sensors(q, qd)
+    S_ = eq.all_sensors(q, qd, params)
     J = S_["J"][eq.point_index(f"{s}_sole")]
     rows = [0, 2, 4]          # x, z translation and pitch rotation rows
     cols = [j(f"{st}{n}") for n in LEG_JOINTS]
     base = [j("FB_T1"), j("FB_T3"), j("FB_R2")]
     qd[cols] = np.linalg.solve(J[np.ix_(rows, cols)], -J[np.ix_(rows, base)] @ qd[base])
     return q, qd
+
+
+#: the walking parameter set (gh2010 rules), with its provenance: Geyer's nominal values
+#: but theta_ref 4.6 deg instead of 6 deg (docs/validation.md says why)
+WALK_PARAMS = Path(__file__).resolve().parent / "params" / "human_walk.json"
+#: the human walker's default integration step [s] (docs/validation.md: converged against
+#: dt = 2.5e-5 with Geyer's ground law unchanged)
+DT = 2.5e-4
+
+
+def ground_damping_cap(dt, foot=FOOT):
+    """Cap [N s/m] of the vertical ground damping coefficient k_gz |z| / v_gz,max per
+    contact point for an RK4 step dt [s] (coman_model.ground's c_gz_max).
+
+    GH2010's law makes the damping grow with penetration: 1.3e4 N s/m per point under
+    the body weight. On the foot's pitch mode about the ankle (I = 0.0055 kg m^2 with the
+    ball 0.16 m away) that is an eigenvalue c r^2 / I = 6e4 /s, which explicit RK4
+    integrates only for c < 2.78 I / (r^2 dt) = 0.597 / dt. The cap is 0.55 / dt (92 %
+    of that) for dt <= 0.25 ms; at larger steps that value lets the foot ring, and the
+    project's CoMan cap of 600 N s/m is used (coman_model.ground). Measured in
+    docs/validation.md: the gait at dt = 2.5e-4 and 1e-4 matches the uncapped law at
+    dt = 2.5e-5. ``foot``: the foot segment (FOOT keys); the bound scales with its
+    pitch inertia about the ankle over the squared ankle-ball distance."""
+    r = foot["ball_to_ankle"]
+    i_ankle = foot["inertia"] + foot["mass"] * (foot["ball_to_ankle"] - foot["ball_to_com"]) ** 2
+    limit = 2.78 * i_ankle / (r * r * dt)
+    return 0.92 * limit if dt <= 2.5e-4 * (1 + 1e-9) else 600.0
+
+
+def plant_soft_limits(cfg):
+    """GH2010's joint soft limits as plant limits (coman_model.plant.set_soft_limits):
+    the limit angles, stiffness and relaxation speed of the controller config `cfg`
+    (scaled as controller.build_params scales them), for the six sagittal joints.
+
+    Geyer's model applies them in the mechanics, continuously. Applied by the 1 ms
+    controller instead (the report's CoMan choice, s.3.1.1), the limit's damping
+    (c |dphi| / omega, about 1000 N m s/rad per rad beyond the limit) on a light foot is
+    an explicit feedback with a 1 ms hold that diverges: the dynamically scaled walker's
+    ankle torque blew up to 2e6 N m at t = 4.56 s that way (docs/validation.md)."""
+    import controller as ctrl
+    from controller.params import P_SOFT_C, P_SOFT_OMEGA
+    p = ctrl.build_params(None, cfg)
+    c, om = float(p[P_SOFT_C]), float(p[P_SOFT_OMEGA])
+    rows = []
+    for S in "RL":
+        rows += [(f"{S}HipSag", 1.0, math.pi, cfg.hip_low, cfg.hip_up, c, om),
+                 (f"{S}KneeSag", -1.0, math.pi, cfg.knee_low, cfg.knee_up, c, om),
+                 (f"{S}AnkSag", 1.0, 0.5 * math.pi, cfg.ank_low, cfg.ank_up, c, om)]
+    return rows
+
+
+def without_controller_limits(cfg):
+    """cfg with the controller's soft limits switched off (they act in the plant)."""
+    inf = math.inf
+    return cfg.replace(ank_low=-inf, ank_up=inf, knee_low=-inf, knee_up=inf, hip_low=-inf,
+                       hip_up=inf)
+
+
+def walk_params():
+    """The shipped walking set (gh2010 rules) of :data:`WALK_PARAMS`."""
+    import controller as ctrl
+    return ctrl.load_reflex_params(WALK_PARAMS, "gh2010")
 
 
 #: fall: the hip below this height [m]; the CoMan's 0.35 m scaled by 1 / 0.427 (its
@@ -170,16 +237,21 @@ def actuators(eq):
 
 def walk_human(reflex=None, config=None, seed=0, noise=False, speed=INITIAL_SPEED,
                ground_kind="geyer80", ground_overrides=None, model="human_walker",
-               fall_z=FALL_Z, params=None):
+               fall_z=FALL_Z, params=None, dt=DT, foot=FOOT, soft_limits="plant"):
     """(data, hooks, meta) of the human walker under the reflex controller, like
     :func:`coman_model.walking.walk`.
 
-    reflex: the 27 parameters of config.rules (None: nominal); config: a
+    reflex: the 27 parameters of config.rules (None: the shipped walking set
+    :func:`walk_params` for gh2010, the nominal set otherwise); dt: the RK4 step the run
+    will use [s] (sets the ground damping cap, :func:`ground_damping_cap`); config: a
     controller.ControllerConfig (None: :func:`controller.params.gh2010_config`, Geyer &
     Herr's rules, unscaled muscles); noise: 5 % stimulation noise at 10 Hz (report
     Table 5.1) on top of the config's noise_amp = 0; ground_kind: coman_model.ground
     parameter set (default GH2010's 80 kg values), ground_overrides: a dict of changes;
-    params: model parameter array (None: the model's defaults, e.g. for scaled bodies).
+    params: model parameter array (None: the model's defaults), e.g. from
+    :func:`model_params` for scaled bodies, with ``foot`` their foot segment;
+    soft_limits: "plant" (GH2010: in the mechanics, :func:`plant_soft_limits`) or
+    "controller" (in the 1 ms controller, the report's CoMan choice).
     """
     import mbs
     import controller as ctrl
@@ -188,27 +260,209 @@ def walk_human(reflex=None, config=None, seed=0, noise=False, speed=INITIAL_SPEE
     cfg = config if config is not None else ctrl.params.gh2010_config()
     if noise:
         cfg = cfg.replace(noise_amp=0.05, noise_hold=0.1)
-    reflex = (ctrl.default_reflex_params(cfg.rules) if reflex is None
-              else ctrl.validate_reflex_params(reflex, cfg.rules))
+    if soft_limits not in ("plant", "controller"):
+        raise ValueError("soft_limits must be 'plant' or 'controller'")
+    limits = plant_soft_limits(cfg) if soft_limits == "plant" else []
+    if limits:
+        cfg = without_controller_limits(cfg)
+    if reflex is None:
+        reflex = walk_params() if cfg.rules == "gh2010" else ctrl.default_reflex_params(cfg.rules)
+    reflex = ctrl.validate_reflex_params(reflex, cfg.rules)
     cparams = ctrl.build_params(reflex, cfg)
-    gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
+    gp = ground.ground_params(ground_kind, **{"c_gz_max": ground_damping_cap(dt, foot),
+                                              **(ground_overrides or {})})
     contacts = ground.contact_points(eq, three_d=False)
     mass = plant.total_mass(eq, params)
     sink = mass * GRAVITY / (2 * gp["k_gz"])  # one foot on two points carries the body
-    q0, qd0 = initial_state(eq, speed=speed, sink=sink)
+    q0, qd0 = initial_state(eq, speed=speed, sink=sink, params=params)
     acts = actuators(eq)
     data, hooks = walking.assemble(eq, acts, contacts, gp, cparams, q0, qd0, seed=seed,
                                    fall_z=fall_z, controller_dt=cfg.dt)
+    plant.set_soft_limits(hooks.user, eq, limits)
     if params is not None:
         data.params[:] = params
     meta = dict(scenario="human-walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts], sea_joints=[],
                 contact_points=[c[0] for c in contacts], fall_z=fall_z,
-                walk=dict(start="gh2010", initial_speed=speed, seed=int(seed),
+                soft_limits=soft_limits,
+                walk=dict(start="gh2010", initial_speed=speed, seed=int(seed), dt=dt,
                           noise=bool(noise), hold=0.0, initial_q=q0.tolist(),
                           initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),
                 muscles=list(ctrl.params.MUSCLE_NAMES),
                 robot_joints=list(ctrl.io.ROBOT_JOINTS))
     return data, hooks, meta
+
+
+# ---- the bridge from the human to the CoMan (issue: what the human teaches) ----------------
+#: dynamic scaling ratios of the report (s.6.1): leg length 0.427, mass 0.354
+LAMBDA_L, LAMBDA_M = 0.427, 0.354
+
+
+def scaled_segments(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
+    """Geyer's segments under dynamic similarity: lengths x lambda_L, masses x lambda_M,
+    inertias x lambda_M lambda_L^2 (report s.6.1)."""
+    out = {}
+    for key, seg in (("foot", FOOT), ("shank", SHANK), ("thigh", THIGH), ("hat", HAT)):
+        s = {}
+        for k, v in seg.items():
+            if k == "mass":
+                s[k] = v * lambda_M
+            elif k == "inertia":
+                s[k] = v * lambda_M * lambda_L ** 2
+            else:
+                s[k] = v * lambda_L
+        out[key] = s
+    return out
+
+
+def coman_segments():
+    """The CoMan GroundWalker's segments on the human's topology: thigh (HipMot,
+    ThighUpLeg, ThighLowLeg), shank (LowLeg), foot (Footmot, Foot) composites about their
+    joints in the zero pose, and the HAT = everything above the hips (a point on the
+    hip axis; its CoM from the model). Lengths are the CoMan's joint spacings (thigh
+    0.2258 m, shank 0.201 m); the foot keeps Geyer's proportions scaled by the CoMan's
+    leg length (its own, larger foot is the next bridge step)."""
+    from .variants import coman_groundwalker
+    from .description import zero_pose_frames
+    m = coman_groundwalker()
+    origin, rot = zero_pose_frames(m)
+    bodies = {b.name: b for b in m.bodies}
+    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"), shank=("RLowLeg",),
+                  foot=("RFootmot", "RFoot"))
+    leg_bodies = {n for g in groups.values() for n in g} | {
+        n.replace("R", "L", 1) for g in groups.values() for n in g}
+    joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
+                   foot=origin["RFootmot"][2])
+
+    def composite(names, pivot_z):
+        ms = np.array([bodies[n].mass for n in names])
+        cs = np.array([origin[n] + rot[n] @ bodies[n].com for n in names])
+        mass = ms.sum()
+        com = (ms[:, None] * cs).sum(0) / mass
+        iyy = sum(bodies[n].mass * ((c[0] - com[0]) ** 2 + (c[2] - com[2]) ** 2)
+                  + (rot[n] @ bodies[n].inertia @ rot[n].T)[1, 1] for n, c in zip(names, cs))
+        return mass, com, iyy
+    out = {}
+    thigh_len = joint_z["thigh"] - joint_z["shank"]
+    shank_len = joint_z["shank"] - joint_z["foot"]
+    for key, length in (("thigh", thigh_len), ("shank", shank_len)):
+        mass, com, iyy = composite(groups[key], joint_z[key])
+        lower = joint_z[key] - length
+        out[key] = dict(length=length, mass=mass, com_from_lower=com[2] - lower, inertia=iyy)
+    mass, com, iyy = composite(groups["foot"], joint_z["foot"])
+    s = (thigh_len + shank_len)  # the CoMan's leg length, Geyer's foot scaled by it
+    out["foot"] = dict(length=FOOT["length"] * s, ball_to_com=FOOT["ball_to_com"] * s,
+                       ball_to_ankle=FOOT["ball_to_ankle"] * s, mass=mass, inertia=iyy)
+    upper = [b.name for b in m.bodies if b.name not in leg_bodies]
+    mass, com, iyy = composite(upper, 0.0)
+    # the HAT's CoM height above the hip axis (its 1.6 cm horizontal offset, the report's
+    # 3.77 deg virtual-trunk correction, belongs to the CoMan step of the bridge)
+    out["hat"] = dict(length=HAT["length"] * s, mass=mass,
+                      com_from_hip=float(com[2] - origin["RHipMot"][2]), inertia=iyy)
+    return out
+
+
+def model_params(eq, segments):
+    """The parameter array of the generated human model `eq` for other segment data
+    (the generated equations keep every length, mass and inertia a parameter). Raises
+    ValueError if a structural zero of `eq` would become non-zero."""
+    from mbs.symbolic.tree import Tree
+    layout = Tree(human_walker(eq.name, segments=segments)).params
+    if list(layout.names) != list(eq.param_names):
+        raise ValueError("segment overrides changed the model's parameter layout")
+    values = np.array(layout.values)
+    zeros = [n for n, v in zip(layout.names, values) if n in eq.meta["structural_zeros"] and v != 0]
+    if zeros:
+        raise ValueError(f"structural zeros of {eq.name} would change: {zeros}")
+    return values
+
+
+#: the bridge steps, human -> CoMan (docs/validation.md, "What it teaches about the CoMan")
+BRIDGE_STEPS = {
+    "B0": "Geyer's 80 kg human walker",
+    "B1a": "the human scaled to the CoMan (lengths x 0.427, masses x 0.354), human delays",
+    "B1b": "the same, delays and time constants scaled too (x sqrt(0.427))",
+    "B2": "B1 with the CoMan's segment masses, lengths and inertias (Geyer's foot)",
+    "B3": "the CoMan GroundWalker (its foot and trunk), ideal torque sources",
+    "B4": "the CoMan GroundWalker with its SEA torque loops and 50 N m limit",
+}
+
+
+def froude_ground(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
+    """GH2010's 80 kg ground under dynamic similarity: stiffnesses x lambda_M / lambda_L,
+    speeds x sqrt(lambda_L) (friction unchanged)."""
+    from . import ground
+    g = ground.ground_params("geyer80")
+    kf, vf = lambda_M / lambda_L, math.sqrt(lambda_L)
+    return dict(k_gz=g["k_gz"] * kf, k_gx=g["k_gx"] * kf, v_gz_max=g["v_gz_max"] * vf,
+                v_gx_max=g["v_gx_max"] * vf, v_limit=g["v_limit"] * vf)
+
+
+def bridge_config(scale_time, lambda_L=LAMBDA_L, lambda_M=LAMBDA_M, **changes):
+    """gh2010 controller of the scaled walkers: muscles scaled by (lambda_L, lambda_M),
+    the stance threshold with the body weight, time scaled or not."""
+    import controller as ctrl
+    base = ctrl.params.gh2010_config()
+    return base.replace(lambda_L=lambda_L, lambda_M=lambda_M, scale_time=scale_time,
+                        f_stance=base.f_stance * lambda_M, **changes)
+
+
+def coman_foot_segment(eq):
+    """The CoMan GroundWalker's foot as a FOOT-like dict for :func:`ground_damping_cap`:
+    its pitch inertia about the ankle and the ankle-ball distance (zero pose)."""
+    S = eq.all_sensors(eq.q0, np.zeros(eq.nq))
+    ankle, ball = (S["P"][eq.point_index(n)] for n in ("r_ankle", "r_ball"))
+    r = float(np.hypot(*(ball - ankle)[[0, 2]]))
+    p = eq.params
+    i_ankle = 0.0
+    for b in ("RFootmot", "RFoot"):
+        m = p[eq.param_index(f"m_{b}")]
+        c = np.array([p[eq.param_index(f"l_{b}_{k}")] for k in "xz"])
+        i_ankle += p[eq.param_index(f"In_{b}_yy")] + m * float(c @ c)
+    return dict(inertia=i_ankle, mass=0.0, ball_to_ankle=r, ball_to_com=r)
+
+
+def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False):
+    """(data, hooks, meta, dt) of one bridge step (BRIDGE_STEPS). reflex: gh2010
+    parameters (default the shipped walking set); scale_time: for B2-B4, whether the
+    controller's time constants are scaled (B1a: no, B1b: yes)."""
+    import mbs
+    from . import walking
+    if step not in BRIDGE_STEPS:
+        raise ValueError(f"unknown bridge step {step!r} (have {sorted(BRIDGE_STEPS)})")
+    reflex = walk_params() if reflex is None else reflex
+    if step == "B0":
+        return (*walk_human(reflex=reflex, seed=seed, noise=noise, dt=DT), DT)
+    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
+    scale_time = {"B1a": False, "B1b": True}.get(step, scale_time)
+    cfg = bridge_config(scale_time)
+    gnd = froude_ground()
+    if step in ("B1a", "B1b", "B2"):
+        dt = 1.25e-4   # the scaled walker's time runs sqrt(0.427) = 0.65 x faster
+        eq = mbs.load("human_walker")
+        seg = scaled_segments() if step != "B2" else coman_segments()
+        data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
+                                       speed=speed, ground_overrides=gnd, model=eq,
+                                       fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
+                                       dt=dt, foot=seg["foot"])
+        meta["bridge"] = dict(step=step, segments=seg, scale_time=scale_time)
+        return data, hooks, meta, dt
+    dt = 2.5e-4
+    eq = mbs.load("coman_groundwalker")
+    gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))
+    cfg = cfg.replace(theta_offset=3.77 * _D)   # the CoMan's virtual trunk (report s.6.2)
+    limits = plant_soft_limits(cfg) if step == "B3" else []
+    if step == "B3":   # GH2010's limits in the mechanics, like B0-B2
+        cfg = without_controller_limits(cfg)
+    else:              # the robot: in the controller, 50 ms filter (report s.3.1.1)
+        cfg = cfg.replace(soft_tau=0.05)
+    data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
+                                     start="gh2010", initial_speed=speed, config=cfg,
+                                     ground_kind="geyer80", ground_overrides=gnd,
+                                     actuation="ideal" if step == "B3" else "sea")
+    from . import plant
+    plant.set_soft_limits(hooks.user, eq, limits)
+    meta["bridge"] = dict(step=step, scale_time=scale_time)
+    return data, hooks, meta, dt

@@ -26,6 +26,11 @@ ACT0 + k ACT_W  actuator k (:mod:`coman_model.sea` A_* fields: q index, ux index
                 ``user[ACT0 + k * ACT_W + A_TFF] = tau`` (or q_ref at A_QREF).
 CONT0 + c CONTACT_W  contact point c (:mod:`coman_model.ground` C_* fields: point index,
                 foot, stick/slide mode, contact flag, anchor x y, last force)
+U_NLIM          number of joint soft-limit blocks in use (<= MAX_LIM)
+LIM0 + k LIM_W  joint soft limit k (GH2010's, in the mechanics: :func:`soft_limits`):
+                q index, sign and offset of the Geyer angle (phi = offset + sign q),
+                lower and upper limit [rad], stiffness c [N m/rad], relaxation speed
+                omega [rad/s]
 USER_SIZE       end of the plant's layout; :func:`make_user` may append ``extra`` floats
                 (EXTRA0 = USER_SIZE) for a controller's own state
 ==============  =========================================================================
@@ -88,6 +93,7 @@ def _drop_stale_numba_cache() -> None:
 
 _drop_stale_numba_cache()
 
+from controller.hg_main import soft_limit_torque  # noqa: E402
 from . import ground, sea  # noqa: E402
 from .sea import A_KS, A_Q, A_UX, ACT_W  # noqa: E402
 
@@ -111,7 +117,12 @@ CTRL_W = 64
 GROUND0 = U_CTRL0 + CTRL_W
 ACT0 = GROUND0 + ground.GROUND_W
 CONT0 = ACT0 + MAX_ACT * ACT_W
-USER_SIZE = CONT0 + MAX_CONT * ground.CONTACT_W
+U_NLIM = 7
+MAX_LIM = 6
+LIM0 = CONT0 + MAX_CONT * ground.CONTACT_W
+(L_Q, L_SIGN, L_OFFSET, L_LOW, L_UP, L_C, L_OMEGA) = range(7)
+LIM_W = 8
+USER_SIZE = LIM0 + MAX_LIM * LIM_W
 EXTRA0 = USER_SIZE
 NEVER = -1e9
 
@@ -168,6 +179,24 @@ def make_user(eq, actuators, contacts, ground_params, three_d=None, fall_z=FALL_
     return user, n_ux
 
 
+def set_soft_limits(user, eq, limits):
+    """Write joint soft limits (GH2010's joint limits acting in the mechanics, continuous
+    in time, instead of in the 1 ms controller) into the user array.
+
+    limits: [(joint, sign, offset, low, up, c, omega)]: the Geyer angle phi = offset +
+    sign q [rad], limits in that angle [rad] (+-inf: none), stiffness [N m/rad] and
+    relaxation speed [rad/s] of controller.hg_main.soft_limit_torque."""
+    if len(limits) > MAX_LIM:
+        raise ValueError(f"at most {MAX_LIM} soft limits")
+    user[U_NLIM] = len(limits)
+    for k, (joint, sign, offset, low, up, c, omega) in enumerate(limits):
+        b = LIM0 + k * LIM_W
+        user[b + L_Q] = eq.joint_index(joint)
+        user[b + L_SIGN], user[b + L_OFFSET] = sign, offset
+        user[b + L_LOW], user[b + L_UP] = low, up
+        user[b + L_C], user[b + L_OMEGA] = c, omega
+
+
 def initial_motor_states(user, q, n_ux, tau0=None):
     """ux with every motor at its joint angle plus the deflection of an initial torque
     tau0 (per actuator, default 0), motor rates 0."""
@@ -190,6 +219,13 @@ def channels(n_act, n_cont):
 @njit(cache=True)
 def plant_joint_forces(t, q, qd, ux, user, Qq):
     sea.joint_forces(q, qd, ux, user, ACT0, int(user[U_NACT]), Qq)
+    for k in range(int(user[U_NLIM])):
+        b = LIM0 + k * LIM_W
+        i = int(user[b + L_Q])
+        s = user[b + L_SIGN]
+        tau = soft_limit_torque(user[b + L_OFFSET] + s * q[i], s * qd[i], user[b + L_LOW],
+                                user[b + L_UP], user[b + L_C], user[b + L_OMEGA])
+        Qq[i] += s * tau
 
 
 @njit(cache=True)

@@ -54,13 +54,19 @@ from controller.io import ROBOT_JOINTS
 GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
-STARTS = ("home", "step")
+STARTS = ("home", "step", "gh2010")
+#: sagittal actuation: the SEA torque loops of the robot, or ideal unlimited torque
+#: sources (the controller's torques applied exactly, as in Geyer's model)
+ACTUATIONS = ("sea", "ideal")
 
 
-def _actuators(eq, q0, hold):
+def _actuators(eq, q0, hold, actuation="sea"):
     out = []
     sag = set(ROBOT_JOINTS)
     for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
+        if actuation == "ideal" and joint in sag:
+            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=np.inf)))
+            continue
         q_ref = float(q0[eq.joint_index(joint)])
         kp, dp = sea.position_loop_gains(K, Ds=D)
         if joint in sag and not hold:
@@ -152,17 +158,24 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
-         fall_z=plant.FALL_Z, step_angle=0.2):
+         fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
     controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
     noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
     (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
-    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m].
+    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m];
+    start 'gh2010': Geyer & Herr's mid-stride state (coman_model.human.initial_state:
+    left leg in stance, right leg swinging forward), forward speed initial_speed
+    (default 1.3 sqrt(0.427) = 0.85 m/s, Geyer's 1.3 m/s dynamically scaled);
+    actuation: 'sea' (the robot's torque loops) or 'ideal' (ACTUATIONS);
+    ground_overrides: dict of coman_model.ground parameter changes.
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
+    if actuation not in ACTUATIONS:
+        raise ValueError(f"actuation must be one of {ACTUATIONS}")
     eq = model if isinstance(model, mbs.GeneratedModel) else mbs.load(model)
     missing = [n for n in ROBOT_JOINTS + ("FB_T1", "FB_T3", "FB_R2") if n not in eq.joints]
     if missing:
@@ -174,7 +187,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
               else ctrl.validate_reflex_params(reflex, cfg.rules))
     params = ctrl.build_params(reflex, cfg)
 
-    gp = ground.ground_params(ground_kind)
+    gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
     contacts = ground.contact_points(eq)
     n_pts = len(contacts)
     mass = plant.total_mass(eq)
@@ -185,10 +198,15 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         qd0 = np.zeros(eq.nq)
         v0 = 0.0 if initial_speed is None else float(initial_speed)
         qd0[eq.joint_index("FB_T1")] = v0
-    else:
+    elif start == "step":
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
-    acts = _actuators(eq, q0, hold > 0.0)
+    else:
+        from . import human
+        v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
+              else float(initial_speed))
+        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink)
+    acts = _actuators(eq, q0, hold > 0.0, actuation)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt)
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
@@ -197,6 +215,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                 sea_joints=[a[0] for a in acts if a[1] == sea.KIND_SEA],
                 contact_points=[c[0] for c in contacts], fall_z=fall_z,
                 walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
+                          actuation=actuation,
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),

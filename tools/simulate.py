@@ -4,9 +4,13 @@
     python tools/simulate.py stand --model coman --t-end 2 --out runs/stand3d
     python tools/simulate.py drop --t-end 2 --out runs/drop --plot
     python tools/simulate.py hang --ropes links --t-end 3 --out runs/hang
+    python tools/simulate.py human-walk --t-end 30 --out runs/human
 
-The set-up lives in coman_model.scenarios (stand, drop, hang), so tests and benchmarks
-run exactly the same thing.
+The set-up lives in coman_model.scenarios (stand, drop, hang) and coman_model.human
+(human-walk: Geyer & Herr's 80 kg walker under the gh2010 reflex rules), so tests and
+benchmarks run exactly the same thing. human-walk writes the same run folder as
+tools/walk.py (data.npz, meta.json, summary.json with fell / distance / mean_speed, and
+the walk plots).
 """
 from __future__ import annotations
 
@@ -20,15 +24,69 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from coman_model import scenarios  # noqa: E402
 
 
+HUMAN_WALK = "human-walk"
+
+
+def human_walk(args):
+    """The human-walk scenario: run, summary, plots (tools/walk.py's)."""
+    import controller
+    from coman_model import human
+    from coman_model.walking import run_walk
+    from mbs.dirdyn import SimulationError
+    from walk import plot_overview, plot_torques, plot_muscles, plot_sticks  # tools/
+    dt = human.DT if args.dt is None else args.dt
+    ratio = 1e-3 / dt
+    if not dt > 0 or abs(ratio - round(ratio)) > 1e-9:
+        print("error: --dt must divide the 1 ms controller period (e.g. 2.5e-4, 1e-4, 5e-4)",
+              file=sys.stderr)
+        return 2
+    reflex = None
+    if args.params:
+        try:
+            reflex = (controller.default_reflex_params("gh2010") if args.params == "nominal"
+                      else controller.load_reflex_params(args.params, "gh2010"))
+        except (OSError, controller.ParameterError) as exc:
+            print(f"error: --params {args.params}: {exc}", file=sys.stderr)
+            return 2
+    out = Path(args.out)
+    wall = time.perf_counter()
+    data, hooks, meta = human.walk_human(reflex=reflex, seed=args.seed, noise=not args.no_noise,
+                                         dt=dt)
+    print(f"human-walk: t_end {args.t_end} s, dt {dt}, seed {args.seed}, noise "
+          f"{'off' if args.no_noise else 'on'}, params {args.params or 'shipped walking set'} "
+          "(the first run compiles for about a minute)", flush=True)
+    try:
+        run, s = run_walk(data, hooks, meta, args.t_end, dt=dt, out=out)
+    except SimulationError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    m = run.meta
+    print(f"{s['outcome']}: distance {s['distance']:.2f} m, mean speed {s['mean_speed']:.3f} m/s, "
+          f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; loop "
+          f"{m['wall_time']:.2f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
+    if not args.no_plots:
+        pngs = [out / "walk_overview.png", out / "walk_torques.png", out / "walk_muscles.png",
+                out / "walk_sticks.png"]
+        plot_overview(run, pngs[0], s)
+        plot_torques(run, pngs[1])
+        plot_muscles(run, pngs[2])
+        plot_sticks(run, pngs[3], eq=data.eq)
+        print("plots: " + ", ".join(str(p) for p in pngs))
+    return 0
+
+
 def main(argv=None):
-    epilog = "scenarios:\n" + "\n".join(f"  {k:6s} {v}" for k, v in scenarios.SCENARIOS.items())
+    epilog = "scenarios:\n" + "\n".join(f"  {k:10s} {v}" for k, v in scenarios.SCENARIOS.items())
+    epilog += (f"\n  {HUMAN_WALK:10s} Geyer & Herr's 80 kg human walker, gh2010 reflex rules, "
+               "from mid-stride at 1.3 m/s")
     ap = argparse.ArgumentParser(description="Simulate a CoMan scenario and write a run folder.",
                                  epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("scenario", choices=sorted(scenarios.SCENARIOS))
+    ap.add_argument("scenario", choices=sorted(scenarios.SCENARIOS) + [HUMAN_WALK])
     ap.add_argument("--model", choices=["coman_groundwalker", "coman"], default=None,
                     help="stand/drop: robot model (default coman_groundwalker, the 2D GroundWalker)")
     ap.add_argument("--t-end", type=float, default=5.0, help="simulated time [s] (default 5)")
-    ap.add_argument("--dt", type=float, default=5e-4, help="RK4 step [s] (default 5e-4)")
+    ap.add_argument("--dt", type=float, default=None,
+                    help="RK4 step [s] (default 5e-4; human-walk 2.5e-4, see docs/validation.md)")
     ap.add_argument("--save-every", type=int, default=None,
                     help="record every n-th step (default: 200 Hz records)")
     ap.add_argument("--out", required=True, help="run folder to write")
@@ -42,7 +100,19 @@ def main(argv=None):
     ap.add_argument("--stiff", choices=["hd", "ideal"], default="hd",
                     help="3D non-SEA joints: Harmonic Drive spring + motor (default) or ideal torque sources")
     ap.add_argument("--plot", action="store_true", help="write RUN_DIR/plot.png with tools/plot_run.py")
+    human = ap.add_argument_group("human-walk")
+    human.add_argument("--seed", type=int, default=0, help="stimulation-noise seed (default 0)")
+    human.add_argument("--no-noise", action="store_true",
+                       help="no stimulation noise (default: 5 %% noise held 0.1 s, report Table 5.1)")
+    human.add_argument("--params", default=None,
+                       help="gh2010 reflex parameter JSON, or 'nominal' for Geyer's 2006 values "
+                            "(default: coman_model/params/human_walk.json)")
+    human.add_argument("--no-plots", action="store_true", help="write the run folder only")
     args = ap.parse_args(argv)
+    if args.scenario == HUMAN_WALK:
+        return human_walk(args)
+    if args.dt is None:
+        args.dt = 5e-4
 
     opts = {"ground_kind": args.ground}
     if args.scenario in ("stand", "drop"):
