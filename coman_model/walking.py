@@ -47,7 +47,7 @@ import controller as ctrl
 from mbs.data import MbsData
 from mbs.hooks import Hooks
 
-from . import ground, interface, plant, sea
+from . import ground, interface, perturb, plant, sea
 from .description import HIP_HEIGHT
 from controller.io import ROBOT_JOINTS
 
@@ -124,14 +124,16 @@ def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARG
 
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
-         fall_z=plant.FALL_Z, step_angle=0.2):
+         fall_z=plant.FALL_Z, step_angle=0.2, push=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
     controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
     noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
     (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
-    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m].
+    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m];
+    push: optional horizontal push on the trunk, a dict of
+    :func:`coman_model.perturb.push_spec` arguments (force [N], t_start [s], duration [s]).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -160,9 +162,11 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
     acts = _actuators(eq, q0, hold > 0.0)
-    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z,
-                                 extra=interface.WALK_EXTRA)
+    extra = interface.WALK_EXTRA + (perturb.PUSH_W if push is not None else 0)
+    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z, extra=extra)
     interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    if push is not None:
+        perturb.setup_push(user, eq, push)
     data = MbsData(eq, n_ux)
     data.q[:] = q0
     data.qd[:] = qd0
@@ -175,7 +179,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     data.ux = ux
     n_act = len(acts)
     hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
+                  ext_forces=plant.plant_ext_forces if push is None else perturb.push_ext_forces,
+                  step_update=plant.plant_step_update,
                   controller=interface.walk_controller, record=interface.record_walk,
                   stop=interface.walk_stop, controller_period=cfg.dt,
                   channels=interface.channels(n_act, n_pts), user=user, n_ux=n_ux)
@@ -185,7 +190,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                 sea_joints=[a[0] for a in acts if a[1] == sea.KIND_SEA],
                 contact_points=[c[0] for c in contacts], fall_z=fall_z,
                 walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
-                          hold=float(hold), step_angle=step_angle if start == "step" else None,
+                          hold=float(hold), push=None if push is None else perturb.push_spec(**push),
+                          step_angle=step_angle if start == "step" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),
                 muscles=list(ctrl.params.MUSCLE_NAMES), robot_joints=list(ROBOT_JOINTS))

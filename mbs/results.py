@@ -8,6 +8,7 @@ Plot and animation tools read runs; they never re-simulate.
 from __future__ import annotations
 
 import json
+import functools
 import platform
 import subprocess
 from dataclasses import dataclass, field
@@ -28,7 +29,9 @@ def split_channels(block: np.ndarray, widths: dict) -> dict:
     return out
 
 
+@functools.lru_cache(maxsize=None)
 def git_revision() -> str | None:
+    """HEAD of the source tree (asked once per process: it is recorded in every Run)."""
     try:
         root = Path(__file__).resolve().parent.parent
         rev = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,

@@ -1,0 +1,264 @@
+"""Fitness functions of a walk (report section 5.2, and ours), on a :class:`WalkRecord`.
+
+Both are staged like the report's figure 5.1: four terms, each 0..100, a term is added
+only when the previous one is complete, so the fitness ranges 0..400 and its hundreds
+digit tells the stage reached. Larger is better; a candidate scores the worst of its K
+noisy runs (report s.5.3.1), done by the caller.
+
+``report`` (report s.5.2.2, Table 5.1)
+    1. distance: 100 min(1, d / d_min), d = forward waist travel (>= 0), d_min 0.6 m;
+    2. survival: 100 t_fall / t_end (t_fall = t_end without a fall; fall = waist below
+       0.35 m, or a crashed simulation);
+    3. speed: 100 / (1 + k_v (v_mean - v_ref)^2), v_ref 0.4 m/s, v_mean = d / duration;
+       added when the run did not fall;
+    4. effort: 100 / (1 + k_a A), A = sum_t sum_muscles (a - a_min)^2 dt; added when
+       |v_mean - v_ref| < 0.05 m/s (the velocity margin of Table 5.1).
+
+    Constants (the report gives none): k_v = 100 s^2/m^2, so the speed term is 80 at the
+    0.05 m/s margin and 20 at 0.2 m/s off: a slope over the whole 0..0.8 m/s range of
+    human-like walking rather than a spike; a_min = 0.01, the muscle model's minimal
+    activation (the activation at rest, controller s.7.1.1 start), so a resting muscle
+    costs nothing; A is integrated over time (the report's "sum at each time step"
+    times dt, so it does not depend on the record rate), in s, and k_a = 0.5 1/s puts
+    the effort term near its middle (about 50) for the Table 5.2 gait's activation
+    (about 0.14 s of A per second of walking, i.e. A ~ 2 s over 15 s).
+
+``paced`` (ours: cannot be won by standing, shuffling or lunging)
+    The report's stage 1-2 reward standing still (delaying the first step earns
+    survival time, 0.6 m in 15 s unlocks stage 3) and a fast lunge that falls late.
+    Here every run has to keep up with a moving pace line and stay upright:
+
+    1. on-pace time: 100 t_ok / t_end, t_ok = the first time the run fails any of
+       - fall (waist below 0.35 m) or the trunk pitched more than 40 deg from upright;
+       - after a grace time t_g = 2 s for gait initiation: behind the pace line
+         x(t) - x(0) < v_pace (t - t_g), v_pace = 0.3 m/s (0.75 v_ref): standing fails
+         at about t_g, shuffling at v < v_pace fails at t_g v_pace / (v_pace - v);
+       - after t_g: no alternating foot strike (a strike of the other foot than the
+         last one) for more than 1.5 s: gliding or hopping on one foot fails;
+    2. speed: the report's stage 3 (k_v = 100), when t_ok = t_end;
+    3. torque: 100 / (1 + k_tau E), E = integral of sum_joints max(0, |tau| - 50 N m)^2
+       dt [N^2 m^2 s] of the six sagittal torque references, k_tau = 0.01; added when
+       |v_mean - v_ref| < 0.05 m/s; it is 100 only when the torques stay within the
+       CoMan's 50 N m;
+    4. effort: the report's stage 4 (k_a, a_min as above), when E = 0.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, asdict
+
+import numpy as np
+
+A_MIN = 0.01
+
+
+@dataclass
+class WalkRecord:
+    """What the fitness needs of a run (SI units, arrays over the recorded samples).
+
+    t [s], waist_x, waist_z [m], pitch [rad, forward +], act (n, 14) muscle
+    activations, stance (n, 2) stance flags (0/1, right, left), tau (n, 6) sagittal
+    torque references [N m]; t_end: requested run time [s]; fell: the run stopped by the
+    fall condition; crashed: the simulation failed (counts as a fall at t[-1])."""
+    t: np.ndarray
+    waist_x: np.ndarray
+    waist_z: np.ndarray
+    pitch: np.ndarray
+    act: np.ndarray
+    stance: np.ndarray
+    tau: np.ndarray
+    t_end: float
+    fell: bool = False
+    crashed: bool = False
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0]) if self.t.size else 0.0
+
+    @property
+    def sample_dt(self) -> np.ndarray:
+        """Weights of the rectangle rule over the samples [s]."""
+        if self.t.size < 2:
+            return np.zeros(self.t.size)
+        return np.r_[np.diff(self.t), 0.0]
+
+
+@dataclass
+class FitnessSettings:
+    """Constants of both fitnesses (see the module docstring)."""
+    min_distance: float = 0.6     # [m] report Table 5.1
+    v_ref: float = 0.4            # [m/s] report Table 5.1
+    v_margin: float = 0.05        # [m/s] report Table 5.1
+    fall_z: float = 0.35          # [m] report Table 5.1 (the stop hook's threshold)
+    k_v: float = 100.0            # [s^2/m^2]
+    k_a: float = 0.5              # [1/s]
+    a_min: float = A_MIN          # [-]
+    # paced
+    v_pace: float = 0.3           # [m/s]
+    t_grace: float = 2.0          # [s]
+    max_pitch: float = np.radians(40.0)  # [rad]
+    max_strike_gap: float = 1.5   # [s]
+    torque_limit: float = 50.0    # [N m]
+    k_tau: float = 0.01           # [1/(N^2 m^2 s)]
+    min_swing: float = 0.05       # [s] strike debounce: swing at least this long
+
+    def to_dict(self):
+        return asdict(self)
+
+
+def _decreasing(k, x):
+    """The report's 100 / (1 + k x) (s.5.2.2)."""
+    return 100.0 / (1.0 + k * x)
+
+
+def total_activation(rec: WalkRecord, a_min=A_MIN) -> float:
+    """sum over samples and muscles of (a - a_min)^2 times the sample spacing [s]."""
+    if rec.t.size < 2:
+        return 0.0
+    return float(np.sum(((rec.act - a_min) ** 2).sum(axis=1) * rec.sample_dt))
+
+
+def torque_excess(rec: WalkRecord, limit=50.0) -> float:
+    """integral of sum_joints max(0, |tau| - limit)^2 dt [N^2 m^2 s]."""
+    if rec.t.size < 2:
+        return 0.0
+    ex = np.maximum(np.abs(rec.tau) - limit, 0.0)
+    return float(np.sum((ex ** 2).sum(axis=1) * rec.sample_dt))
+
+
+def foot_strikes(t, stance, min_swing=0.05):
+    """[(time, leg)] of swing -> stance transitions after at least min_swing [s] of
+    swing, sorted by time."""
+    out = []
+    for leg in range(stance.shape[1] if stance.ndim == 2 else 0):
+        on = stance[:, leg] > 0.5
+        swing_start = None
+        for i in range(1, len(on)):
+            if on[i - 1] and not on[i]:
+                swing_start = t[i]
+            elif not on[i - 1] and on[i]:
+                if swing_start is not None and t[i] - swing_start >= min_swing:
+                    out.append((float(t[i]), leg))
+                swing_start = None
+    return sorted(out)
+
+
+def alternating_strikes(strikes):
+    """The strikes whose foot differs from the previous strike's."""
+    alt, last = [], None
+    for ts, leg in strikes:
+        if leg != last:
+            alt.append((ts, leg))
+        last = leg
+    return alt
+
+
+def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
+    """Plain figures of a run, logged with every fitness."""
+    n = rec.t.size
+    dist = float(rec.waist_x[-1] - rec.waist_x[0]) if n else 0.0
+    strikes = foot_strikes(rec.t, rec.stance, s.min_swing) if n else []
+    alt = alternating_strikes(strikes)
+    return dict(
+        duration=rec.duration, fell=bool(rec.fell or rec.crashed), crashed=bool(rec.crashed),
+        distance=dist, mean_speed=dist / rec.duration if rec.duration > 0 else 0.0,
+        total_activation=total_activation(rec, s.a_min),
+        torque_excess=torque_excess(rec, s.torque_limit),
+        max_abs_torque=float(np.abs(rec.tau).max()) if n else 0.0,
+        max_abs_pitch=float(np.abs(rec.pitch).max()) if n else 0.0,
+        min_waist_z=float(rec.waist_z.min()) if n else float("nan"),
+        n_strikes=len(strikes), n_alternating=len(alt))
+
+
+def _staged(terms, gates):
+    """Sum of terms[0..] while each gate (for the next term) holds; (fitness, stage)."""
+    total, stage = terms[0], 1
+    for term, gate in zip(terms[1:], gates):
+        if not gate:
+            break
+        total += term
+        stage += 1
+    return total, stage
+
+
+def report_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
+    """The report's 4-stage fitness (s.5.2); every term, the total and the stage."""
+    s = s or FitnessSettings()
+    m = walk_measures(rec, s)
+    fell = m["fell"] or rec.duration < rec.t_end - 1e-9
+    d = max(m["distance"], 0.0)
+    f1 = 100.0 * min(1.0, d / s.min_distance)
+    t_alive = rec.duration if fell else rec.t_end
+    f2 = 100.0 * min(1.0, t_alive / rec.t_end)
+    v = m["mean_speed"]
+    f3 = _decreasing(s.k_v, (v - s.v_ref) ** 2)
+    f4 = _decreasing(s.k_a, m["total_activation"])
+    fit, stage = _staged((f1, f2, f3, f4), (f1 >= 100.0, f2 >= 100.0 and not fell,
+                                            abs(v - s.v_ref) < s.v_margin))
+    return dict(m, stage1=f1, stage2=f2, stage3=f3, stage4=f4, t_ok=t_alive,
+                fail_reason="fall" if fell else "", fitness=fit, stage=stage)
+
+
+def on_pace_time(rec: WalkRecord, s: FitnessSettings):
+    """(t_ok [s from start], reason) of the paced fitness (module docstring)."""
+    t = rec.t - rec.t[0]
+    if t.size == 0:
+        return 0.0, "empty"
+    fail = {}
+    if rec.crashed:
+        fail["crash"] = t[-1]
+    elif rec.fell or t[-1] < rec.t_end - 1e-9:
+        fail["fall"] = t[-1]
+    tilted = np.flatnonzero(np.abs(rec.pitch) > s.max_pitch)
+    if tilted.size:
+        fail["trunk pitch"] = t[tilted[0]]
+    behind = np.flatnonzero((t > s.t_grace) &
+                            (rec.waist_x - rec.waist_x[0] < s.v_pace * (t - s.t_grace)))
+    if behind.size:
+        fail["behind pace"] = t[behind[0]]
+    alt = [ts - rec.t[0] for ts, _ in
+           alternating_strikes(foot_strikes(rec.t, rec.stance, s.min_swing))]
+    marks = np.r_[0.0, alt, np.inf]
+    gaps = np.diff(marks) > s.max_strike_gap
+    for a, b in zip(marks[:-1][gaps], marks[1:][gaps]):
+        when = max(a + s.max_strike_gap, s.t_grace)
+        if when < min(b, t[-1]):
+            fail["no alternating strike"] = when
+            break
+    if not fail:
+        return rec.t_end, ""
+    reason = min(fail, key=fail.get)
+    return float(fail[reason]), reason
+
+
+def paced_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
+    """Our fitness (module docstring): on-pace time, speed, torque limit, effort."""
+    s = s or FitnessSettings()
+    m = walk_measures(rec, s)
+    t_ok, reason = on_pace_time(rec, s)
+    f1 = 100.0 * min(1.0, t_ok / rec.t_end)
+    v = m["mean_speed"]
+    f2 = _decreasing(s.k_v, (v - s.v_ref) ** 2)
+    f3 = _decreasing(s.k_tau, m["torque_excess"])
+    f4 = _decreasing(s.k_a, m["total_activation"])
+    fit, stage = _staged((f1, f2, f3, f4), (f1 >= 100.0, abs(v - s.v_ref) < s.v_margin,
+                                            f3 >= 100.0))
+    return dict(m, stage1=f1, stage2=f2, stage3=f3, stage4=f4, t_ok=t_ok,
+                fail_reason=reason, fitness=fit, stage=stage)
+
+
+#: name -> fitness function of (WalkRecord, FitnessSettings)
+FITNESSES = {"report": report_fitness, "paced": paced_fitness}
+
+
+def get_fitness(name):
+    try:
+        return FITNESSES[name]
+    except KeyError:
+        raise ValueError(f"unknown fitness {name!r}; known: {sorted(FITNESSES)}") from None
+
+
+#: columns of one evaluation, in log order
+TERM_NAMES = ("fitness", "stage", "stage1", "stage2", "stage3", "stage4", "t_ok", "fail_reason",
+              "duration", "fell", "crashed", "distance", "mean_speed", "total_activation",
+              "torque_excess", "max_abs_torque", "max_abs_pitch", "min_waist_z", "n_strikes",
+              "n_alternating")

@@ -1,0 +1,147 @@
+"""The searched parameter space: names, bounds and defaults of one controller rule set.
+
+Everything the optimizers and the command line know about the parameters comes from a
+:class:`ParameterSpace`; :func:`reflex_space` builds the one of the report's 27 reflex
+parameters (Table 3.1 layout, Table 5.2 bounds and values) from :mod:`controller.params`.
+A second rule set only needs a second builder, registered in :data:`SPACES`.
+
+The optimizers work in the unit cube: ``u = (x - lower) / (upper - lower)``, the
+normalisation of the report's bounds used for CMA-ES (one common step size for all
+parameters) and, equivalently, for PSO (equations 5.1-5.4 act per dimension and are
+linear in x and v, so the affine map changes nothing in the trajectory).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from controller import params as cparams
+
+
+@dataclass(frozen=True)
+class ParameterSpace:
+    """Named box ``lower <= x <= upper`` with a default point.
+
+    names: parameter names (tuple of str); lower, upper, defaults: float arrays of the
+    same length, in the parameters' own units; validate: optional function of a
+    ``{name: value}`` dict returning a clean copy or raising
+    :class:`controller.ParameterError` (the rule set's own checks).
+    """
+    name: str
+    names: tuple
+    lower: np.ndarray
+    upper: np.ndarray
+    defaults: np.ndarray
+    validate_dict: object = None
+
+    def __post_init__(self):
+        n = len(self.names)
+        for what in ("lower", "upper", "defaults"):
+            a = np.asarray(getattr(self, what), dtype=float)
+            if a.shape != (n,):
+                raise ValueError(f"{self.name}: {what} has shape {a.shape}, expected ({n},)")
+            object.__setattr__(self, what, a)
+        bad = [nm for nm, lo, hi in zip(self.names, self.lower, self.upper) if not lo < hi]
+        if bad:
+            raise ValueError(f"{self.name}: empty range for {bad}")
+
+    @property
+    def dim(self) -> int:
+        return len(self.names)
+
+    def to_unit(self, x) -> np.ndarray:
+        """Parameters -> unit cube (no clipping)."""
+        return (np.asarray(x, dtype=float) - self.lower) / (self.upper - self.lower)
+
+    def from_unit(self, u) -> np.ndarray:
+        """Unit cube -> parameters, clipped to the bounds (a candidate on a bound stays
+        on it despite rounding)."""
+        x = self.lower + np.asarray(u, dtype=float) * (self.upper - self.lower)
+        return np.clip(x, self.lower, self.upper)
+
+    def to_dict(self, x) -> dict:
+        x = np.asarray(x, dtype=float)
+        if x.shape != (self.dim,):
+            raise cparams.ParameterError(f"{self.name}: expected {self.dim} values, got shape {x.shape}")
+        return self.validate({n: float(v) for n, v in zip(self.names, x)})
+
+    def validate(self, d: dict) -> dict:
+        """Checked copy of a {name: value} dict; ParameterError names every bad entry."""
+        if self.validate_dict is not None:
+            return self.validate_dict(d)
+        return _validate_box(self, d)
+
+    def vector(self, d: dict) -> np.ndarray:
+        clean = self.validate(d)
+        return np.array([clean[n] for n in self.names])
+
+    def load(self, path) -> np.ndarray:
+        """Parameter vector from a JSON file: a {name: value} object, or a
+        best_params.json of tools/optimize.py (its "params" entry)."""
+        path = Path(path)
+        try:
+            d = json.loads(path.read_text())
+        except OSError as e:
+            raise cparams.ParameterError(f"{path}: cannot read: {e}") from e
+        except json.JSONDecodeError as e:
+            raise cparams.ParameterError(f"{path}: invalid JSON: {e}") from e
+        if isinstance(d, dict) and isinstance(d.get("params"), dict):
+            d = d["params"]
+        try:
+            return self.vector(d)
+        except cparams.ParameterError as e:
+            raise cparams.ParameterError(f"{path}: {e}") from e
+
+
+def _validate_box(space, d):
+    if not isinstance(d, dict):
+        raise cparams.ParameterError(f"parameters must be a JSON object, got {type(d).__name__}")
+    errors = []
+    unknown = sorted(set(d) - set(space.names))
+    missing = [n for n in space.names if n not in d]
+    if unknown:
+        errors.append(f"unknown parameters: {unknown}")
+    if missing:
+        errors.append(f"missing parameters: {missing}")
+    out = {}
+    for n, lo, hi in zip(space.names, space.lower, space.upper):
+        if n not in d:
+            continue
+        v = d[n]
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+            errors.append(f"{n}: not a number ({v!r})")
+            continue
+        v = float(v)
+        if not math.isfinite(v) or v < lo or v > hi:
+            errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
+        out[n] = v
+    if errors:
+        raise cparams.ParameterError("; ".join(errors))
+    return out
+
+
+def reflex_space() -> ParameterSpace:
+    """The report's 27 reflex parameters: Table 3.1 names, Table 5.2 bounds and values."""
+    names = cparams.REFLEX_PARAM_NAMES
+    return ParameterSpace(
+        name="reflex_table_5_2", names=tuple(names),
+        lower=[cparams.REFLEX_BOUNDS[n][0] for n in names],
+        upper=[cparams.REFLEX_BOUNDS[n][1] for n in names],
+        defaults=[cparams.REFLEX_DEFAULTS[n] for n in names],
+        validate_dict=cparams.validate_reflex_params)
+
+
+#: rule set name -> space builder; the walk evaluation and tools/optimize.py use this
+SPACES = {"reflex": reflex_space}
+DEFAULT_SPACE = "reflex"
+
+
+def get_space(name: str = DEFAULT_SPACE) -> ParameterSpace:
+    try:
+        return SPACES[name]()
+    except KeyError:
+        raise ValueError(f"unknown parameter space {name!r}; known: {sorted(SPACES)}") from None
