@@ -5,10 +5,12 @@ The search runs in the unit cube of the parameter space (the Table 5.2 bounds ma
 to [0, 1], so one step size sigma fits every parameter); the bounds are handled by
 `cma`'s ``BoundTransform`` (the evaluated points are inside [0, 1]).
 
-Reproducibility: `cma` draws its samples from numpy's global RandomState. The wrapper
-keeps that state as its own attribute and swaps it in around every ask/tell, so an
-optimizer object (pickled in a checkpoint) continues exactly the same sample sequence
-whatever else ran in the process meanwhile.
+Reproducibility: `cma` draws its samples with its ``randn`` option, by default a bound
+method of numpy's global RandomState; pickling it would pickle a detached copy of the
+global state. The wrapper gives `cma` a RandomState of its own (seeded) as ``randn``,
+and also keeps the global state `cma` may touch elsewhere as its own attribute,
+swapped in around every ask/tell. So an optimizer object pickled in a checkpoint
+continues exactly the same sample sequence, in this or another process.
 """
 from __future__ import annotations
 
@@ -33,6 +35,8 @@ class CMAES:
                 "verbose": -9, "verb_log": 0, "verb_disp": 0, "tolfun": 0.0,
                 "tolflatfitness": 10**9, "tolstagnation": 10**9, "tolx": 0.0,
                 "tolfunhist": 0.0, "maxiter": np.inf}
+        self._rs = np.random.RandomState(int(seed) + 1)
+        opts["randn"] = self._rs.randn
         opts.update(options or {})
         saved = np.random.get_state()
         try:

@@ -130,15 +130,14 @@ def foot_strikes(t, stance, min_swing=0.05):
     swing, sorted by time."""
     out = []
     for leg in range(stance.shape[1] if stance.ndim == 2 else 0):
-        on = stance[:, leg] > 0.5
-        swing_start = None
-        for i in range(1, len(on)):
-            if on[i - 1] and not on[i]:
-                swing_start = t[i]
-            elif not on[i - 1] and on[i]:
-                if swing_start is not None and t[i] - swing_start >= min_swing:
-                    out.append((float(t[i]), leg))
-                swing_start = None
+        step = np.diff((stance[:, leg] > 0.5).astype(np.int8))
+        lifts = np.flatnonzero(step == -1) + 1
+        lands = np.flatnonzero(step == 1) + 1
+        prev = np.searchsorted(lifts, lands) - 1   # transitions alternate: the lift before
+        ok = prev >= 0
+        lands, prev = lands[ok], prev[ok]
+        keep = t[lands] - t[lifts[prev]] >= min_swing
+        out += [(float(t[i]), leg) for i in lands[keep]]
     return sorted(out)
 
 

@@ -95,7 +95,8 @@ class Optimization:
     term_names, to_dict()); space: ParameterSpace; optimizer: PSO or CMAES; evals: K
     runs per candidate; seed: seed of the noise-seed generator; provenance: dict stored
     in best_params.json (command line, ...); on_event: optional callback(name,
-    iteration) at 'evaluated', 'logged', 'checkpointed' (tests kill the process there).
+    iteration) at 'evaluated' (after the evaluations), 'logged' (CSV rows written) and
+    'checkpointed' of each iteration (tests kill the process there).
     """
 
     def __init__(self, out, settings, space, optimizer, evals=5, seed=0, provenance=None):
@@ -158,21 +159,22 @@ class Optimization:
                 f.truncate(size)
         return self
 
-    def _event(self, name):
+    def _event(self, name, iteration):
         if self.on_event is not None:
-            self.on_event(name, self.iteration)
+            self.on_event(name, iteration)
 
     # ---- one iteration ----------------------------------------------------------------
     def step(self, executor):
         """One ask / evaluate / tell / log / checkpoint cycle; returns the history row."""
         from .evaluate import run_task
         wall = time.perf_counter()
+        it = self.iteration
         U = self.optimizer.ask()
         X = self.space.from_unit(U)
         seeds = self.seed_rng.integers(0, 2**31 - 1, self.evals)
         tasks = [(self.settings, X[j], int(s)) for j in range(len(X)) for s in seeds]
         results = executor.map(run_task, tasks)
-        self._event("evaluated")
+        self._event("evaluated", it)
         K = self.evals
         fit = np.array([r["fitness"] for r in results], dtype=float).reshape(len(X), K)
         fit = np.where(np.isfinite(fit), fit, -np.inf)
@@ -198,10 +200,10 @@ class Optimization:
         self.offsets[EVALUATIONS] = _append(self.out / EVALUATIONS, _csv_bytes(rows))
         self.offsets[HISTORY] = _append(self.out / HISTORY, _csv_bytes([hist]))
         self.iteration += 1
-        self._event("logged")
+        self._event("logged", it)
         self.write_best()
         self.checkpoint()
-        self._event("checkpointed")
+        self._event("checkpointed", it)
         return dict(zip(HISTORY_COLUMNS, hist))
 
     def write_best(self):

@@ -1,0 +1,130 @@
+"""Fitness stages (coman_model.optimize.fitness) on hand-made walk records, against
+values computed by hand from report s.5.2.2 and the stated constants."""
+import math
+
+import numpy as np
+import pytest
+
+from coman_model.optimize import fitness as fit
+
+S = fit.FitnessSettings()
+
+
+def record(t_stop=15.0, speed=0.4, act_excess=0.1, dt=0.01, t_end=15.0, fell=None,
+           stride=0.5, pitch=None, tau=None):
+    n = int(round(t_stop / dt)) + 1
+    t = np.linspace(0.0, t_stop, n)
+    leg0 = (np.floor(t / stride) % 2 == 0).astype(float) if stride else np.ones(n)
+    stance = np.c_[leg0, 1.0 - leg0] if stride else np.ones((n, 2))
+    return fit.WalkRecord(
+        t=t, waist_x=speed * t, waist_z=np.full(n, 0.5),
+        pitch=np.zeros(n) if pitch is None else pitch(t),
+        act=np.full((n, 14), S.a_min + act_excess), stance=stance,
+        tau=np.zeros((n, 6)) if tau is None else tau(t), t_end=t_end,
+        fell=(t_stop < t_end) if fell is None else fell)
+
+
+# hand values: A = 14 muscles x 0.1^2 x 15 s = 2.1 s; stage 4 = 100 / (1 + 0.5 x 2.1)
+EFFORT_15S = 100.0 / (1.0 + 0.5 * 2.1)
+
+
+def test_constants_are_the_stated_ones():
+    assert (S.min_distance, S.v_ref, S.v_margin, S.fall_z) == (0.6, 0.4, 0.05, 0.35)
+    assert (S.k_v, S.k_a, S.a_min) == (100.0, 0.5, 0.01)
+
+
+def test_report_walk_at_target_speed_reaches_stage_4():
+    r = fit.report_fitness(record())
+    assert r["total_activation"] == pytest.approx(2.1, rel=1e-12)
+    assert (r["stage1"], r["stage2"], r["stage3"]) == (100.0, 100.0, 100.0)
+    assert r["stage4"] == pytest.approx(EFFORT_15S, rel=1e-12)
+    assert r["stage"] == 4 and r["fitness"] == pytest.approx(300.0 + EFFORT_15S, rel=1e-12)
+
+
+def test_report_fall_before_min_distance_is_stage_1():
+    r = fit.report_fitness(record(t_stop=3.0, speed=0.1))   # 0.3 m of 0.6 m
+    assert r["fell"] and r["stage"] == 1
+    assert r["fitness"] == pytest.approx(50.0, rel=1e-12)
+
+
+def test_report_fall_after_min_distance_adds_survival():
+    r = fit.report_fitness(record(t_stop=3.0, speed=0.65))  # 1.95 m, fell at 3 s
+    assert r["stage"] == 2 and r["stage2"] == pytest.approx(20.0)
+    assert r["fitness"] == pytest.approx(120.0, rel=1e-12)
+
+
+def test_report_speed_outside_margin_stops_at_stage_3():
+    # shuffling 0.05 m/s for 15 s: 0.75 m > 0.6 m, no fall, speed term 100/(1+100*0.35^2)
+    r = fit.report_fitness(record(speed=0.05))
+    assert r["stage"] == 3
+    assert r["fitness"] == pytest.approx(200.0 + 100.0 / (1.0 + 100.0 * 0.35 ** 2), rel=1e-12)
+    # ... which beats a real walk that falls at 14 s: the report fitness rewards shuffling
+    assert r["fitness"] > fit.report_fitness(record(t_stop=14.0))["fitness"]
+
+
+def test_report_margin_edge():
+    inside = fit.report_fitness(record(speed=0.449))
+    outside = fit.report_fitness(record(speed=0.451))
+    assert inside["stage"] == 4 and outside["stage"] == 3
+    assert inside["stage3"] == pytest.approx(100.0 / (1.0 + 100.0 * 0.049 ** 2), rel=1e-9)
+
+
+def test_crash_counts_as_fall():
+    rec = record()
+    rec.crashed = True
+    r = fit.report_fitness(rec)
+    assert r["fell"] and r["stage"] == 2 and r["fitness"] == pytest.approx(200.0)
+
+
+def test_paced_full_walk_stage_4():
+    r = fit.paced_fitness(record())
+    assert r["fail_reason"] == "" and r["t_ok"] == 15.0
+    assert r["stage"] == 4
+    assert r["fitness"] == pytest.approx(300.0 + EFFORT_15S, rel=1e-12)
+
+
+def test_paced_torque_excess():
+    # hip torque 60 N m during 1 s: E = 10^2 x 1 s = 100, stage 3 = 100 / (1 + 0.01 x 100)
+    tau = lambda t: np.c_[np.where((t >= 5.0) & (t < 6.0 - 1e-9), 60.0, 0.0), np.zeros((len(t), 5))]
+    r = fit.paced_fitness(record(tau=tau))
+    assert r["torque_excess"] == pytest.approx(100.0, rel=1e-9)
+    assert r["max_abs_torque"] == 60.0
+    assert r["stage"] == 3 and r["fitness"] == pytest.approx(250.0, rel=1e-9)
+
+
+def test_paced_standing_and_shuffling_fail_early():
+    # shuffling at 0.05 m/s with steps: behind x < 0.3 (t - 2) when t > 2.4 s
+    r = fit.paced_fitness(record(speed=0.05))
+    assert r["fail_reason"] == "behind pace"
+    assert r["t_ok"] == pytest.approx(2.41, abs=1e-9)
+    assert r["stage"] == 1 and r["fitness"] == pytest.approx(100.0 * 2.41 / 15.0, rel=1e-9)
+    # standing (no steps): no alternating strike at the end of the grace time
+    r = fit.paced_fitness(record(speed=0.0, stride=0))
+    assert r["fail_reason"] == "no alternating strike" and r["t_ok"] == pytest.approx(2.0)
+    # both far below a walk that keeps pace 10 s then falls
+    fall = fit.paced_fitness(record(t_stop=10.0))
+    assert fall["fail_reason"] == "fall" and fall["fitness"] == pytest.approx(100.0 * 10 / 15)
+    assert fall["fitness"] > 4 * r["fitness"]
+
+
+def test_paced_trunk_pitch_lunge():
+    r = fit.paced_fitness(record(t_stop=3.0, speed=0.65,
+                                 pitch=lambda t: np.where(t >= 2.5, 1.0, 0.0)))
+    assert r["fail_reason"] == "trunk pitch" and r["t_ok"] == pytest.approx(2.5)
+    assert r["fitness"] == pytest.approx(100.0 * 2.5 / 15.0, rel=1e-9)
+
+
+def test_foot_strikes_debounced():
+    t = np.arange(0.0, 1.0, 0.01)
+    st = np.zeros((t.size, 2))
+    st[:, 0] = 1.0
+    st[30:33, 0] = 0.0        # 0.03 s flicker: not a strike
+    st[50:70, 0] = 0.0        # 0.2 s swing: strike at 0.70
+    st[:, 1] = 0.0
+    st[80:, 1] = 1.0          # leg 1 never lifted before (starts in swing): no strike
+    assert fit.foot_strikes(t, st) == [(pytest.approx(0.70), 0)]
+
+
+def test_unknown_fitness_name():
+    with pytest.raises(ValueError, match="paced"):
+        fit.get_fitness("nope")

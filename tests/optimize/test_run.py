@@ -1,0 +1,112 @@
+"""The optimisation driver: kill at any point and resume gives the identical run;
+local processes and a real dask.distributed LocalCluster give the serial results."""
+import csv
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from coman_model.optimize.evaluate import SyntheticSettings
+from coman_model.optimize.executors import DaskExecutor, ProcessExecutor, SerialExecutor
+from coman_model.optimize.run import Optimization, make_optimizer, read_history
+
+HERE = Path(__file__).resolve().parent
+RUNNER = HERE / "_kill_runner.py"
+sys.path.insert(0, str(HERE))
+import _kill_runner  # noqa: E402
+
+ITER = 6
+
+
+def _reference(out, method, executor=None):
+    opt = _kill_runner.build(out, method)
+    opt.run(ITER, executor or SerialExecutor(), progress=False)
+    return opt
+
+
+def _rows(path, drop=()):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    keep = [i for i, c in enumerate(rows[0]) if c not in drop]
+    return [[r[i] for i in keep] for r in rows]
+
+
+def _same_run(a, b):
+    assert (a / "evaluations.csv").read_bytes() == (b / "evaluations.csv").read_bytes()
+    assert _rows(a / "history.csv", ("wall_time",)) == _rows(b / "history.csv", ("wall_time",))
+    ja, jb = (json.loads((d / "best_params.json").read_text()) for d in (a, b))
+    assert ja["params"] == jb["params"] and ja["fitness"] == jb["fitness"]
+    oa, ob = Optimization.resume(a), Optimization.resume(b)
+    assert oa.iteration == ob.iteration == ITER
+    assert np.array_equal(oa.optimizer.ask(), ob.optimizer.ask())   # same optimizer state
+    assert np.array_equal(oa.seed_rng.integers(0, 1 << 30, 4), ob.seed_rng.integers(0, 1 << 30, 4))
+
+
+@pytest.mark.parametrize("method", ["pso", "cmaes"])
+@pytest.mark.parametrize("event,at", [("evaluated", 2), ("logged", 3), ("checkpointed", 0)])
+def test_kill_and_resume_is_identical(tmp_path, method, event, at):
+    ref = tmp_path / "ref"
+    _reference(ref, method)
+    out = tmp_path / "killed"
+    p = subprocess.run([sys.executable, str(RUNNER), str(out), method, str(ITER), event, str(at)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == -9, p.stderr          # really killed
+    hist = read_history(out / "history.csv")
+    # iterations 0..at-1 done; the rows of iteration `at` are on disk after 'logged'
+    assert len(hist["iteration"]) == (at if event == "evaluated" else at + 1)
+    opt = _kill_runner.build(out, method)        # resume: cuts the logs back
+    assert opt.iteration == (at + 1 if event == "checkpointed" else at)
+    assert len(read_history(out / "history.csv")["iteration"]) == opt.iteration
+    opt.run(ITER, SerialExecutor(), progress=False)
+    _same_run(ref, out)
+
+
+def test_history_and_best(tmp_path):
+    opt = _reference(tmp_path, "pso")
+    h = read_history(tmp_path / "history.csv")
+    assert list(h["iteration"]) == list(range(ITER))
+    assert np.all(np.diff(h["best_so_far"]) >= 0)
+    assert np.array_equal(h["best_so_far"], np.maximum.accumulate(h["best_fitness"]))
+    assert list(h["evaluations"]) == [6 * 2 * (i + 1) for i in range(ITER)]
+    with open(tmp_path / "evaluations.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == ITER * 6 * 2
+    # each candidate's fitness is the worst of its 2 runs; the best of them is in history
+    fit = np.array([float(r["fitness"]) for r in rows]).reshape(ITER, 6, 2).min(axis=2)
+    assert np.array_equal(fit.max(axis=1), h["best_fitness"])
+    best = json.loads((tmp_path / "best_params.json").read_text())
+    assert best["fitness"] == h["best_so_far"][-1]
+    assert best["provenance"]["evaluations"] == ITER * 12 and best["provenance"]["method"] == "pso"
+    # the logged terms are those of the evaluation function
+    x = np.array([best["params"][f"x{i}"] for i in range(3)])
+    r = [SyntheticSettings(function="rastrigin", dim=3, noise_amp=0.5).evaluate(x, s)["fitness"]
+         for s in best["noise_seeds"]]
+    assert min(r) == best["fitness"]
+
+
+def test_new_run_refuses_a_folder_with_checkpoint(tmp_path):
+    _reference(tmp_path, "pso")
+    with pytest.raises(FileExistsError):
+        _kill_runner.SETTINGS and Optimization(
+            tmp_path, _kill_runner.SETTINGS, _kill_runner.SETTINGS.space(),
+            make_optimizer("pso", 3, 6, 0)).start()
+
+
+def test_process_pool_and_dask_localcluster_match_serial(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    ref = tmp_path / "serial"
+    _reference(ref, "cmaes")
+    with ProcessExecutor(2) as ex:
+        _reference(tmp_path / "pool", "cmaes", ex)
+    assert _rows(ref / "evaluations.csv") == _rows(tmp_path / "pool" / "evaluations.csv")
+    # a real scheduler and worker talking TCP on loopback (in this process: light)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                                  protocol="tcp://", host="127.0.0.1", scheduler_port=0,
+                                  dashboard_address=None) as cluster:
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        with DaskExecutor(cluster.scheduler_address) as ex:     # as --scheduler ADDR
+            _reference(tmp_path / "dask", "cmaes", ex)
+    assert _rows(ref / "evaluations.csv") == _rows(tmp_path / "dask" / "evaluations.csv")
