@@ -30,6 +30,9 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=5, help="timed evaluations each (default 5)")
     ap.add_argument("--params", default=None, help="parameter JSON (default Table 5.2, held)")
     ap.add_argument("--fitness", default="report", help="fitness name (default report)")
+    ap.add_argument("--workers", type=int, default=0,
+                    help="also time --repeats x workers walks of the first --t-end through "
+                         "that many local worker processes (throughput; default 0: skip)")
     args = ap.parse_args(argv)
     from tqdm import tqdm
     from coman_model.optimize.evaluate import WalkSettings, evaluate
@@ -51,6 +54,22 @@ def main(argv=None):
               f"median {statistics.median(walls):.3f} s (min {min(walls):.3f}, max {max(walls):.3f}) "
               f"over {args.repeats}; {statistics.median(walls) / max(statistics.mean(dur), 1e-9) * 1e3:.1f} ms "
               f"per simulated s")
+    if args.workers:
+        from coman_model.optimize.evaluate import run_task
+        from coman_model.optimize.executors import ProcessExecutor
+        t_end = args.t_end[0]
+        s = WalkSettings(t_end=t_end, fitness=args.fitness, hold=0.0 if args.params else t_end)
+        with ProcessExecutor(args.workers) as ex:
+            t0 = time.perf_counter()
+            ex.map(run_task, [(WalkSettings(t_end=0.05), x, k) for k in range(args.workers)])
+            print(f"{args.workers} workers started and warm in {time.perf_counter() - t0:.1f} s")
+            n = args.repeats * args.workers
+            t0 = time.perf_counter()
+            ex.map(run_task, [(s, x, k) for k in range(n)])
+            wall = time.perf_counter() - t0
+        print(f"{n} walks of {t_end:g} s on {args.workers} workers: {wall:.2f} s, "
+              f"{wall / n:.3f} s per walk; 30,000 walks (60 x 100 x 5) would take "
+              f"{30000 * wall / n / 3600:.2f} h")
     return 0
 
 

@@ -12,6 +12,7 @@ optimisation.
 """
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass, field, asdict
 
@@ -88,13 +89,21 @@ def walk_record(run, t_end, crashed=False) -> fit.WalkRecord:
                           tau=run["tau_ref_robot"], t_end=t_end, fell=fell, crashed=crashed)
 
 
+@functools.lru_cache(maxsize=None)
+def _model(name):
+    """The generated model, loaded once per worker process (mbs.load rebuilds and checks
+    the description at every call: about 6 ms)."""
+    import mbs
+    return mbs.load(name)
+
+
 def simulate_walk(x, settings: WalkSettings, seed):
     """(Run or None, crashed, error text) of one walk of parameter vector x."""
     from mbs.dirdyn import SimulationError, simulate
     from coman_model.walking import walk
     space = get_space(settings.space)
     reflex = space.to_dict(x)
-    data, hooks, meta = walk(model=settings.model, reflex=reflex, seed=int(seed),
+    data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
                              noise=settings.noise, start=settings.start,
                              initial_speed=settings.initial_speed, hold=settings.hold,
                              config=settings.controller_config(),

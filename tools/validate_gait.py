@@ -1,0 +1,173 @@
+"""Robustness of a gait: success over fresh noise seeds and over trunk pushes.
+
+    python tools/validate_gait.py coman_model/params/walk.json
+    python tools/validate_gait.py runs/opt/best_params.json --seeds 20 --t-end 30 \\
+        --push-N 10 20 40 80 --out runs/validate
+
+PARAMS is a reflex parameter JSON ({name: value}) or a best_params.json of
+tools/optimize.py; for the latter, the walk set-up it was optimised with (controller
+options, start) is used, unless --config / --start are given.
+
+1. seeds: --seeds walks with fresh stimulation-noise seeds (5 %, 10 Hz; seeds 10^6 +
+   k, never used by tools/optimize.py's generator in practice);
+2. pushes (report s.7.1.3 kind of perturbation): for every force in --push-N, a
+   horizontal force on the trunk centre of mass, forward and backward, during
+   --push-duration from --push-time, on --push-seeds noise seeds each.
+
+A walk succeeds when it lasts --t-end without falling (waist above 0.35 m). Prints a
+table and writes validation.csv, validation.json and validation.png into --out.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+SEED0 = 10**6
+COLUMNS = ("condition", "push_N", "runs", "successes", "success_rate", "mean_duration",
+           "mean_distance", "mean_speed", "max_abs_torque")
+
+
+def _summary(condition, push, results, t_end):
+    ok = [r["duration"] >= t_end - 1e-9 and not r["fell"] for r in results]
+    return dict(condition=condition, push_N=push, runs=len(results), successes=int(sum(ok)),
+                success_rate=float(np.mean(ok)),
+                mean_duration=float(np.mean([r["duration"] for r in results])),
+                mean_distance=float(np.mean([r["distance"] for r in results])),
+                mean_speed=float(np.mean([r["mean_speed"] for r in results])),
+                max_abs_torque=float(np.max([r["max_abs_torque"] for r in results])))
+
+
+def plot(rows, png, title):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    seeds = [r for r in rows if r["condition"] == "noise seeds"]
+    for sign, name, col in ((1, "forward push", "tab:red"), (-1, "backward push", "tab:blue")):
+        pr = sorted([r for r in rows if r["condition"] == name], key=lambda r: abs(r["push_N"]))
+        if pr:
+            ax.plot([abs(r["push_N"]) for r in pr], [100 * r["success_rate"] for r in pr], "o-",
+                    color=col, label=name)
+    if seeds:
+        ax.axhline(100 * seeds[0]["success_rate"], color="k", ls="--",
+                   label=f"no push, {seeds[0]['runs']} seeds")
+    ax.set_ylim(-5, 105)
+    ax.set_xlabel("push force on the trunk [N]")
+    ax.set_ylabel("success rate [%]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
+    return png
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("params", metavar="PARAMS", help="parameter JSON or best_params.json")
+    ap.add_argument("--seeds", type=int, default=20, help="fresh noise seeds (default 20)")
+    ap.add_argument("--t-end", type=float, default=15.0, help="walk duration [s] (default 15)")
+    ap.add_argument("--push-N", type=float, nargs="*", default=[10.0, 20.0, 40.0, 60.0, 80.0],
+                    metavar="F", help="push forces [N], each forward and backward "
+                                      "(default 10 20 40 60 80; none: no pushes)")
+    ap.add_argument("--push-time", type=float, default=5.0, help="push start [s] (default 5)")
+    ap.add_argument("--push-duration", type=float, default=0.1, help="push length [s] (default 0.1)")
+    ap.add_argument("--push-seeds", type=int, default=5, help="noise seeds per push (default 5)")
+    ap.add_argument("--start", choices=("home", "step"), default=None,
+                    help="initial state (default: the optimisation's, else home)")
+    ap.add_argument("--config", nargs="*", default=None, metavar="KEY=VALUE",
+                    help="controller options (default: the optimisation's, else the defaults)")
+    ex = ap.add_mutually_exclusive_group()
+    ex.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
+    ex.add_argument("--scheduler", default=None, metavar="ADDR", help="dask scheduler address")
+    ap.add_argument("--out", default="runs/validate", help="output folder (default runs/validate)")
+    args = ap.parse_args(argv)
+    if args.seeds < 1 or args.push_seeds < 1 or args.t_end <= 0:
+        ap.error("--seeds and --push-seeds must be >= 1, --t-end > 0")
+    if any(f < 0 for f in args.push_N):
+        ap.error("--push-N forces are magnitudes (>= 0); both directions are tried")
+    if args.push_N and args.push_time >= args.t_end:
+        ap.error("--push-time must be before --t-end")
+    from controller import ParameterError
+    from coman_model.optimize.evaluate import WalkSettings, run_task
+    from coman_model.optimize.executors import make_executor
+    from coman_model.optimize.space import get_space
+    from optimize import parse_config  # tools/ is on sys.path as the script folder
+
+    doc = {}
+    try:
+        doc = json.loads(Path(args.params).read_text())
+    except (OSError, json.JSONDecodeError):
+        pass  # space.load reports it
+    opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
+    try:
+        config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
+        base = WalkSettings(t_end=args.t_end, fitness="paced", config=config,
+                            start=args.start or opt_settings.get("start", "home"),
+                            space=opt_settings.get("space", "reflex"))
+        x = get_space(base.space).load(args.params)
+    except (ParameterError, ValueError) as exc:
+        print(f"error: {args.params}: {exc}", file=sys.stderr)
+        return 2
+    tasks, groups = [], []
+    seeds = [SEED0 + k for k in range(args.seeds)]
+    groups.append(("noise seeds", 0.0, len(tasks), len(seeds)))
+    tasks += [(base, x, s) for s in seeds]
+    push_seeds = [SEED0 + k for k in range(args.push_seeds)]
+    for f in args.push_N:
+        for sign, name in ((1.0, "forward push"), (-1.0, "backward push")):
+            push = dict(force=sign * f, t_start=args.push_time, duration=args.push_duration)
+            s = WalkSettings(**{**base.to_dict(), "push": push})
+            groups.append((name, sign * f, len(tasks), len(push_seeds)))
+            tasks += [(s, x, k) for k in push_seeds]
+    executor = make_executor(args.workers, args.scheduler)
+    print(f"{len(tasks)} walks of {args.t_end:g} s on {executor.description} "
+          f"(workers compile or load the walk loops first)", flush=True)
+    from tqdm import tqdm
+    results = []
+    try:
+        step = max(1, len(tasks) // 20)
+        with tqdm(total=len(tasks), unit="walk") as bar:
+            for a in range(0, len(tasks), step):
+                results += executor.map(run_task, tasks[a:a + step])
+                bar.update(len(tasks[a:a + step]))
+    finally:
+        executor.close()
+    rows = [_summary(name, f, results[a:a + n], args.t_end) for name, f, a, n in groups]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "validation.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    (out / "validation.json").write_text(json.dumps(dict(
+        params=args.params, t_end=args.t_end, push_time=args.push_time,
+        push_duration=args.push_duration, settings=base.to_dict(), rows=rows,
+        runs=[dict(condition=g[0], push_N=g[1], seed=int(tasks[i][2]),
+                   **{k: results[i][k] for k in ("duration", "fell", "distance", "mean_speed",
+                                                  "max_abs_torque", "error")})
+              for g in groups for i in range(g[2], g[2] + g[3])]), indent=2) + "\n")
+    print(f"{'condition':15s} {'push [N]':>8s} {'success':>9s} {'mean t [s]':>10s} "
+          f"{'speed [m/s]':>11s} {'max |tau|':>9s}")
+    for r in rows:
+        print(f"{r['condition']:15s} {r['push_N']:8.0f} {r['successes']:4d}/{r['runs']:<4d} "
+              f"{r['mean_duration']:10.2f} {r['mean_speed']:11.3f} {r['max_abs_torque']:9.1f}")
+    png = plot(rows, out / "validation.png", f"{args.params}: {args.t_end:g} s walks, pushes "
+               f"{args.push_duration:g} s at t = {args.push_time:g} s")
+    print(f"-> {out / 'validation.csv'}, {png}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
