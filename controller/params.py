@@ -265,23 +265,21 @@ class ControllerConfig:
         return cls(**d)
 
 
-def validate_reflex_params(d: dict) -> dict:
-    """Check a {name: value} dict of the 27 reflex parameters; return a clean copy.
-
-    Raises ParameterError naming every unknown, missing, non-numeric, non-finite or
-    out-of-bounds entry (bounds: report Table 5.2, inclusive).
-    """
+def validate_bounded(d: dict, bounds: dict, what: str = "parameters") -> dict:
+    """Check a {name: value} dict against ``bounds`` ({name: (min, max)}, inclusive, in
+    the order of the returned copy). Raises ParameterError naming every unknown,
+    missing, non-numeric, non-finite or out-of-bounds entry."""
     if not isinstance(d, dict):
-        raise ParameterError(f"reflex parameters must be a dict, got {type(d).__name__}")
+        raise ParameterError(f"{what} must be a dict, got {type(d).__name__}")
     errors = []
-    unknown = sorted(set(d) - set(REFLEX_PARAM_NAMES))
-    missing = [n for n in REFLEX_PARAM_NAMES if n not in d]
+    unknown = sorted(set(d) - set(bounds))
+    missing = [n for n in bounds if n not in d]
     if unknown:
         errors.append(f"unknown parameters: {unknown}")
     if missing:
         errors.append(f"missing parameters: {missing}")
     out = {}
-    for n in REFLEX_PARAM_NAMES:
+    for n, (lo, hi) in bounds.items():
         if n not in d:
             continue
         v = d[n]
@@ -289,7 +287,6 @@ def validate_reflex_params(d: dict) -> dict:
             errors.append(f"{n}: not a number ({v!r})")
             continue
         v = float(v)
-        lo, hi = REFLEX_BOUNDS[n]
         if not math.isfinite(v):
             errors.append(f"{n}: not finite ({v})")
         elif v < lo or v > hi:
@@ -298,6 +295,15 @@ def validate_reflex_params(d: dict) -> dict:
     if errors:
         raise ParameterError("; ".join(errors))
     return out
+
+
+def validate_reflex_params(d: dict) -> dict:
+    """Check a {name: value} dict of the 27 reflex parameters; return a clean copy.
+
+    Raises ParameterError naming every unknown, missing, non-numeric, non-finite or
+    out-of-bounds entry (bounds: report Table 5.2, inclusive).
+    """
+    return validate_bounded(d, REFLEX_BOUNDS, "reflex parameters")
 
 
 def default_reflex_params() -> dict:

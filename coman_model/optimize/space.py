@@ -13,7 +13,6 @@ linear in x and v, so the affine map changes nothing in the trajectory).
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,7 +72,9 @@ class ParameterSpace:
         """Checked copy of a {name: value} dict; ParameterError names every bad entry."""
         if self.validate_dict is not None:
             return self.validate_dict(d)
-        return _validate_box(self, d)
+        return cparams.validate_bounded(
+            d, {n: (lo, hi) for n, lo, hi in zip(self.names, self.lower, self.upper)},
+            f"{self.name} parameters")
 
     def vector(self, d: dict) -> np.ndarray:
         clean = self.validate(d)
@@ -95,33 +96,6 @@ class ParameterSpace:
             return self.vector(d)
         except cparams.ParameterError as e:
             raise cparams.ParameterError(f"{path}: {e}") from e
-
-
-def _validate_box(space, d):
-    if not isinstance(d, dict):
-        raise cparams.ParameterError(f"parameters must be a JSON object, got {type(d).__name__}")
-    errors = []
-    unknown = sorted(set(d) - set(space.names))
-    missing = [n for n in space.names if n not in d]
-    if unknown:
-        errors.append(f"unknown parameters: {unknown}")
-    if missing:
-        errors.append(f"missing parameters: {missing}")
-    out = {}
-    for n, lo, hi in zip(space.names, space.lower, space.upper):
-        if n not in d:
-            continue
-        v = d[n]
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-            errors.append(f"{n}: not a number ({v!r})")
-            continue
-        v = float(v)
-        if not math.isfinite(v) or v < lo or v > hi:
-            errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
-        out[n] = v
-    if errors:
-        raise cparams.ParameterError("; ".join(errors))
-    return out
 
 
 def reflex_space() -> ParameterSpace:
