@@ -219,7 +219,8 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0, help="stimulation-noise seed (default 0)")
     ap.add_argument("--no-noise", action="store_true", help="no stimulation noise")
     ap.add_argument("--params", default=None,
-                    help="reflex parameter JSON (controller.params.save_reflex_params format); "
+                    help="reflex parameter JSON (controller.params.save_reflex_params format, or a "
+                         "best_params.json of tools/optimize.py); "
                          "default: the report's Table 5.2")
     ap.add_argument("--dt", type=float, default=5e-4,
                     help="RK4 step [s] (default 5e-4; must divide the 1 ms controller period)")
@@ -236,13 +237,14 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     import controller
+    from coman_model.optimize.space import get_space
     from coman_model.walking import walk, summarize
     from mbs.dirdyn import SimulationError, simulate
 
     reflex = None
     if args.params:
         try:
-            reflex = controller.load_reflex_params(args.params)
+            reflex = get_space().to_dict(get_space().load(args.params))
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
