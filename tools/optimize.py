@@ -2,7 +2,7 @@
 
     python tools/optimize.py --out runs/opt_pso                     # the report's set-up
     python tools/optimize.py --method cmaes --particles 16 --evals 3 --t-end 10 \\
-        --fitness paced --init coman_model/params/table_5_2.json --spread 0.15 --out runs/opt_cma
+        --fitness paced --init defaults --spread 0.15 --out runs/opt_cma   # from Table 5.2
     python tools/optimize.py --out runs/opt_pso --resume --iterations 200   # go on
     python tools/optimize.py --scheduler tcp://10.0.0.5:8786 --out runs/opt_dask
 
@@ -70,6 +70,23 @@ def parse_config(items):
     return out
 
 
+def parse_fitness_params(items):
+    """--fitness-param KEY=VALUE list -> dict of FitnessSettings fields (floats)."""
+    from coman_model.optimize.fitness import FitnessSettings
+    known = FitnessSettings().to_dict()
+    out = {}
+    for item in items or ():
+        key, sep, text = item.partition("=")
+        if not sep or key not in known:
+            raise ValueError(f"--fitness-param {item!r}: expected KEY=VALUE with KEY one of "
+                             + ", ".join(sorted(known)))
+        try:
+            out[key] = float(text)
+        except ValueError:
+            raise ValueError(f"--fitness-param {key}={text!r}: expected a number") from None
+    return out
+
+
 def plot_fitness(history_csv, png, title=""):
     """The report's figure 5.2: best fitness of each iteration (worst of the K runs),
     the best so far, the swarm mean, stage boundaries at 100, 200, 300."""
@@ -80,9 +97,10 @@ def plot_fitness(history_csv, png, title=""):
     ax.plot(it, h["best_fitness"], "k.-", lw=1, label="best of the iteration")
     ax.plot(it, h["best_so_far"], color="tab:green", lw=1.5, label="best so far")
     ax.plot(it, h["mean_fitness"], color="tab:gray", lw=0.8, ls=":", label="population mean")
-    for y, name in ((100, "distance / on pace"), (200, "survival / speed"),
-                    (300, "speed / torque")):
+    for k, y in enumerate((100, 200, 300)):
         ax.axhline(y, color="tab:red", lw=0.6, ls="--")
+        ax.text(0.99, y + 3, f"stage {k + 2}", transform=ax.get_yaxis_transform(),
+                ha="right", va="bottom", fontsize=7, color="tab:red")
     ax.set_ylim(0, 400)
     ax.set_xlabel("iteration")
     ax.set_ylabel("fitness (worst of the runs)")
@@ -116,13 +134,17 @@ def build_parser():
                     help="dask.distributed scheduler address, e.g. tcp://HOST:8786")
     ap.add_argument("--seed", type=int, default=0, help="seed of the optimizer and noise seeds")
     ap.add_argument("--init", default=None, metavar="FILE",
-                    help="warm start: a parameter JSON ({name: value}, or a best_params.json); "
-                         "default: PSO uniform in the bounds, CMA-ES the centre of the box")
+                    help="warm start: a parameter JSON ({name: value}, or a best_params.json), "
+                         "or 'defaults' (the report's Table 5.2); default: PSO uniform in the "
+                         "bounds, CMA-ES the centre of the box")
     ap.add_argument("--spread", type=float, default=None,
                     help="initial spread in the unit cube: CMA-ES sigma0 (default 0.2); PSO "
                          "width of the start box around --init (default 1: the whole box)")
     ap.add_argument("--fitness", choices=("report", "paced"), default="report",
                     help="fitness function (default report, s.5.2; paced: ours)")
+    ap.add_argument("--fitness-param", nargs="*", default=[], metavar="KEY=VALUE",
+                    help="fitness constants, e.g. k_a=0.05 v_pace=0.25 (fields of "
+                         "coman_model.optimize.fitness.FitnessSettings)")
     ap.add_argument("--start", choices=("home", "step"), default="home",
                     help="initial state of every walk (default home, as the report)")
     ap.add_argument("--config", nargs="*", default=[], metavar="KEY=VALUE",
@@ -164,7 +186,8 @@ def main(argv=None):
         try:
             config = parse_config(args.config)
             settings = WalkSettings(t_end=args.t_end, fitness=args.fitness, start=args.start,
-                                    config=config)
+                                    config=config,
+                                    fitness_settings=parse_fitness_params(args.fitness_param))
         except (ValueError, TypeError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
@@ -172,7 +195,8 @@ def main(argv=None):
         x0 = None
         if args.init:
             try:
-                x0 = space.to_unit(space.load(args.init))
+                x0 = space.to_unit(space.defaults if args.init == "defaults"
+                                   else space.load(args.init))
             except ParameterError as exc:
                 print(f"error: --init {exc}", file=sys.stderr)
                 return 2
@@ -192,13 +216,20 @@ def main(argv=None):
           f"t_end {opt.settings.t_end} s, fitness {opt.settings.fitness}, on "
           f"{executor.description} -> {out} (workers compile or load the walk loop first)",
           flush=True)
+    title = (f"{opt.optimizer.method}, population {opt.optimizer.n}, worst of {opt.evals}, "
+             f"fitness {opt.settings.fitness}")
+    png = Path(out) / "fitness.png"
+
+    def replot(name, iteration):  # keep fitness.png current during long runs
+        if name == "checkpointed" and iteration % 10 == 9:
+            plot_fitness(Path(out) / HISTORY, png, title)
+
+    opt.on_event = replot
     try:
         opt.run(args.iterations, executor, progress=not args.no_progress)
     finally:
         executor.close()
-    png = plot_fitness(Path(out) / HISTORY, Path(out) / "fitness.png",
-                       f"{opt.optimizer.method}, population {opt.optimizer.n}, "
-                       f"worst of {opt.evals}, fitness {opt.settings.fitness}")
+    plot_fitness(Path(out) / HISTORY, png, title)
     b = opt.best
     print(f"best fitness {b['fitness']:.2f} (stage {b['stage']}) at iteration {b['iteration']}; "
           f"{opt.n_evaluations} evaluations, {opt.wall_time:.1f} s -> {Path(out) / 'best_params.json'}, {png}")

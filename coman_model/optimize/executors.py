@@ -46,7 +46,7 @@ class ProcessExecutor(SerialExecutor):
 
     def map(self, fn, tasks):
         tasks = list(tasks)
-        chunk = max(1, len(tasks) // (4 * self.workers))
+        chunk = max(1, len(tasks) // (16 * self.workers))  # small: walk costs vary
         return list(self._pool.map(fn, tasks, chunksize=chunk))
 
     def close(self):

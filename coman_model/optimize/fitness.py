@@ -19,9 +19,10 @@ noisy runs (report s.5.3.1), done by the caller.
     human-like walking rather than a spike; a_min = 0.01, the muscle model's minimal
     activation (the activation at rest, controller s.7.1.1 start), so a resting muscle
     costs nothing; A is integrated over time (the report's "sum at each time step"
-    times dt, so it does not depend on the record rate), in s, and k_a = 0.5 1/s puts
-    the effort term near its middle (about 50) for the Table 5.2 gait's activation
-    (about 0.14 s of A per second of walking, i.e. A ~ 2 s over 15 s).
+    times dt, so it does not depend on the record rate), in s; k_a = 0.02 1/s: the
+    Table 5.2 gait accumulates about 3 s of A per second walked (measured on 3 noise
+    seeds before its falls; 1.7 s per second standing), so a 15 s walk has A ~ 45 s
+    and an effort term near the middle of its range (about 50).
 
 ``paced`` (ours: cannot be won by standing, shuffling or lunging)
     The report's stage 1-2 reward standing still (delaying the first step earns
@@ -90,7 +91,7 @@ class FitnessSettings:
     v_margin: float = 0.05        # [m/s] report Table 5.1
     fall_z: float = 0.35          # [m] report Table 5.1 (the stop hook's threshold)
     k_v: float = 100.0            # [s^2/m^2]
-    k_a: float = 0.5              # [1/s]
+    k_a: float = 0.02             # [1/s]
     a_min: float = A_MIN          # [-]
     # paced
     v_pace: float = 0.3           # [m/s]

@@ -46,6 +46,9 @@ BEST = "best_params.json"
 HISTORY_COLUMNS = ("iteration", "best_fitness", "best_stage", "best_so_far", "mean_fitness",
                    "evaluations", "wall_time")
 METHODS = ("pso", "cmaes")
+#: terms of the best candidate's runs copied into best_params.json
+RUN_SUMMARY = ("fitness", "stage", "duration", "distance", "mean_speed", "fail_reason",
+               "max_abs_torque")
 FORMAT = 1
 
 
@@ -155,6 +158,10 @@ class Optimization:
         for k in ("seed_rng", "iteration", "n_evaluations", "wall_time", "best", "offsets"):
             setattr(self, k, state[k])
         for name, size in self.offsets.items():
+            have = (out / name).stat().st_size if (out / name).exists() else -1
+            if have < size:
+                raise ValueError(f"{out / name} is shorter ({have} bytes) than its checkpoint "
+                                 f"offset ({size} bytes): the log was edited or lost")
             with open(out / name, "r+b") as f:
                 f.truncate(size)
         return self
@@ -186,8 +193,8 @@ class Optimization:
         if self.best is None or worst[j] > self.best["fitness"]:
             self.best = dict(fitness=float(worst[j]), stage=int(stage_j), iteration=self.iteration,
                              candidate=j, x=X[j].tolist(), seeds=[int(s) for s in seeds],
-                             runs=[{k: results[j * K + k][t] for t in ("fitness", "stage")}
-                                   for k in range(K)])
+                             runs=[{t: results[j * K + k].get(t) for t in RUN_SUMMARY
+                                    if t in results[j * K + k]} for k in range(K)])
         self.n_evaluations += len(tasks)
         self.wall_time += time.perf_counter() - wall
         terms = tuple(self.settings.term_names)

@@ -24,13 +24,13 @@ def record(t_stop=15.0, speed=0.4, act_excess=0.1, dt=0.01, t_end=15.0, fell=Non
         fell=(t_stop < t_end) if fell is None else fell)
 
 
-# hand values: A = 14 muscles x 0.1^2 x 15 s = 2.1 s; stage 4 = 100 / (1 + 0.5 x 2.1)
-EFFORT_15S = 100.0 / (1.0 + 0.5 * 2.1)
+# hand values: A = 14 muscles x 0.1^2 x 15 s = 2.1 s; stage 4 = 100 / (1 + 0.02 x 2.1)
+EFFORT_15S = 100.0 / (1.0 + 0.02 * 2.1)
 
 
 def test_constants_are_the_stated_ones():
     assert (S.min_distance, S.v_ref, S.v_margin, S.fall_z) == (0.6, 0.4, 0.05, 0.35)
-    assert (S.k_v, S.k_a, S.a_min) == (100.0, 0.5, 0.01)
+    assert (S.k_v, S.k_a, S.a_min) == (100.0, 0.02, 0.01)
 
 
 def test_report_walk_at_target_speed_reaches_stage_4():

@@ -85,6 +85,7 @@ def test_history_and_best(tmp_path):
     r = [SyntheticSettings(function="rastrigin", dim=3, noise_amp=0.5).evaluate(x, s)["fitness"]
          for s in best["noise_seeds"]]
     assert min(r) == best["fitness"]
+    assert sorted(run["fitness"] for run in best["runs"]) == sorted(r)
 
 
 def test_new_run_refuses_a_folder_with_checkpoint(tmp_path):
@@ -110,3 +111,11 @@ def test_process_pool_and_dask_localcluster_match_serial(tmp_path):
         with DaskExecutor(cluster.scheduler_address) as ex:     # as --scheduler ADDR
             _reference(tmp_path / "dask", "cmaes", ex)
     assert _rows(ref / "evaluations.csv") == _rows(tmp_path / "dask" / "evaluations.csv")
+
+
+def test_resume_refuses_a_truncated_log(tmp_path):
+    _reference(tmp_path, "pso")
+    log = tmp_path / "evaluations.csv"
+    log.write_bytes(log.read_bytes()[:-10])
+    with pytest.raises(ValueError, match="shorter"):
+        Optimization.resume(tmp_path)
