@@ -25,7 +25,6 @@ never interrupted.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import shlex
 import sys
 from pathlib import Path

@@ -45,7 +45,7 @@ noisy runs (report s.5.3.1), done by the caller.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, asdict
+from dataclasses import dataclass, asdict
 
 import numpy as np
 

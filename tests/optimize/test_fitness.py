@@ -1,6 +1,5 @@
 """Fitness stages (coman_model.optimize.fitness) on hand-made walk records, against
 values computed by hand from report s.5.2.2 and the stated constants."""
-import math
 
 import numpy as np
 import pytest
