@@ -60,6 +60,7 @@ def plot(rows, png, title):
         ax.axhline(100 * seeds[0]["success_rate"], color="k", ls="--",
                    label=f"no push, {seeds[0]['runs']} seeds")
     ax.set_ylim(-5, 105)
+    ax.set_xlim(left=0.0)
     ax.set_xlabel("push force on the trunk [N]")
     ax.set_ylabel("success rate [%]")
     ax.set_title(title, fontsize=9)
