@@ -47,7 +47,7 @@ import controller as ctrl
 from mbs.data import MbsData
 from mbs.hooks import Hooks
 
-from . import ground, interface, plant, sea
+from . import ground, interface, perturb, plant, sea
 from .description import HIP_HEIGHT
 from controller.io import ROBOT_JOINTS
 
@@ -129,15 +129,20 @@ def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARG
 
 
 def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.0,
-             fall_z=plant.FALL_Z, controller_dt=1e-3):
+             fall_z=plant.FALL_Z, controller_dt=1e-3, push=None):
     """(data, hooks) of a reflex-controlled walk of any planar walker model: the plant
     (actuators ``acts`` as for :func:`plant.make_user`, ground contact ``contacts`` with
     ``ground_params``), the controller (flat ``params`` of controller.build_params) wired
     through :mod:`coman_model.interface`, initial state (q0, qd0), motors (if any) at
-    their joints and moving with them."""
+    their joints and moving with them; push: optional horizontal push on the trunk, a
+    dict of :func:`coman_model.perturb.push_spec` arguments (force [N], t_start [s],
+    duration [s])."""
+    extra = interface.WALK_EXTRA + (perturb.PUSH_W if push is not None else 0)
     user, n_ux = plant.make_user(eq, acts, contacts, ground_params, fall_z=fall_z,
-                                 extra=interface.WALK_EXTRA)
+                                 extra=extra)
     interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    if push is not None:
+        perturb.setup_push(user, eq, push)
     data = MbsData(eq, n_ux)
     data.q[:] = q0
     data.qd[:] = qd0
@@ -149,7 +154,8 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
             ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
     data.ux = ux
     hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
+                  ext_forces=plant.plant_ext_forces if push is None else perturb.push_ext_forces,
+                  step_update=plant.plant_step_update,
                   controller=interface.walk_controller, record=interface.record_walk,
                   stop=interface.walk_stop, controller_period=controller_dt,
                   channels=interface.channels(len(acts), len(contacts)), user=user, n_ux=n_ux)
@@ -158,7 +164,8 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
-         fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None):
+         fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
+         push=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -170,7 +177,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     left leg in stance, right leg swinging forward), forward speed initial_speed
     (default 1.3 sqrt(0.427) = 0.85 m/s, Geyer's 1.3 m/s dynamically scaled);
     actuation: 'sea' (the robot's torque loops) or 'ideal' (ACTUATIONS);
-    ground_overrides: dict of coman_model.ground parameter changes.
+    ground_overrides: dict of coman_model.ground parameter changes; push: a horizontal
+    push on the trunk (:func:`assemble`).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -208,7 +216,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink)
     acts = _actuators(eq, q0, hold > 0.0, actuation)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
-                           fall_z=fall_z, controller_dt=cfg.dt)
+                           fall_z=fall_z, controller_dt=cfg.dt, push=push)
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts],
@@ -216,6 +224,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                 contact_points=[c[0] for c in contacts], fall_z=fall_z,
                 walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
                           actuation=actuation,
+                          push=None if push is None else perturb.push_spec(**push),
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),

@@ -413,6 +413,38 @@ def gh2010_config(**changes) -> ControllerConfig:
     return ControllerConfig(**base)
 
 
+def validate_bounded(d: dict, bounds: dict, what: str = "parameters") -> dict:
+    """Check a {name: value} dict against ``bounds`` ({name: (min, max)}, inclusive, in
+    the order of the returned copy). Raises ParameterError naming every unknown,
+    missing, non-numeric, non-finite or out-of-bounds entry."""
+    if not isinstance(d, dict):
+        raise ParameterError(f"{what} must be a dict, got {type(d).__name__}")
+    errors = []
+    unknown = sorted(set(d) - set(bounds))
+    missing = [n for n in bounds if n not in d]
+    if unknown:
+        errors.append(f"unknown parameters: {unknown}")
+    if missing:
+        errors.append(f"missing parameters: {missing}")
+    out = {}
+    for n, (lo, hi) in bounds.items():
+        if n not in d:
+            continue
+        v = d[n]
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+            errors.append(f"{n}: not a number ({v!r})")
+            continue
+        v = float(v)
+        if not math.isfinite(v):
+            errors.append(f"{n}: not finite ({v})")
+        elif v < lo or v > hi:
+            errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
+        out[n] = v
+    if errors:
+        raise ParameterError(f"{what}: " + "; ".join(errors))
+    return out
+
+
 def validate_reflex_params(d: dict, rules: str = "coman2013") -> dict:
     """Check a {name: value} dict of the 27 reflex parameters of rule set `rules`;
     return a clean copy.
@@ -421,34 +453,7 @@ def validate_reflex_params(d: dict, rules: str = "coman2013") -> dict:
     out-of-bounds entry (bounds of the rule set, inclusive: report Table 5.2 for
     coman2013).
     """
-    rs = rule_set(rules)
-    if not isinstance(d, dict):
-        raise ParameterError(f"reflex parameters must be a dict, got {type(d).__name__}")
-    errors = []
-    unknown = sorted(set(d) - set(rs.names))
-    missing = [n for n in rs.names if n not in d]
-    if unknown:
-        errors.append(f"unknown parameters: {unknown}")
-    if missing:
-        errors.append(f"missing parameters: {missing}")
-    out = {}
-    for n in rs.names:
-        if n not in d:
-            continue
-        v = d[n]
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-            errors.append(f"{n}: not a number ({v!r})")
-            continue
-        v = float(v)
-        lo, hi = rs.bounds[n]
-        if not math.isfinite(v):
-            errors.append(f"{n}: not finite ({v})")
-        elif v < lo or v > hi:
-            errors.append(f"{n} = {v} outside bounds [{lo}, {hi}]")
-        out[n] = v
-    if errors:
-        raise ParameterError(f"{rules} parameters: " + "; ".join(errors))
-    return out
+    return validate_bounded(d, rule_set(rules).bounds, f"{rules} reflex parameters")
 
 
 def default_reflex_params(rules: str = "coman2013") -> dict:
@@ -466,14 +471,16 @@ def save_reflex_params(path, d: dict, rules: str | None = None) -> None:
 
 def load_reflex_params(path, rules: str | None = None) -> dict:
     """Read and validate a JSON object of the 27 parameters. A file may also hold
-    {"reflex": {...}, ...} (a parameter file with provenance). rules None: told by the
-    names (k_bw: coman2013, S0_BAL: gh2010)."""
+    {"reflex": {...}, ...} (a parameter file with provenance) or {"params": {...}, ...}
+    (a best_params.json of tools/optimize.py). rules None: told by the names (k_bw:
+    coman2013, S0_BAL: gh2010)."""
     try:
         d = json.loads(Path(path).read_text())
     except json.JSONDecodeError as e:
         raise ParameterError(f"{path}: invalid JSON: {e}") from e
-    if isinstance(d, dict) and isinstance(d.get("reflex"), dict):
-        d = d["reflex"]
+    for key in ("reflex", "params"):
+        if isinstance(d, dict) and isinstance(d.get(key), dict):
+            d = d[key]
     try:
         return validate_reflex_params(d, rules or detect_rules(d))
     except ParameterError as e:
