@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -107,11 +108,11 @@ def reflex_space(rules: str = "coman2013") -> ParameterSpace:
         name="reflex_table_5_2" if rules == "coman2013" else f"reflex_{rules}",
         names=tuple(rs.names), lower=[rs.bounds[n][0] for n in rs.names],
         upper=[rs.bounds[n][1] for n in rs.names], defaults=[rs.defaults[n] for n in rs.names],
-        validate_dict=lambda d: cparams.validate_reflex_params(d, rules))
+        validate_dict=partial(cparams.validate_reflex_params, rules=rules))
 
 
 #: rule set name -> space builder; the walk evaluation and tools/optimize.py use this
-SPACES = {"reflex": reflex_space, "gh2010": lambda: reflex_space("gh2010")}
+SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010")}
 DEFAULT_SPACE = "reflex"
 
 
