@@ -42,7 +42,9 @@ class MbsData:
         eq.check_params(self.params)
         natures = eq.meta["joint_natures"]
         self.nature = list(natures)
-        self.dependent: list[int] = []
+        # default: automatic (QR pivoting in mbs.dirdyn), or the coupled joints of a model
+        # whose constraints are all couplings (URDF mimic joints)
+        self.dependent: list[int] = [eq.joint_index(n) for n in eq.meta.get("preferred_dependent", [])]
 
     # ---- partition --------------------------------------------------------------
     def _idx(self, joint) -> int:

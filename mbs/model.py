@@ -5,7 +5,7 @@ chain of elementary joints ``T1 T2 T3 R1 R2 R3`` (translations along / rotations
 the x, y, z axes of the preceding frame, Robotran's convention), starting at an anchor
 point given in the parent body frame. The body frame is the frame after the last
 joint of its chain. Named points live on bodies (or on the ground), links join two
-points, and constraints close loops.
+points, and constraints close loops or couple coordinates.
 
 Units are SI: m, kg, kg m^2, rad. Indices are 0-based (Robotran is 1-based).
 
@@ -25,7 +25,14 @@ import numpy as np
 JOINT_TYPES = ("T1", "T2", "T3", "R1", "R2", "R3")
 JOINT_NATURES = ("independent", "locked", "driven")
 GROUND = "ground"
-CONSTRAINT_KINDS = ("distance", "fixed")
+CONSTRAINT_KINDS = ("distance", "fixed", "coupling")
+# Inertia checks are relative: a principal moment (or a + b - c) may be negative by
+# INERTIA_RTOL times the body's largest principal moment, plus INERTIA_MODEL_RTOL times the
+# largest principal moment in the model (for near-zero tensors such as iCub's 1e-20 ones).
+# URDF files print inertias with a few significant digits, so a flat disc (a + b = c
+# exactly) can come out a relative 1e-7 short.
+INERTIA_RTOL = 1e-6
+INERTIA_MODEL_RTOL = 1e-12
 
 
 class ModelError(ValueError):
@@ -115,21 +122,45 @@ class Link:
 
 @dataclass
 class Constraint:
-    """A loop-closing constraint.
+    """A constraint: closes a loop or couples two coordinates.
 
     kind 'distance': |P2 - P1| = length (one equation, written 0.5 (|d|^2 - length^2));
-    kind 'fixed': point1 stays at `position` in the inertial frame (three equations).
+    kind 'fixed': point1 stays at `position` in the inertial frame (three equations);
+    kind 'coupling': coordinate `joint` = ratio * coordinate `master` + offset (one linear
+    equation, h = q_joint - ratio q_master - offset; URDF's ``<mimic>``: ratio is the
+    multiplier [m/m, rad/rad, or m/rad], offset in the unit of `joint`).
     """
     name: str
     kind: str
-    point1: str
+    point1: str | None = None
     point2: str | None = None
     length: float = 0.0
     position: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    joint: str | None = None
+    master: str | None = None
+    ratio: float = 1.0
+    offset: float = 0.0
 
     def __post_init__(self):
         self.position = _vec(self.position, 3, f"constraint '{self.name}' position")
         self.length = float(self.length)
+        self.ratio = float(self.ratio)
+        self.offset = float(self.offset)
+
+    @property
+    def points(self) -> list:
+        """Names of the points the constraint uses."""
+        if self.kind == "coupling":
+            return []
+        return [self.point1] + ([self.point2] if self.kind == "distance" else [])
+
+    def to_dict(self) -> dict:
+        if self.kind == "coupling":
+            return {"name": self.name, "kind": self.kind, "joint": self.joint,
+                    "master": self.master, "ratio": self.ratio, "offset": self.offset}
+        return {"name": self.name, "kind": self.kind, "point1": self.point1,
+                "point2": self.point2, "length": self.length,
+                "position": [float(v) for v in self.position]}
 
     @property
     def n_equations(self) -> int:
@@ -142,6 +173,11 @@ class Model:
 
     freeze_locked: when True the generator replaces locked joints by their constant
     value q0, giving a smaller model without those coordinates.
+    unphysical_ok: names of bodies allowed to be physically invalid without a ModelError
+    (see :meth:`physical_problems`: an inertia not positive semi-definite or breaking the
+    triangle inequality, or a moving chain ending in zero mass, which makes M singular);
+    the URDF importer fills it (with one warning) for bodies as written in a file, which
+    other tools such as Pinocchio accept.
     """
     name: str
     bodies: list = field(default_factory=list)
@@ -150,9 +186,11 @@ class Model:
     constraints: list = field(default_factory=list)
     gravity: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, -9.81]))
     freeze_locked: bool = False
+    unphysical_ok: list = field(default_factory=list)
 
     def __post_init__(self):
         self.gravity = _vec(self.gravity, 3, f"model '{self.name}' gravity")
+        self.unphysical_ok = list(self.unphysical_ok)
 
     # ---- building -------------------------------------------------------------
     def add_body(self, name, parent=GROUND, joints=(), anchor=(0, 0, 0), mass=0.0,
@@ -183,6 +221,12 @@ class Model:
     def add_constraint(self, name, kind, point1, point2=None, length=0.0,
                        position=(0, 0, 0)) -> Constraint:
         con = Constraint(name, kind, point1, point2, length, position)
+        self.constraints.append(con)
+        return con
+
+    def add_coupling(self, name, joint, master, ratio=1.0, offset=0.0) -> Constraint:
+        """Constrain coordinate `joint` to ratio * coordinate `master` + offset."""
+        con = Constraint(name, "coupling", joint=joint, master=master, ratio=ratio, offset=offset)
         self.constraints.append(con)
         return con
 
@@ -276,7 +320,8 @@ class Model:
             if not np.all(np.isfinite(p.position)):
                 raise ModelError(f"point '{p.name}' position is not finite")
         for c in self.constraints:
-            if not (np.all(np.isfinite(c.position)) and math.isfinite(c.length)):
+            if not (np.all(np.isfinite(c.position)) and math.isfinite(c.length)
+                    and math.isfinite(c.ratio) and math.isfinite(c.offset)):
                 raise ModelError(f"constraint '{c.name}' has a non-finite number")
         if not np.all(np.isfinite(self.gravity)):
             raise ModelError("model gravity is not finite")
@@ -294,26 +339,47 @@ class Model:
                     raise ModelError(f"duplicate joint name '{j.name}'")
                 seen.add(j.name)
 
+    def inertia_problems(self) -> dict:
+        """{body name: what is physically wrong with its inertia} (relative tolerances).
+
+        Checks: positive semi-definite and the triangle inequality a + b >= c of the
+        principal moments a <= b <= c, each violated only beyond
+        INERTIA_RTOL * c + INERTIA_MODEL_RTOL * (largest principal moment of the model).
+        """
+        eigs = {b.name: np.linalg.eigvalsh(0.5 * (b.inertia + b.inertia.T)) for b in self.bodies}
+        model_scale = max([float(np.abs(e).max()) for e in eigs.values()] + [0.0])
+        out = {}
+        for name, eig in eigs.items():
+            a, bb, c = eig
+            tol = INERTIA_RTOL * float(np.abs(eig).max()) + INERTIA_MODEL_RTOL * model_scale
+            if a < -tol:
+                out[name] = f"is not positive semi-definite (eigenvalues {eig})"
+            elif a + bb < c - tol:
+                out[name] = f"violates the triangle inequality (principal moments {eig})"
+        return out
+
     def _validate_inertia(self):
         for b in self.bodies:
             inertia = b.inertia
             scale = max(1e-300, float(np.abs(inertia).max()))
             if not np.allclose(inertia, inertia.T, rtol=0, atol=1e-12 * scale):
                 raise ModelError(f"body '{b.name}' inertia is not symmetric")
-            eig = np.linalg.eigvalsh(0.5 * (inertia + inertia.T))
-            tol = 1e-12 * scale
-            if eig.min() < -tol:
-                raise ModelError(f"body '{b.name}' inertia is not positive semi-definite "
-                                 f"(eigenvalues {eig})")
-            a, bb, c = eig
-            if a + bb < c - tol:
-                raise ModelError(f"body '{b.name}' inertia violates the triangle inequality "
-                                 f"(principal moments {eig})")
             if b.mass < 0:
                 raise ModelError(f"body '{b.name}' has negative mass {b.mass}")
+        allowed = set(self.unphysical_ok)
+        for name, problem in self.inertia_problems().items():
+            if name not in allowed:
+                raise ModelError(f"body '{name}' inertia {problem}")
 
     def _validate_masses(self):
         """Every moving joint must carry positive mass, else M is singular."""
+        allowed = set(self.unphysical_ok)
+        for name, problem in self._massless_chain_ends().items():
+            if name not in allowed:
+                raise ModelError(f"body '{name}' {problem}")
+
+    def _massless_chain_ends(self) -> dict:
+        """{body: problem} for moving chains that carry zero total mass (M singular)."""
         children = {}
         for b in self.bodies:
             children.setdefault(b.parent, []).append(b)
@@ -321,11 +387,20 @@ class Model:
         def subtree_mass(body):
             return body.mass + sum(subtree_mass(c) for c in children.get(body.name, []))
 
+        out = {}
         for b in self.bodies:
             moving = [j for j in b.joints if not self.is_frozen(j)]
             if moving and subtree_mass(b) <= 0:
-                raise ModelError(f"body '{b.name}' ends a moving chain (joint '{moving[-1].name}') "
-                                 f"with zero or negative total mass {subtree_mass(b)}")
+                out[b.name] = (f"ends a moving chain (joint '{moving[-1].name}') with zero or "
+                               f"negative total mass {subtree_mass(b)}")
+        return out
+
+    def physical_problems(self) -> dict:
+        """{body name: problem} of every physically invalid body, allowed or not."""
+        out = {name: f"inertia {why}" for name, why in self.inertia_problems().items()}
+        for name, why in self._massless_chain_ends().items():
+            out[name] = f"{out[name]}; {why}" if name in out else why
+        return out
 
     def _validate_points(self):
         bodies = {b.name for b in self.bodies} | {GROUND}
@@ -342,19 +417,34 @@ class Model:
                 if item.name in seen:
                     raise ModelError(f"duplicate {label} name '{item.name}'")
                 seen.add(item.name)
-                ends = [item.point1] + ([item.point2] if (label == "link" or item.kind == "distance") else [])
+                if label == "constraint" and item.kind not in CONSTRAINT_KINDS:
+                    raise ModelError(f"constraint '{item.name}' has unknown kind '{item.kind}'")
+                ends = [item.point1, item.point2] if label == "link" else item.points
                 for pn in ends:
                     if pn not in names:
                         raise ModelError(f"{label} '{item.name}' uses unknown point '{pn}'")
+        self._validate_couplings()
+
+    def _validate_couplings(self):
+        coords = {j.name for j in self.coordinates()}
+        every = {j.name for b in self.bodies for j in b.joints}
         for c in self.constraints:
-            if c.kind not in CONSTRAINT_KINDS:
-                raise ModelError(f"constraint '{c.name}' has unknown kind '{c.kind}'")
+            if c.kind != "coupling":
+                continue
+            for role, jn in (("joint", c.joint), ("master", c.master)):
+                if jn not in every:
+                    raise ModelError(f"coupling '{c.name}' {role} '{jn}' is not a joint of the model")
+                if jn not in coords:
+                    raise ModelError(f"coupling '{c.name}' {role} '{jn}' is a frozen joint, "
+                                     "not a coordinate")
+            if c.joint == c.master:
+                raise ModelError(f"coupling '{c.name}' couples joint '{c.joint}' to itself")
 
     # ---- persistence ----------------------------------------------------------
     def to_dict(self) -> dict:
         def arr(x):
             return [float(v) for v in np.asarray(x).reshape(-1)]
-        return {
+        out = {
             "name": self.name,
             "gravity": arr(self.gravity),
             "freeze_locked": self.freeze_locked,
@@ -367,10 +457,11 @@ class Model:
             "points": [{"name": p.name, "body": p.body, "position": arr(p.position)}
                        for p in self.points],
             "links": [{"name": l.name, "point1": l.point1, "point2": l.point2} for l in self.links],
-            "constraints": [{"name": c.name, "kind": c.kind, "point1": c.point1,
-                             "point2": c.point2, "length": c.length,
-                             "position": arr(c.position)} for c in self.constraints],
+            "constraints": [c.to_dict() for c in self.constraints],
         }
+        if self.unphysical_ok:   # only when set: older descriptions keep their hash
+            out["unphysical_ok"] = list(self.unphysical_ok)
+        return out
 
     @classmethod
     def from_dict(cls, d: dict) -> "Model":
@@ -378,6 +469,7 @@ class Model:
             return cls(
                 name=d["name"], gravity=d.get("gravity", [0, 0, -9.81]),
                 freeze_locked=d.get("freeze_locked", False),
+                unphysical_ok=d.get("unphysical_ok", []),
                 bodies=[Body(**b) for b in d.get("bodies", [])],
                 points=[Point(**p) for p in d.get("points", [])],
                 links=[Link(**l) for l in d.get("links", [])],

@@ -31,9 +31,23 @@ Export (:func:`write_urdf`)
 Import (:func:`read_urdf`)
     ``revolute``, ``continuous`` (one angle, no limits) and ``prismatic`` joints become
     coordinates (independent, q0 = 0) with the URDF joint's name and sign; ``fixed``
-    joints add no coordinate. ``floating``/``planar`` joints, ``<mimic>``, loops,
-    several roots and unknown links raise :class:`~mbs.model.ModelError` naming the item
+    joints add no coordinate. ``floating``/``planar`` joints, loops, several roots and
+    unknown links raise :class:`~mbs.model.ModelError` naming the item
     (``floating='elementary'`` maps a floating joint to ``T1 T2 T3 R3 R2 R1``).
+    A ``<mimic joint=J multiplier=r offset=o>`` joint is a coupling of coordinates,
+    q = r q_J + o. ``mimic='coupled'`` (default) keeps it as a coordinate and adds a
+    ``coupling`` constraint ``<joint>__mimic`` (one linear equation), solved as a
+    dependent coordinate by the simulator's coordinate partitioning (the mimic joints
+    are the preferred dependent coordinates); ``mimic='independent'`` drops the coupling
+    and leaves the joint a free coordinate, Pinocchio's default (``buildModelFromUrdf``
+    with ``mimic=False``). Either way the unconstrained M, c, inverse dynamics are those
+    of the full tree.
+    Robustness for robots written elsewhere (the example-robot-data zoo): a link named
+    like a reserved name (``ground``) is renamed ``<name>_link`` with a warning; inertias
+    are checked with relative tolerances (:meth:`Model.inertia_problems`) and physically
+    invalid ones (not positive semi-definite, triangle inequality broken: Pinocchio
+    accepts them) give one warning naming the links and are kept
+    (``Model.unphysical_ok``), or a ModelError with ``strict=True``.
     Constant frames are written with frozen locked joints (the imported model has
     ``freeze_locked=True``): a joint origin ``xyz rpy`` becomes the body anchor (first
     joint of a body) or frozen ``T1 T2 T3`` joints (``<joint>__ox/oy/oz``), and frozen
@@ -50,7 +64,10 @@ Import (:func:`read_urdf`)
     child's body (so our own exports come back with the same bodies); a massless leaf on a
     ``fixed`` joint becomes a named Point (with a massless body if its frame is rotated).
     A massless root link is the ground; a root with mass is a body welded to the ground.
-    ``<dynamics damping/friction>`` is ignored with a warning; geometry is ignored.
+    ``<dynamics damping/friction>`` is ignored with one warning naming the joints;
+    geometry, limits and transmissions are ignored. :func:`import_urdf` also returns an
+    :class:`ImportReport` of what was imported, renamed and ignored
+    (``python -m mbs.urdf check FILE`` prints it).
 
 MJCF (:func:`write_mjcf`)
     MuJoCo bodies carry several joints, so each Model body is one MJCF body holding its
@@ -60,7 +77,7 @@ MJCF (:func:`write_mjcf`)
     and sites are expressed in it. No massless intermediate bodies are needed.
 
 CLI: ``python -m mbs.urdf export NAME -o FILE`` / ``python -m mbs.urdf import FILE --name
-NAME -o model.json`` (``--help``).
+NAME -o model.json`` / ``python -m mbs.urdf check FILE`` (``--help``).
 """
 from __future__ import annotations
 
@@ -70,6 +87,7 @@ import re
 import sys
 import warnings
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -78,6 +96,8 @@ from .model import GROUND, Joint, Model, ModelError
 
 WIDE_LIMIT = 1e6
 _TOL = 1e-12
+MIMIC_MODES = ("coupled", "independent")
+RESERVED_NAMES = (GROUND,)
 
 
 # ---- small rigid-transform helpers -------------------------------------------------
@@ -438,6 +458,10 @@ class _Urdf:
             if name in self.links:
                 raise ModelError(f"{source}: duplicate link '{name}'")
             self.links[name] = (mass, com, I)
+        link_names = _Names(self.links)
+        self.renamed = {ln: link_names(f"{ln}_link") for ln in self.links if ln in RESERVED_NAMES}
+        self.links = {self.renamed.get(ln, ln): v for ln, v in self.links.items()}
+        self.damped = []   # joints whose <dynamics damping/friction> is ignored
         self.joints = []
         seen = set()
         for el in root.findall("joint"):
@@ -466,9 +490,15 @@ class _Urdf:
         src = self.source
         jtype = el.get("type")
         what = f"{src}: joint '{name}'"
-        if el.find("mimic") is not None:
-            raise ModelError(f"{what}: <mimic> joints are not supported (a mimic joint is a "
-                             "constraint between coordinates; model it with a driven joint)")
+        mimic = el.find("mimic")
+        if mimic is not None:
+            if not mimic.get("joint"):
+                raise ModelError(f"{what}: <mimic> needs joint=...")
+            try:
+                mimic = (mimic.get("joint"), float(mimic.get("multiplier", 1.0)),
+                         float(mimic.get("offset", 0.0)))
+            except ValueError:
+                raise ModelError(f"{what}: <mimic> multiplier/offset: not numbers") from None
         if jtype in ("floating", "planar"):
             pass
         elif jtype not in ("revolute", "continuous", "prismatic", "fixed"):
@@ -477,7 +507,7 @@ class _Urdf:
         parent, child = el.find("parent"), el.find("child")
         if parent is None or child is None or not parent.get("link") or not child.get("link"):
             raise ModelError(f"{what}: needs <parent link=...> and <child link=...>")
-        parent, child = parent.get("link"), child.get("link")
+        parent, child = (self.renamed.get(e.get("link"), e.get("link")) for e in (parent, child))
         for ln in (parent, child):
             if ln not in self.links:
                 raise ModelError(f"{what}: unknown link '{ln}'")
@@ -493,19 +523,94 @@ class _Urdf:
             axis = axis / n
         dyn = el.find("dynamics")
         if dyn is not None and any(float(dyn.get(k, 0) or 0) != 0 for k in ("damping", "friction")):
-            warnings.warn(f"{what}: <dynamics damping/friction> ignored (the Model has none)")
-        return dict(name=name, type=jtype, parent=parent, child=child, xyz=xyz, rpy=rpy, axis=axis)
+            self.damped.append(name)
+        return dict(name=name, type=jtype, parent=parent, child=child, xyz=xyz, rpy=rpy, axis=axis,
+                    mimic=mimic)
+
+
+
+@dataclass
+class ImportReport:
+    """What :func:`import_urdf` did with a URDF file: imported, renamed, ignored."""
+    source: str
+    robot: str
+    model: str = ""
+    mimic_mode: str = "coupled"
+    links: int = 0
+    joint_types: dict = field(default_factory=dict)    # URDF joint type -> count
+    bodies: int = 0
+    coordinates: int = 0
+    points: int = 0
+    merged: list = field(default_factory=list)          # massless links folded into a chain
+    renamed: dict = field(default_factory=dict)         # link name -> new name
+    mimic: list = field(default_factory=list)           # (joint, master, multiplier, offset)
+    damped: list = field(default_factory=list)          # joints with ignored <dynamics>
+    unphysical: dict = field(default_factory=dict)      # body -> what is physically wrong
+    dropped_mimic: list = field(default_factory=list)   # (joint, why) mimic tags not applied
+    ignored: dict = field(default_factory=dict)         # element tag -> count (geometry, ...)
+
+    def lines(self) -> list:
+        """Human-readable summary, one item per line."""
+        types = ", ".join(f"{n} {t}" for t, n in sorted(self.joint_types.items()))
+        out = [f"{self.source}: robot '{self.robot}' -> model '{self.model}'",
+               f"  imported: {self.links} links, {sum(self.joint_types.values())} joints ({types})",
+               f"  model: {self.bodies} bodies, {self.coordinates} coordinates, {self.points} points"
+               + (f", {len(self.merged)} massless links merged into joint chains" if self.merged else "")]
+        if self.mimic:
+            how = ("coupled: the mimic joints stay coordinates, each held by a coupling "
+                   "constraint <joint>__mimic as a dependent coordinate"
+                   if self.mimic_mode == "coupled" else
+                   "independent: couplings dropped, the mimic joints are free coordinates "
+                   "(Pinocchio's default)")
+            out.append(f"  mimic joints: {len(self.mimic)}, {how}")
+            out += [f"    {j} = {r:g} * {m} + {o:g}" for j, m, r, o in self.mimic]
+        else:
+            out.append("  mimic joints: none")
+        for jn, why in self.dropped_mimic:
+            out.append(f"  ignored <mimic> of joint '{jn}': {why}")
+        for old, new in self.renamed.items():
+            out.append(f"  renamed: link '{old}' -> '{new}' (reserved name)")
+        if self.unphysical:
+            out.append(f"  physically invalid links kept as written: {len(self.unphysical)}")
+            out += [f"    {b}: {why}" for b, why in self.unphysical.items()]
+        if self.damped:
+            out.append(f"  ignored <dynamics damping/friction> of {len(self.damped)} joints: "
+                       + ", ".join(self.damped))
+        if self.ignored:
+            out.append("  ignored elements: " + ", ".join(f"{n} <{t}>" for t, n in sorted(self.ignored.items())))
+        return out
+
+
+IGNORED_ELEMENTS = ("visual", "collision", "limit", "safety_controller", "calibration",
+                    "transmission", "gazebo", "material")
+
+
+def _ignored_elements(root) -> dict:
+    counts = {}
+    for tag in IGNORED_ELEMENTS:
+        n = sum(1 for _ in root.iter(tag))
+        if n:
+            counts[tag] = n
+    return counts
 
 
 def read_urdf(path, name=None, floating: str = "error", points: bool = True,
-              merge_massless: bool = True) -> Model:
+              merge_massless: bool = True, mimic: str = "coupled", strict: bool = False) -> Model:
     """Import a URDF file (or a string starting with '<') as a Model. See the module docstring.
 
     name: model name (default: the robot's name, made an identifier). floating: 'error'
     (default) or 'elementary' (a floating joint becomes T1 T2 T3 R3 R2 R1). points: turn
     massless leaf links on fixed joints into Points. merge_massless: fold massless links
-    with one child joint into the child body's joint chain.
+    with one child joint into the child body's joint chain. mimic: 'coupled' (a coupling
+    constraint per mimic joint) or 'independent' (mimic tags dropped, as Pinocchio does).
+    strict: physically invalid inertias raise ModelError instead of one warning.
     """
+    return import_urdf(path, name, floating, points, merge_massless, mimic, strict)[0]
+
+
+def import_urdf(path, name=None, floating: str = "error", points: bool = True,
+                merge_massless: bool = True, mimic: str = "coupled", strict: bool = False):
+    """(Model, ImportReport) of a URDF file; arguments as :func:`read_urdf`."""
     text = str(path)
     if text.lstrip().startswith("<"):
         source, data = "<urdf string>", text
@@ -523,6 +628,13 @@ def read_urdf(path, name=None, floating: str = "error", points: bool = True,
     mname = name or re.sub(r"\W", "_", u.robot_name)
     if floating not in ("error", "elementary"):
         raise ModelError(f"floating must be 'error' or 'elementary', not '{floating}'")
+    if mimic not in MIMIC_MODES:
+        raise ModelError(f"mimic must be one of {', '.join(MIMIC_MODES)}, not '{mimic}'")
+    report = ImportReport(source, u.robot_name, mname, mimic, links=len(u.links),
+                          renamed=dict(u.renamed), damped=list(u.damped),
+                          ignored=_ignored_elements(root))
+    for j in u.joints:
+        report.joint_types[j["type"]] = report.joint_types.get(j["type"], 0) + 1
 
     # tree structure
     incoming, outgoing = {}, {}
@@ -636,6 +748,7 @@ def read_urdf(path, name=None, floating: str = "error", points: bool = True,
         anchor = j["xyz"] if anchor is None else anchor
         if merged(ln):
             pending[ln] = (parent_body, anchor, chain)
+            report.merged.append(ln)
             return None
         mass, com, I = u.links[ln]
         model.add_body(ln, parent_body, chain, anchor=anchor, mass=mass or 0.0, com=com, inertia=I)
@@ -679,10 +792,68 @@ def read_urdf(path, name=None, floating: str = "error", points: bool = True,
                 # 'independent' here, as the imported model freezes its locked joints
                 j.nature = "independent" if c["nature"] == "locked" else c["nature"]
                 j.q0, j.qd0 = c["q0"], c["qd0"]
+    _add_mimic(model, u, report, strict)
+    _check_inertias(model, report, strict)
+    if report.renamed:
+        warnings.warn(f"{source}: reserved link names renamed: "
+                      + ", ".join(f"'{a}' -> '{b}'" for a, b in report.renamed.items()))
+    if report.damped:
+        warnings.warn(f"{source}: <dynamics damping/friction> ignored (the Model has none) on "
+                      f"{len(report.damped)} joints: {', '.join(report.damped)}")
     try:
-        return model.validate()
+        model.validate()
     except ModelError as exc:
         raise ModelError(f"{source}: imported model is invalid: {exc}") from exc
+    report.bodies, report.points = len(model.bodies), len(model.points)
+    report.coordinates = len(model.coordinates())
+    return model, report
+
+
+def _add_mimic(model: Model, u: "_Urdf", report: ImportReport, strict: bool):
+    """Record the mimic joints; with report.mimic_mode 'coupled' add their couplings.
+
+    URDF: q_joint = multiplier * q_master + offset. The coupled joint starts on the
+    coupling (q0 = multiplier * q0_master + offset, qd0 likewise). A mimic tag on a fixed
+    joint, or naming no moving joint, is dropped with one warning (ModelError if strict):
+    urdfdom ignores the first, Pinocchio's mimic=True refuses the second.
+    """
+    coords = {j.name: j for j in model.coordinates()}
+    for j in u.joints:
+        if j["mimic"] is None:
+            continue
+        master, ratio, offset = j["mimic"]
+        if j["name"] not in coords:
+            report.dropped_mimic.append((j["name"], f"a {j['type']} joint (no coordinate)"))
+            continue
+        if master not in coords:
+            report.dropped_mimic.append((j["name"], f"mimics '{master}', not a moving joint"))
+            continue
+        report.mimic.append((j["name"], master, ratio, offset))
+        if report.mimic_mode == "coupled":
+            follower, lead = coords[j["name"]], coords[master]
+            follower.q0 = ratio * lead.q0 + offset
+            follower.qd0 = ratio * lead.qd0
+            model.add_coupling(f"{j['name']}__mimic", j["name"], master, ratio, offset)
+    if report.dropped_mimic:
+        listing = "; ".join(f"'{jn}' {why}" for jn, why in report.dropped_mimic)
+        if strict:
+            raise ModelError(f"{u.source}: <mimic> tags that cannot apply (strict): {listing}")
+        warnings.warn(f"{u.source}: {len(report.dropped_mimic)} <mimic> tags dropped (the "
+                      f"joints stay as they are): {listing}")
+
+
+def _check_inertias(model: Model, report: ImportReport, strict: bool):
+    """Physically invalid bodies: one warning naming the links (ModelError if strict)."""
+    problems = model.physical_problems()
+    if not problems:
+        return
+    listing = "; ".join(f"'{b}' {why}" for b, why in problems.items())
+    if strict:
+        raise ModelError(f"{report.source}: physically invalid links (strict): {listing}")
+    report.unphysical = problems
+    model.unphysical_ok = sorted(problems)
+    warnings.warn(f"{report.source}: {len(problems)} links are physically invalid, kept as "
+                  f"written (as Pinocchio does; strict=True/--strict to refuse): {listing}")
 
 
 # ---- CLI ---------------------------------------------------------------------------

@@ -99,6 +99,8 @@ def sensors(tree: Tree, jacobian=True) -> Function:
 
 def _point_pairs(b, tree, names):
     """Point kinematics (with Jacobian) of the given points, by name."""
+    if not names:
+        return []
     pts = {p["name"]: p for p in b.point_kinematics(_velocity_inputs(b, tree))}
     return [pts[n] for n in names]
 
@@ -137,14 +139,22 @@ def constraints(tree: Tree) -> Function:
     fn = Function("constraints", ["q", "qd", "params", "h", "Jh", "jdqd"],
                   "Constraint residuals h(q), Jacobian Jh (nh, nq) and Jdot*qd (nh).\n\n"
                   "    distance: h = (|P2 - P1|^2 - length^2) / 2; fixed: h = P1 - position.", rec)
+    # coupling: h = q_joint - ratio q_master - offset (mbs.model.Constraint); not in the
+    # docstring, so that models without couplings keep their generated text
     fn.prelude.append("Jh[:, :] = 0.0")
     cons = tree.model.constraints
-    names = [n for c in cons for n in ((c.point1, c.point2) if c.kind == "distance" else (c.point1,))]
-    pts = iter(_point_pairs(b, tree, names))
+    pts = iter(_point_pairs(b, tree, [n for c in cons for n in c.points]))
+    column = {node.name: node.index for node in tree.nodes}
     row = 0
     for c, cpar in zip(cons, tree.constraint_params):
         cn = identifier(c.name)
-        if c.kind == "distance":
+        if c.kind == "coupling":
+            i, m = column[c.joint], column[c.master]
+            ratio, offset = cpar
+            jrow = [ZERO] * tree.nq
+            jrow[i], jrow[m] = sp.Integer(1), -ratio
+            rows = [(b.q(i) - ratio * b.q(m) - offset, jrow, ZERO)]
+        elif c.kind == "distance":
             p1, p2 = next(pts), next(pts)
             dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{cn}")
             dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{cn}")
@@ -183,7 +193,7 @@ FUNCTIONS = {
 def metadata(model: Model, tree: Tree, ops: dict) -> dict:
     coords = [model.joint(n.name) for n in tree.nodes]
     pindex = {n: i for i, n in enumerate(tree.params.names)}
-    return {
+    meta = {
         "format": FORMAT_VERSION,
         "name": model.name,
         "description_hash": model.description_hash(),
@@ -210,6 +220,11 @@ def metadata(model: Model, tree: Tree, ops: dict) -> dict:
         "structural_zeros": tree.params.structural_zeros,
         "operations": ops,
     }
+    if model.constraints and all(c.kind == "coupling" for c in model.constraints):
+        # the coupled joints (URDF mimic joints) are the natural dependent coordinates
+        # (mbs.data.MbsData's default); only written when set, older metadata unchanged
+        meta["preferred_dependent"] = [c.joint for c in model.constraints]
+    return meta
 
 
 HEADER = '''"""{title}

@@ -166,6 +166,9 @@ class Tree:
         for c in self.model.constraints:
             if c.kind == "distance":
                 self.constraint_params.append([P.add(f"len_{c.name}", c.length)])
+            elif c.kind == "coupling":
+                self.constraint_params.append([P.add(f"ratio_{c.name}", c.ratio),
+                                               P.add(f"offset_{c.name}", c.offset)])
             else:
                 self.constraint_params.append(P.vec(f"pos_{c.name}", c.position))
         self.gravity = P.vec("g", self.model.gravity)
