@@ -164,7 +164,7 @@ class Constraint:
 
     @property
     def n_equations(self) -> int:
-        return 1 if self.kind == "distance" else 3
+        return 3 if self.kind == "fixed" else 1
 
 
 @dataclass
