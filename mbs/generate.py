@@ -35,6 +35,8 @@ def main(argv=None) -> int:
     ap.add_argument("--urdf", metavar="FILE", help="generate from a URDF file instead (needs --name)")
     ap.add_argument("--json", metavar="FILE", help="generate from a saved Model JSON (needs --name)")
     ap.add_argument("--name", help="model name for --urdf/--json")
+    from .urdf import add_import_options
+    add_import_options(ap.add_argument_group("--urdf import options"))
     ap.add_argument("--out", metavar="DIR", help="output folder (default: <project>/generated)")
     ap.add_argument("-q", "--quiet", action="store_true")
     args = ap.parse_args(argv)
@@ -49,8 +51,14 @@ def main(argv=None) -> int:
             if not args.name:
                 ap.error("--urdf/--json need --name")
             if args.urdf:
-                from .urdf import read_urdf
-                model = read_urdf(args.urdf, name=args.name)
+                import warnings
+                from .urdf import import_urdf
+                with warnings.catch_warnings():   # the report below says it all, once
+                    warnings.simplefilter("ignore")
+                    model, report = import_urdf(args.urdf, name=args.name, floating=args.floating,
+                                                mimic=args.mimic, strict=args.strict)
+                if not args.quiet:
+                    print("\n".join(report.lines()))
             else:
                 model = Model.load(args.json)
                 model.name = args.name

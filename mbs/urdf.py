@@ -857,6 +857,17 @@ def _check_inertias(model: Model, report: ImportReport, strict: bool):
 
 
 # ---- CLI ---------------------------------------------------------------------------
+def add_import_options(parser):
+    """The read_urdf options on an argparse parser (also used by mbs.generate --urdf)."""
+    parser.add_argument("--floating", choices=("error", "elementary"), default="error",
+                        help="floating joints: error (default) or T1 T2 T3 R3 R2 R1")
+    parser.add_argument("--mimic", choices=MIMIC_MODES, default="coupled",
+                        help="<mimic> joints: coupled (default: a coupling constraint each, "
+                        "dependent coordinates) or independent (free coordinates, as Pinocchio)")
+    parser.add_argument("--strict", action="store_true",
+                        help="refuse physically invalid inertias and mimic tags that cannot apply")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m mbs.urdf",
                                  description="URDF export/import of mbs Models.")
@@ -872,8 +883,14 @@ def main(argv=None) -> int:
     im.add_argument("file", help="URDF file")
     im.add_argument("--name", help="model name (default: the robot name)")
     im.add_argument("-o", "--output", required=True, metavar="FILE", help="Model JSON to write")
-    im.add_argument("--floating", choices=("error", "elementary"), default="error",
-                    help="what to do with floating joints (default: error)")
+    add_import_options(im)
+    ck = sub.add_parser("check", help="import a URDF file and print what was imported, "
+                        "renamed and ignored (writes nothing)",
+                        description="Import a URDF file and print what was imported, renamed "
+                        "and ignored; exit 2 if it cannot be imported.")
+    ck.add_argument("file", help="URDF file")
+    ck.add_argument("--name", help="model name (default: the robot name)")
+    add_import_options(ck)
     args = ap.parse_args(argv)
     try:
         if args.cmd == "export":
@@ -888,10 +905,14 @@ def main(argv=None) -> int:
                 write_mjcf(model, args.output)
             print(f"{model.name}: {len(model.coordinates())} coordinates -> {args.output}")
         else:
-            model = read_urdf(args.file, name=args.name, floating=args.floating)
-            model.save(args.output)
-            print(f"{model.name}: {len(model.bodies)} bodies, {len(model.coordinates())} "
-                  f"coordinates, {len(model.points)} points -> {args.output}")
+            with warnings.catch_warnings():   # the report says it all, once
+                warnings.simplefilter("ignore")
+                model, report = import_urdf(args.file, name=args.name, floating=args.floating,
+                                            mimic=args.mimic, strict=args.strict)
+            print("\n".join(report.lines()))
+            if args.cmd == "import":
+                model.save(args.output)
+                print(f"-> {args.output}")
     except ModelError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -222,6 +222,12 @@ class Reference:
 
     def constraint(self, con, q, qd):
         """(h, Jh, jdqd) rows of a Constraint."""
+        if con.kind == "coupling":   # q_joint = ratio q_master + offset
+            i, m = self.index[con.joint], self.index[con.master]
+            J = np.zeros((1, self.nq))
+            J[0, i] += 1.0
+            J[0, m] -= con.ratio
+            return np.array([q[i] - con.ratio * q[m] - con.offset]), J, np.zeros(1)
         a = self.point(con.point1, q, qd)
         if con.kind == "distance":
             b = self.point(con.point2, q, qd)

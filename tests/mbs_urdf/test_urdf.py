@@ -13,8 +13,9 @@ for p in (ROOT, ROOT / "tests" / "peers"):
 
 import mbs  # noqa: E402
 from mbs.model import Joint, Model, ModelError  # noqa: E402
-from mbs.urdf import (matrix_to_quat, matrix_to_rpy, read_urdf, rpy_to_matrix,  # noqa: E402
-                      write_mjcf, write_urdf)
+from mbs.data import MbsData  # noqa: E402
+from mbs.urdf import (import_urdf, matrix_to_quat, matrix_to_rpy, read_urdf,  # noqa: E402
+                      rpy_to_matrix, write_mjcf, write_urdf)
 from peer_models import humanoid29, random_inertia, random_tree  # noqa: E402
 
 
@@ -177,7 +178,6 @@ def test_rotated_point_link_keeps_orientation():
     (_joint("f", "floating", "base", "b"), "joint 'f': unsupported joint type 'floating'"),
     (_joint("p", "planar", "base", "b"), "joint 'p': unsupported joint type 'planar'"),
     (_joint("s", "spherical", "base", "b"), "joint 's': unsupported joint type 'spherical'"),
-    (_joint("m", "revolute", "base", "b", axis="0 0 1", extra='<mimic joint="x"/>'), "joint 'm': <mimic>"),
     (_joint("z", "revolute", "base", "b", axis="0 0 0"), "joint 'z': axis"),
     (_joint("u", "revolute", "base", "nope", axis="0 0 1"), "joint 'u': unknown link 'nope'"),
     (_joint("a", "revolute", "base", "b", axis="0 0 1") + _joint("b2", "revolute", "base", "b", axis="0 0 1"),
@@ -201,8 +201,15 @@ def test_more_errors(tmp_path):
         read_urdf(tmp_path / "missing.urdf")
     # massless moving leaf: the Model's own validation, named
     text = URDF_HEAD + '<link name="b"/>' + _joint("j", "revolute", "base", "b", axis="0 0 1") + "</robot>"
-    with pytest.raises(ModelError, match="imported model is invalid.*zero or negative total mass"):
-        read_urdf(text)
+    with pytest.raises(ModelError, match=r"physically invalid links \(strict\): 'b' ends a moving chain"):
+        read_urdf(text, strict=True)
+    with pytest.warns(UserWarning, match="1 links are physically invalid.*'b' ends a moving chain"):
+        assert read_urdf(text).unphysical_ok == ["b"]
+    with pytest.raises(ModelError, match="<mimic> needs joint"):
+        read_urdf(URDF_HEAD + _link("b") + _joint("m", "revolute", "base", "b", axis="0 0 1",
+                                                  extra="<mimic/>") + "</robot>")
+    with pytest.raises(ModelError, match="mimic must be one of coupled, independent"):
+        read_urdf(URDF_HEAD + "</robot>", mimic="ignore")
     # a loop: every link has a parent
     text = ('<robot name="r">' + _link("a") + _link("b") + _joint("j1", "revolute", "a", "b", axis="0 0 1")
             + _joint("j2", "revolute", "b", "a", axis="0 0 1") + "</robot>")
@@ -278,3 +285,126 @@ def test_coman_round_trip(tmp_path):
     assert sorted(p.name for p in m2.points) == sorted(p.name for p in m.points)
     m2.name = "coman"  # same package name for the comparison
     _compare(m, m2, n=10)
+
+
+# ---- robots written elsewhere: mimic joints, reserved names, unphysical inertias ------
+def _mimic_robot(multiplier=-2.0, offset=0.25, dynamics=""):
+    """base -> a (j1, about z) -> b (j2 about -y, mimics j1) -> c (j3, prismatic)."""
+    return (URDF_HEAD + _link("a") + _link("b") + _link("c")
+            + _joint("j1", "revolute", "base", "a", axis="0 0 1", extra=dynamics)
+            + _joint("j2", "revolute", "a", "b", "0.3 0 0", axis="0 -1 0",
+                     extra=f'<mimic joint="j1" multiplier="{multiplier}" offset="{offset}"/>' + dynamics)
+            + _joint("j3", "prismatic", "b", "c", "0.2 0 0", axis="1 0 0", extra=dynamics) + "</robot>")
+
+
+def _rot_fk(q1, q2, q3):
+    """Position of link c's origin: z-rotation q1, then 0.3 x, rotation -q2 about y, 0.2 + q3 along x."""
+    R1, R2 = _rot_axis([0, 0, 1], q1), _rot_axis([0, -1, 0], q2)
+    return R1 @ (np.array([0.3, 0, 0]) + R2 @ np.array([0.2 + q3, 0, 0]))
+
+
+def test_mimic_coupled():
+    m, report = import_urdf(_mimic_robot())
+    assert report.mimic_mode == "coupled" and report.mimic == [("j2", "j1", -2.0, 0.25)]
+    (c,) = m.constraints
+    assert (c.name, c.kind, c.joint, c.master, c.ratio, c.offset) == ("j2__mimic", "coupling", "j2", "j1", -2.0, 0.25)
+    assert m.joint("j2").q0 == 0.25        # starts on the coupling
+    assert any("j2 = -2 * j1 + 0.25" in line for line in report.lines())
+    m.add_point("tip", "c")
+    eq = mbs.load(m, jit=False)
+    assert eq.nh == 1 and eq.meta["preferred_dependent"] == ["j2"]
+    assert MbsData(eq).dependent == [eq.joint_index("j2")]
+    q = np.array([0.4, -2.0 * 0.4 + 0.25, 0.1])
+    qd = np.array([1.5, -3.0, 0.2])
+    h, J, jd = eq.constraints(q, qd)
+    np.testing.assert_allclose(h, [0.0], atol=1e-15)
+    np.testing.assert_allclose(J, [[2.0, 1.0, 0.0]])
+    np.testing.assert_allclose(eq.sensor("tip", q, qd)["P"], _rot_fk(*q), atol=1e-14)
+    h, _, _ = eq.constraints(np.array([0.4, 0.0, 0.0]), qd)
+    np.testing.assert_allclose(h, [0.0 + 2.0 * 0.4 - 0.25])
+
+
+def test_mimic_independent_and_dropped():
+    m, report = import_urdf(_mimic_robot(), mimic="independent")
+    assert not m.constraints and m.joint("j2").q0 == 0.0 and len(report.mimic) == 1
+    assert any("independent" in line for line in report.lines())
+    # a mimic tag on a fixed joint, and one naming a missing joint: one warning for both
+    text = (URDF_HEAD + _link("a") + _link("b") + _link("c")
+            + _joint("j1", "revolute", "base", "a", axis="0 0 1")
+            + _joint("f", "fixed", "a", "b", extra='<mimic joint="j1"/>')
+            + _joint("j3", "revolute", "b", "c", axis="0 0 1", extra='<mimic joint="nope"/>') + "</robot>")
+    with pytest.warns(UserWarning) as record:
+        m, report = import_urdf(text)
+    assert len(record) == 1 and "'f' a fixed joint" in str(record[0].message) and "'nope'" in str(record[0].message)
+    assert not m.constraints and [jn for jn, _ in report.dropped_mimic] == ["f", "j3"]
+    with pytest.raises(ModelError, match=r"<mimic> tags that cannot apply \(strict\)"):
+        read_urdf(text, strict=True)
+
+
+def test_one_warning_for_dynamics(recwarn):
+    m, report = import_urdf(_mimic_robot(dynamics='<dynamics damping="0.5" friction="0.1"/>'))
+    msgs = [str(w.message) for w in recwarn.list]
+    assert len(msgs) == 1 and "on 3 joints: j1, j2, j3" in msgs[0]
+    assert report.damped == ["j1", "j2", "j3"]
+
+
+def test_reserved_link_name_renamed():
+    text = ('<robot name="r"><link name="ground"/>' + _link("arm")
+            + _joint("j", "revolute", "ground", "arm", axis="0 1 0") + "</robot>")
+    with pytest.warns(UserWarning, match="'ground' -> 'ground_link'"):
+        m, report = import_urdf(text)
+    assert report.renamed == {"ground": "ground_link"} and [b.name for b in m.bodies] == ["arm"]
+    heavy = ('<robot name="r">' + _link("ground") + _link("ground_link") + _link("arm")
+             + _joint("f", "fixed", "ground", "ground_link")
+             + _joint("j", "revolute", "ground_link", "arm", axis="0 1 0") + "</robot>")
+    with pytest.warns(UserWarning, match="'ground' -> 'ground_link_1'"):
+        m = read_urdf(heavy)
+    assert [b.name for b in m.bodies] == ["ground_link_1", "ground_link", "arm"]
+
+
+def test_unphysical_inertias_one_warning():
+    bad1 = (0.0, 0.0, 0.0, 0.0, 0.0, 3e-6)            # ANYmal's base: Ixx = Iyy = 0 < Izz
+    bad2 = (0.01, 0.0, 0.0, 0.01, 0.0, -0.001)        # negative principal moment
+    tiny = (1e-20, 0.0, 0.0, -1e-20, 0.0, 0.0)        # iCub: rounding-level, no warning
+    text = (URDF_HEAD + _link("a", inertia=bad1) + _link("b", inertia=bad2) + _link("c", inertia=tiny)
+            + _joint("j1", "revolute", "base", "a", axis="0 0 1")
+            + _joint("j2", "revolute", "a", "b", axis="0 1 0")
+            + _joint("j3", "revolute", "b", "c", axis="1 0 0") + "</robot>")
+    with pytest.warns(UserWarning) as record:
+        m, report = import_urdf(text)
+    assert len(record) == 1
+    msg = str(record[0].message)
+    assert "2 links are physically invalid" in msg and "'a' inertia violates the triangle" in msg
+    assert "'b' inertia is not positive semi-definite" in msg and "'c'" not in msg
+    assert m.unphysical_ok == ["a", "b"] and sorted(report.unphysical) == ["a", "b"]
+    with pytest.raises(ModelError, match="physically invalid links.*'a'.*'b'"):
+        read_urdf(text, strict=True)
+    # kept as written: at q = 0 every CoM is on the z axis of j1, so M[0, 0] is the sum of
+    # the three Izz (3e-6 - 0.001 + 0): negative, as the file says
+    eq = mbs.load(m, jit=False)
+    np.testing.assert_allclose(eq.mass_matrix(np.zeros(3))[0, 0], 3e-6 - 0.001, rtol=1e-12)
+
+
+def test_check_cli(tmp_path):
+    import os
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    path = tmp_path / "r.urdf"
+    path.write_text(_mimic_robot(dynamics='<dynamics damping="0.5"/>')
+                    .replace('name="base"', 'name="ground"').replace('link="base"', 'link="ground"'))
+    r = subprocess.run([sys.executable, "-m", "mbs.urdf", "check", str(path)],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    out = r.stdout
+    assert "3 bodies, 3 coordinates" in out and "mimic joints: 1, coupled" in out
+    assert "j2 = -2 * j1 + 0.25" in out and "renamed: link 'ground' -> 'ground_link'" in out
+    assert "ignored <dynamics damping/friction> of 3 joints: j1, j2, j3" in out
+    assert "Warning" not in r.stderr
+    r = subprocess.run([sys.executable, "-m", "mbs.urdf", "check", str(path), "--mimic", "independent"],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0 and "independent: couplings dropped" in r.stdout
+    path.write_text(URDF_HEAD + '<link name="b"/>' + _joint("j", "revolute", "base", "b", axis="0 0 1") + "</robot>")
+    r = subprocess.run([sys.executable, "-m", "mbs.urdf", "check", str(path), "--strict"],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "'b' ends a moving chain" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "mbs.urdf", "check", "--help"], capture_output=True, text=True, env=env)
+    assert r.returncode == 0 and "--mimic" in r.stdout and "--strict" in r.stdout
