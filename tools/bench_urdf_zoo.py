@@ -139,6 +139,12 @@ def frame_names(model, report):
     return {p.name: back.get(link.get(p.name, p.name), link.get(p.name, p.name)) for p in model.points}
 
 
+def link_frame_ids(pmodel, frames):
+    """{our point: Pinocchio BODY frame id} (a link may share its name with a joint frame)."""
+    import pinocchio as pin
+    return {pt: pmodel.getFrameId(fr, pin.FrameType.BODY) for pt, fr in frames.items()}
+
+
 def compare_full(eq, pmodel, frames, n_states, seed):
     """Worst relative errors {M, c, Q, P, R} against Pinocchio on the full tree."""
     import pinocchio as pin
@@ -146,7 +152,7 @@ def compare_full(eq, pmodel, frames, n_states, seed):
     data = pmodel.createData()
     rng = np.random.default_rng(seed)
     worst = dict.fromkeys(KEYS, 0.0)
-    fids = {pt: pmodel.getFrameId(fr) for pt, fr in frames.items()}
+    fids = link_frame_ids(pmodel, frames)
     for _ in range(n_states):
         q, qd, qdd = rng.uniform(-np.pi, np.pi, eq.nq), rng.uniform(-3, 3, eq.nq), rng.uniform(-5, 5, eq.nq)
         qp, vp, ap = pm.q(q), pm.v(qd), pm.v(qdd)
@@ -188,7 +194,7 @@ def compare_mimic(eq, pmodel, frames, n_states, seed):
     data = pmodel.createData()
     rng = np.random.default_rng(seed)
     worst = dict.fromkeys(KEYS, 0.0)
-    fids = {pt: pmodel.getFrameId(fr) for pt, fr in frames.items()}
+    fids = link_frame_ids(pmodel, frames)
     nu = len(ind)
     for _ in range(n_states):
         qu = rng.uniform(-np.pi, np.pi, nu)
