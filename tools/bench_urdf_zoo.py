@@ -145,67 +145,46 @@ def link_frame_ids(pmodel, frames):
     return {pt: pmodel.getFrameId(fr, pin.FrameType.BODY) for pt, fr in frames.items()}
 
 
-def compare_full(eq, pmodel, frames, n_states, seed):
-    """Worst relative errors {M, c, Q, P, R} against Pinocchio on the full tree."""
-    import pinocchio as pin
-    pm = PinMap(pmodel, eq.joints)
-    data = pmodel.createData()
-    rng = np.random.default_rng(seed)
-    worst = dict.fromkeys(KEYS, 0.0)
-    fids = link_frame_ids(pmodel, frames)
-    for _ in range(n_states):
-        q, qd, qdd = rng.uniform(-np.pi, np.pi, eq.nq), rng.uniform(-3, 3, eq.nq), rng.uniform(-5, 5, eq.nq)
-        qp, vp, ap = pm.q(q), pm.v(qd), pm.v(qdd)
-        M = pin.crba(pmodel, data, qp)
-        M = np.triu(M) + np.triu(M, 1).T
-        inv = np.argsort(pm.vperm)
-        worst["M"] = max(worst["M"], _rel(eq.mass_matrix(q), M[np.ix_(inv, inv)]))
-        worst["c"] = max(worst["c"], _rel(eq.nonlinear_terms(q, qd), pin.nonLinearEffects(pmodel, data, qp, vp)[inv]))
-        worst["Q"] = max(worst["Q"], _rel(eq.inverse_dynamics(q, qd, qdd), pin.rnea(pmodel, data, qp, vp, ap)[inv]))
-        pin.framesForwardKinematics(pmodel, data, qp)
-        s = eq.all_sensors(q, qd)
-        for pt, fid in fids.items():
-            k = eq.point_index(pt)
-            worst["P"] = max(worst["P"], _rel(s["P"][k], data.oMf[fid].translation))
-            worst["R"] = max(worst["R"], _rel(s["R"][k], data.oMf[fid].rotation))
-    return worst
-
-
 def velocity_map(eq):
     """(G, independent, dependent, J[:, dependent]): qd = G qd[independent] keeps J qd = 0.
 
     The couplings are linear, so J is constant and G too (no Gdot term in c)."""
     dep = [eq.joint_index(n) for n in eq.meta.get("preferred_dependent", [])]
     ind = [i for i in range(eq.nq) if i not in dep]
-    _, J, _ = eq.constraints(np.zeros(eq.nq), np.zeros(eq.nq))
     G = np.zeros((eq.nq, len(ind)))
     G[ind, np.arange(len(ind))] = 1.0
+    if not dep:
+        return G, ind, dep, np.zeros((0, 0))
+    _, J, _ = eq.constraints(np.zeros(eq.nq), np.zeros(eq.nq))
     G[dep] = -np.linalg.solve(J[:, dep], J[:, ind])
     return G, ind, dep, J[:, dep]
 
 
-def compare_mimic(eq, pmodel, frames, n_states, seed):
-    """Worst relative errors of the coupled model's reduced dynamics vs Pinocchio mimic=True."""
+def compare(eq, pmodel, frames, n_states, seed, reduced=False):
+    """Worst relative errors {M, c, Q, P, R} against Pinocchio at random states.
+
+    reduced=False: the full tree (Pinocchio's default, mimic tags ignored) at random q, qd,
+    qdd. reduced=True: the coupled model on its constraint manifold, G^T M G, G^T c, G^T Q
+    at qd = G v, qdd = G a against Pinocchio's mimic model (mimic=True), whose vectors are
+    over the independent joints only."""
     import pinocchio as pin
-    G, ind, dep, Jdep = velocity_map(eq)
+    G, ind, dep, Jdep = velocity_map(eq) if reduced else (np.eye(eq.nq), list(range(eq.nq)), [], None)
     pm = PinMap(pmodel, eq.joints)
-    assert sorted(i for _, i in pm.v_slots) == ind, "Pinocchio's independent joints differ from ours"
-    inv = np.argsort(np.array([i for _, i in sorted(pm.v_slots)]))   # pin v order -> ours (ind order)
+    assert sorted(int(i) for i in pm.vperm) == ind, "Pinocchio's joints differ from ours"
+    inv = np.argsort(pm.vperm)      # our (independent) order -> Pinocchio's v order
     data = pmodel.createData()
     rng = np.random.default_rng(seed)
     worst = dict.fromkeys(KEYS, 0.0)
     fids = link_frame_ids(pmodel, frames)
     nu = len(ind)
     for _ in range(n_states):
-        qu = rng.uniform(-np.pi, np.pi, nu)
         q = np.zeros(eq.nq)
-        q[ind] = qu
-        h, _, _ = eq.constraints(q, np.zeros(eq.nq))
-        q[dep] -= np.linalg.solve(Jdep, h)   # h is linear in q: one Newton step closes it
-        vu, au = rng.uniform(-3, 3, nu), rng.uniform(-5, 5, nu)
-        qd, qdd = G @ vu, G @ au
+        q[ind] = rng.uniform(-np.pi, np.pi, nu)
+        if dep:
+            h, _, _ = eq.constraints(q, np.zeros(eq.nq))
+            q[dep] -= np.linalg.solve(Jdep, h)   # h is linear in q: one Newton step closes it
+        qd, qdd = G @ rng.uniform(-3, 3, nu), G @ rng.uniform(-5, 5, nu)
         qp, vp, ap = pm.q(q), pm.v(qd), pm.v(qdd)
-        # pin's reduced vectors are in pin order over the independent joints: map to ours
         Mp = pin.crba(pmodel, data, qp)
         Mp = (np.triu(Mp) + np.triu(Mp, 1).T)[np.ix_(inv, inv)]
         worst["M"] = max(worst["M"], _rel(G.T @ eq.mass_matrix(q) @ G, Mp))
@@ -237,11 +216,11 @@ def check_robot(path: Path, folder: Path, n_states=5, seed=0, mimic="coupled", j
     frames = frame_names(model, report)
     row.update(nq=eq.nq, nh=eq.nh, mimic=len(report.mimic), t_import=t_import, t_generate=t_gen,
                renamed=len(report.renamed), unphysical=len(report.unphysical))
-    row["full"] = compare_full(eq, pmodel, frames, n_states, seed)
+    row["full"] = compare(eq, pmodel, frames, n_states, seed)
     if report.mimic and mimic == "coupled":
         pmimic = load_pinocchio(path, mimic=True)
         if pmimic is not None:
-            row["reduced"] = compare_mimic(eq, pmimic, frames, n_states, seed)
+            row["reduced"] = compare(eq, pmimic, frames, n_states, seed, reduced=True)
     return row
 
 
