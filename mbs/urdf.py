@@ -42,12 +42,14 @@ Import (:func:`read_urdf`)
     and leaves the joint a free coordinate, Pinocchio's default (``buildModelFromUrdf``
     with ``mimic=False``). Either way the unconstrained M, c, inverse dynamics are those
     of the full tree.
+    A mimic tag on a fixed joint, or naming no moving joint, is dropped with one warning.
     Robustness for robots written elsewhere (the example-robot-data zoo): a link named
     like a reserved name (``ground``) is renamed ``<name>_link`` with a warning; inertias
-    are checked with relative tolerances (:meth:`Model.inertia_problems`) and physically
-    invalid ones (not positive semi-definite, triangle inequality broken: Pinocchio
-    accepts them) give one warning naming the links and are kept
-    (``Model.unphysical_ok``), or a ModelError with ``strict=True``.
+    are checked with relative tolerances (:meth:`Model.inertia_problems`), and physically
+    invalid links (inertia not positive semi-definite or breaking the triangle
+    inequality, moving chains ending in zero mass: Pinocchio accepts them) give one
+    warning naming the links and are kept (``Model.unphysical_ok``). ``strict=True``
+    turns both warnings into a ModelError.
     Constant frames are written with frozen locked joints (the imported model has
     ``freeze_locked=True``): a joint origin ``xyz rpy`` becomes the body anchor (first
     joint of a body) or frozen ``T1 T2 T3`` joints (``<joint>__ox/oy/oz``), and frozen
@@ -528,7 +530,6 @@ class _Urdf:
                     mimic=mimic)
 
 
-
 @dataclass
 class ImportReport:
     """What :func:`import_urdf` did with a URDF file: imported, renamed, ignored."""
@@ -793,7 +794,7 @@ def import_urdf(path, name=None, floating: str = "error", points: bool = True,
                 j.nature = "independent" if c["nature"] == "locked" else c["nature"]
                 j.q0, j.qd0 = c["q0"], c["qd0"]
     _add_mimic(model, u, report, strict)
-    _check_inertias(model, report, strict)
+    _check_physical(model, report, strict)
     if report.renamed:
         warnings.warn(f"{source}: reserved link names renamed: "
                       + ", ".join(f"'{a}' -> '{b}'" for a, b in report.renamed.items()))
@@ -842,7 +843,7 @@ def _add_mimic(model: Model, u: "_Urdf", report: ImportReport, strict: bool):
                       f"joints stay as they are): {listing}")
 
 
-def _check_inertias(model: Model, report: ImportReport, strict: bool):
+def _check_physical(model: Model, report: ImportReport, strict: bool):
     """Physically invalid bodies: one warning naming the links (ModelError if strict)."""
     problems = model.physical_problems()
     if not problems:
