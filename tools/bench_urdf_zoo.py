@@ -12,7 +12,8 @@ our constraint Jacobian) and the frames are also compared with Pinocchio's mimic
 
 `python tools/bench_urdf_zoo.py [--robots SUBSTR ...] [--states N] [--out table.md]`
 prints (and writes) one row per robot: coordinates, import and generation times [s],
-worst relative errors. `--compiled` also times the numba compile of mass_matrix.
+worst relative errors. `--compiled` also compares the numba-compiled functions (slow:
+a compile per robot).
 """
 from __future__ import annotations
 
@@ -225,7 +226,7 @@ def check_robot(path: Path, folder: Path, n_states=5, seed=0, mimic="coupled", j
 
 
 def worst_error(row) -> float:
-    return max([max(row[k].values()) for k in ("full", "reduced") if k in row] + [0.0])
+    return max([max(row[k].values()) for k in ("full", "reduced", "compiled") if k in row] + [0.0])
 
 
 def table(rows) -> str:
@@ -248,7 +249,7 @@ def main(argv=None) -> int:
                     help="only robots whose label contains one of these")
     ap.add_argument("--states", type=int, default=5, help="random states per robot (default 5)")
     ap.add_argument("--mimic", choices=("coupled", "independent"), default="coupled")
-    ap.add_argument("--compiled", action="store_true", help="also time the numba compile (slow)")
+    ap.add_argument("--compiled", action="store_true", help="also compare the numba-compiled functions (slow: a compile per robot)")
     ap.add_argument("--out", metavar="FILE", help="write the markdown table there")
     args = ap.parse_args(argv)
     from tqdm import tqdm
@@ -262,13 +263,14 @@ def main(argv=None) -> int:
     rows = []
     for p in tqdm(paths, desc="robots", file=sys.stderr):
         row = check_robot(p, folder, args.states, mimic=args.mimic)
-        if args.compiled and row["pinocchio"]:
-            model, _, _ = import_robot(p, args.mimic)
+        if args.compiled and row["pinocchio"]:   # the numba functions: same comparison
+            model, report, _ = import_robot(p, args.mimic)
+            model = with_body_frames(model)
             model.name += "_jit"
             eq, _ = generate_robot(model, folder, jit=True)
             t = time.perf_counter()
-            eq.mass_matrix(np.zeros(eq.nq))
-            row["t_compile_M"] = time.perf_counter() - t
+            row["compiled"] = compare(eq, load_pinocchio(p), frame_names(model, report), 2, seed=1)
+            row["t_compile"] = time.perf_counter() - t
         rows.append(row)
     text = table(rows)
     ok = [r for r in rows if r["pinocchio"]]
@@ -278,8 +280,8 @@ def main(argv=None) -> int:
     slow = [f"{r['robot']} ({r['t_generate']:.1f} s)" for r in ok if r["nq"] <= 45 and r["t_generate"] > 3.0]
     text += "generation over 3 s with <= 45 coordinates: " + (", ".join(slow) or "none") + "\n"
     if args.compiled:
-        text += "numba compile of mass_matrix [s]: " + ", ".join(
-            f"{r['robot']} {r['t_compile_M']:.1f}" for r in ok) + "\n"
+        text += "compiled (numba) vs Pinocchio, compile + 2 states [s], worst error: " + ", ".join(
+            f"{r['robot']} {r['t_compile']:.1f} s {max(r['compiled'].values()):.1e}" for r in ok) + "\n"
     print(text)
     if args.out:
         Path(args.out).write_text(text)

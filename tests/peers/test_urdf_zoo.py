@@ -9,7 +9,6 @@ import importlib.metadata
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 pin = pytest.importorskip("pinocchio")
@@ -19,8 +18,9 @@ for p in (ROOT, ROOT / "tools"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
-from bench_urdf_zoo import (PACKAGE, check_robot, generate_robot, import_robot,  # noqa: E402
-                            robot_label, table, worst_error, zoo_urdfs)
+from bench_urdf_zoo import (PACKAGE, check_robot, compare, frame_names,  # noqa: E402
+                            generate_robot, import_robot, load_pinocchio, robot_label, table,
+                            with_body_frames, worst_error, zoo_urdfs)
 
 REL = 1e-9
 # one small robot per feature: mimic, continuous joints, a link named 'ground', unphysical
@@ -75,10 +75,10 @@ def test_mimic_independent_is_pinocchio_default(zoo, tmp_path):
 
 
 def test_compiled_robot(zoo, tmp_path):
-    """One robot through numba too (the compiled functions agree with plain Python)."""
-    model, _, _ = import_robot(zoo["double_pendulum_description/double_pendulum_continuous"])
-    plain, _ = generate_robot(model, tmp_path / "plain")
-    fast, _ = generate_robot(model, tmp_path / "jit", jit=True)
-    q, qd = np.array([0.3, -1.2]), np.array([0.5, 2.0])
-    np.testing.assert_allclose(fast.mass_matrix(q), plain.mass_matrix(q), rtol=1e-14)
-    np.testing.assert_allclose(fast.nonlinear_terms(q, qd), plain.nonlinear_terms(q, qd), rtol=1e-14)
+    """One robot through numba too: the compiled functions match Pinocchio as well."""
+    path = zoo["double_pendulum_description/double_pendulum_continuous"]
+    model, report, _ = import_robot(path)
+    model = with_body_frames(model)
+    eq, _ = generate_robot(model, tmp_path, jit=True)
+    worst = compare(eq, load_pinocchio(path), frame_names(model, report), n_states=5, seed=3)
+    assert max(worst.values()) < REL, worst
