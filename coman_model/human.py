@@ -400,11 +400,19 @@ def froude_ground(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
                 v_gx_max=g["v_gx_max"] * vf, v_limit=g["v_limit"] * vf)
 
 
-def bridge_config(scale_time, lambda_L=LAMBDA_L, lambda_M=LAMBDA_M, **changes):
+def bridge_config(scale_time, lambda_L=LAMBDA_L, lambda_M=LAMBDA_M, segments=None, **changes):
     """gh2010 controller of the scaled walkers: muscles scaled by (lambda_L, lambda_M),
-    the stance threshold with the body weight, time scaled or not."""
+    the stance threshold with the body weight, time scaled or not. segments: the
+    walker's segments, when they are not Geyer's scaled: the load sensor's constants
+    (leg weight below the thigh sheet, HAT weight) then follow them (config values are
+    80 kg-equivalents: build_params multiplies them by lambda_M)."""
     import controller as ctrl
     base = ctrl.params.gh2010_config()
+    if segments is not None:
+        g = GRAVITY
+        below = segments["foot"]["mass"] + segments["shank"]["mass"] + 0.8 * segments["thigh"]["mass"]
+        changes = dict(load_offset=below * g / lambda_M,
+                       load_norm=segments["hat"]["mass"] * g / lambda_M, **changes)
     return base.replace(lambda_L=lambda_L, lambda_M=lambda_M, scale_time=scale_time,
                         f_stance=base.f_stance * lambda_M, **changes)
 
@@ -424,10 +432,16 @@ def coman_foot_segment(eq):
     return dict(inertia=i_ankle, mass=0.0, ball_to_ankle=r, ball_to_com=r)
 
 
-def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False):
+#: the segments B2 takes from the CoMan (the others stay Geyer's scaled)
+SEGMENTS = ("foot", "shank", "thigh", "hat")
+
+
+def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_parts=SEGMENTS):
     """(data, hooks, meta, dt) of one bridge step (BRIDGE_STEPS). reflex: gh2010
     parameters (default the shipped walking set); scale_time: for B2-B4, whether the
-    controller's time constants are scaled (B1a: no, B1b: yes)."""
+    controller's time constants are scaled (B1a: no, B1b: yes); coman_parts: for B2,
+    which segments are the CoMan's (SEGMENTS, all by default; the others stay the
+    scaled human's)."""
     import mbs
     from . import walking
     if step not in BRIDGE_STEPS:
@@ -437,22 +451,28 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False):
         return (*walk_human(reflex=reflex, seed=seed, noise=noise, dt=DT), DT)
     speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
     scale_time = {"B1a": False, "B1b": True}.get(step, scale_time)
-    cfg = bridge_config(scale_time)
+    seg = scaled_segments()
+    if step != "B1a" and step != "B1b":
+        coman = coman_segments()
+        for k in (coman_parts if step == "B2" else SEGMENTS):
+            seg[k] = coman[k]
+    cfg = bridge_config(scale_time, segments=seg)
     gnd = froude_ground()
     if step in ("B1a", "B1b", "B2"):
         dt = 1.25e-4   # the scaled walker's time runs sqrt(0.427) = 0.65 x faster
         eq = mbs.load("human_walker")
-        seg = scaled_segments() if step != "B2" else coman_segments()
         data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
                                        speed=speed, ground_overrides=gnd, model=eq,
                                        fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
                                        dt=dt, foot=seg["foot"])
-        meta["bridge"] = dict(step=step, segments=seg, scale_time=scale_time)
+        meta["bridge"] = dict(step=step, segments=seg, scale_time=scale_time,
+                              coman_parts=list(coman_parts) if step == "B2" else [])
         return data, hooks, meta, dt
     dt = 2.5e-4
     eq = mbs.load("coman_groundwalker")
     gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))
-    cfg = cfg.replace(theta_offset=3.77 * _D)   # the CoMan's virtual trunk (report s.6.2)
+    # the CoMan's virtual trunk (report s.6.2); noise as walk_human's (gh2010_config has none)
+    cfg = cfg.replace(theta_offset=3.77 * _D, noise_amp=0.05 if noise else 0.0)
     limits = plant_soft_limits(cfg) if step == "B3" else []
     if step == "B3":   # GH2010's limits in the mechanics, like B0-B2
         cfg = without_controller_limits(cfg)

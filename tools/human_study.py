@@ -2,7 +2,8 @@
 
     python tools/human_study.py gait runs/human            # gait figures + gait_cycle.png
     python tools/human_study.py theta-scan                 # the walking set's provenance
-    python tools/human_study.py bridge --t-end 10          # human -> CoMan, step by step
+    python tools/human_study.py ablation                   # one structural choice at a time
+    python tools/human_study.py bridge --t-end 10 --split  # human -> CoMan, step by step
 
 ``gait`` reads a run folder written by ``python tools/simulate.py human-walk`` (or any
 walk) and never simulates; ``theta-scan`` and ``bridge`` simulate (after a one-off
@@ -158,6 +159,50 @@ def cmd_theta_scan(args):
     return 0
 
 
+#: one change at a time against the shipped set-up (docs/validation.md): name ->
+#: (walk_human keyword changes, controller config changes, description)
+ABLATIONS = {
+    "shipped": ({}, {}, "as shipped: gh2010, soft limits in the plant, load from the foot "
+                "force as the thigh sheet, 1 ms controller"),
+    "load GRF/BW": ({}, dict(load_offset=0.0, load_norm=0.0),
+                    "load = foot force / body weight (L = 1, not 1.28, in single support)"),
+    "limits in controller": (dict(soft_limits="controller"), {},
+                             "soft limits in the 1 ms controller, unfiltered"),
+    "controller 0.5 ms": ({}, dict(dt=5e-4, n_lower=10), "controller period 0.5 ms"),
+    "l_mtu interpolated": ({}, dict(lmtu_interp=True), "l_mtu moved with the joint rates"),
+    "no stance delay, no load filter": ({}, dict(stance_delay=0.0, load_tau=0.0),
+                                        "stance flag undelayed, load unfiltered"),
+    "double support lower force": ({}, dict(double_support="lower_force"),
+                                   "the report's DS rule instead of GH2010's latch"),
+}
+
+
+def cmd_ablation(args):
+    import controller
+    from coman_model import human
+    from coman_model.walking import run_walk
+    from controller.params import gh2010_config
+    from tqdm import tqdm
+    print("| change | theta_ref [deg] | walked 30 s | mean speed [m/s] | first fall [s] |")
+    print("|---|---:|---|---:|---:|")
+    for name, (kw, cfg_changes, what) in ABLATIONS.items():
+        for th in args.thetas:
+            r = controller.default_reflex_params("gh2010")
+            r["theta_ref"] = math.radians(th)
+            res = []
+            for seed in tqdm([None] + list(range(args.seeds)), desc=f"{name} {th}", leave=False):
+                data, hooks, meta = human.walk_human(
+                    reflex=r, config=gh2010_config(**cfg_changes), seed=seed or 0,
+                    noise=seed is not None, **kw)
+                res.append(run_walk(data, hooks, meta, args.t_end, dt=human.DT)[1])
+            ok = sum(x["walked"] for x in res)
+            v = np.mean([x["mean_speed"] for x in res if x["walked"]] or [float("nan")])
+            first = min(x["t_stop"] for x in res)
+            print(f"| {what} | {th:g} | {ok}/{len(res)} | {v:.2f} | "
+                  f"{'-' if ok == len(res) else f'{first:.1f}'} |", flush=True)
+    return 0
+
+
 def cmd_bridge(args):
     import controller
     from coman_model import human
@@ -176,6 +221,22 @@ def cmd_bridge(args):
                 lab = what + ("" if seed is None else f" (noise seed {seed})")
                 print(f"| {step} | {lab} | {tsc} | {s['outcome']} | {s['distance']:.2f} | "
                       f"{s['mean_speed']:.2f} | {s['n_strikes']} |", flush=True)
+    if args.split:
+        print("\nB2 split: the scaled human (B1b, time scaled) with some segments the CoMan's\n")
+        print("| CoMan segments | noise | outcome | distance [m] | mean speed [m/s] | strikes |")
+        print("|---|---|---|---:|---:|---:|")
+        parts_list = [()] + [(k,) for k in human.SEGMENTS] + [("foot", "shank", "thigh"),
+                                                             human.SEGMENTS]
+        for parts in parts_list:
+            for seed in [None] + list(range(args.seeds)):
+                data, hooks, meta, dt = human.bridge_walk("B2", reflex=reflex, seed=seed or 0,
+                                                          noise=seed is not None,
+                                                          scale_time=True, coman_parts=parts)
+                run, s = run_walk(data, hooks, meta, args.t_end, dt=dt)
+                print(f"| {', '.join(parts) or 'none (= B1b)'} | "
+                      f"{'off' if seed is None else f'seed {seed}'} | {s['outcome']} | "
+                      f"{s['distance']:.2f} | {s['mean_speed']:.2f} | {s['n_strikes']} |",
+                      flush=True)
     return 0
 
 
@@ -200,13 +261,21 @@ def main(argv=None):
     t.add_argument("--seeds", type=int, default=4, help="noisy runs per cell, besides one "
                    "without noise (default 4)")
     t.add_argument("--t-end", type=float, default=30.0, help="walk length [s] (default 30)")
+    a = sub.add_parser("ablation", help="one structural choice changed at a time")
+    a.add_argument("--thetas", type=float, nargs="+", default=[6.0, 4.6],
+                   help="theta_ref values [deg] (default: nominal 6 and shipped 4.6)")
+    a.add_argument("--seeds", type=int, default=4, help="noisy runs besides one without noise")
+    a.add_argument("--t-end", type=float, default=30.0, help="walk length [s] (default 30)")
     b = sub.add_parser("bridge", help="the human -> CoMan bridge, step by step")
     b.add_argument("--t-end", type=float, default=10.0, help="walk length [s] (default 10)")
     b.add_argument("--seeds", type=int, default=0, help="noisy runs per step (default 0)")
+    b.add_argument("--split", action="store_true",
+                   help="also B2 with one CoMan segment at a time (which one loses the gait)")
     b.add_argument("--nominal", action="store_true",
                    help="Geyer's nominal gh2010 values instead of the shipped walking set")
     args = ap.parse_args(argv)
-    return {"gait": cmd_gait, "theta-scan": cmd_theta_scan, "bridge": cmd_bridge}[args.cmd](args)
+    return {"gait": cmd_gait, "theta-scan": cmd_theta_scan, "ablation": cmd_ablation,
+            "bridge": cmd_bridge}[args.cmd](args)
 
 
 if __name__ == "__main__":
