@@ -177,6 +177,17 @@ def load(grf, p):
 
 
 @_jit
+def ankle_knee_stance(ds, f_sol, f_gas, ta_len, f_vas, dphik, L_c, p):
+    """Stance SOL, TA, GAS, VAS, the same in both rule sets: SOL = S0 + G_SOL F_SOL,
+    TA = S0 + ta_len - G_SOL_TA F_SOL (ta_len = G_TA [l_TA - l_off]+), GAS = S0 + G_GAS
+    F_GAS, VAS = S0_VAS + G_VAS F_VAS - k_phi dphi_k - DS L_contra."""
+    return (p[P_S0_SOL] + p[P_G_SOL] * f_sol,
+            p[P_S0_TA] + ta_len - p[P_G_SOL_TA] * f_sol,
+            p[P_S0_GAS] + p[P_G_GAS] * f_gas,
+            p[P_S0_VAS] + p[P_G_VAS] * f_vas - p[P_K_PHI] * dphik - ds * L_c)
+
+
+@_jit
 def leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
                     l_hfl, l_ham, grf_ipsi, grf_contra, theta, dtheta, lean_to, p):
     """Unclipped stimulations (SOL, TA, GAS, VAS, HAM, GLU, HFL) of one leg.
@@ -194,10 +205,8 @@ def leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
         ext = clip01(pos(P) * L_i)
         flx = clip01(pos(-P) * L_i)
         dS = p[P_DELTA_S] * ds
-        s_sol = p[P_S0_SOL] + p[P_G_SOL] * f_sol
-        s_ta = p[P_S0_TA] + ta_len - p[P_G_SOL_TA] * f_sol
-        s_gas = p[P_S0_GAS] + p[P_G_GAS] * f_gas
-        s_vas = p[P_S0_VAS] + p[P_G_VAS] * f_vas - p[P_K_PHI] * dphik - ds * L_c
+        s_sol, s_ta, s_gas, s_vas = ankle_knee_stance(ds, f_sol, f_gas, ta_len, f_vas, dphik,
+                                                      L_c, p)
         s_ham = p[P_S0_HAM] + ext
         s_glu = p[P_S0_GLU] + p[P_K_GLU] * (ext - dS)
         s_hfl = p[P_S0_HFL] + flx + dS
@@ -245,10 +254,8 @@ def leg_stimulation_gh2010(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, 
         ext = clip01((p[P_S0_BAL] + pos(P)) * L_i)
         flx = clip01((p[P_S0_BAL] + pos(-P)) * L_i)
         dS = p[P_DELTA_S] * ds
-        s_sol = p[P_S0_SOL] + p[P_G_SOL] * f_sol
-        s_ta = p[P_S0_TA] + ta_len - p[P_G_SOL_TA] * f_sol
-        s_gas = p[P_S0_GAS] + p[P_G_GAS] * f_gas
-        s_vas = p[P_S0_VAS] + p[P_G_VAS] * f_vas - p[P_K_PHI] * dphik - ds * L_c
+        s_sol, s_ta, s_gas, s_vas = ankle_knee_stance(ds, f_sol, f_gas, ta_len, f_vas, dphik,
+                                                      L_c, p)
         s_ham = ext
         s_glu = p[P_K_GLU] * (ext - dS)
         s_hfl = flx + dS

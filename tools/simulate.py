@@ -33,7 +33,7 @@ def human_walk(args):
     from coman_model import human
     from coman_model.walking import run_walk
     from mbs.dirdyn import SimulationError
-    from walk import plot_overview, plot_torques, plot_muscles, plot_sticks  # tools/
+    from walk import write_walk_plots  # tools/
     dt = human.DT if args.dt is None else args.dt
     ratio = 1e-3 / dt
     if not dt > 0 or abs(ratio - round(ratio)) > 1e-9:
@@ -65,13 +65,7 @@ def human_walk(args):
           f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; loop "
           f"{m['wall_time']:.2f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
     if not args.no_plots:
-        pngs = [out / "walk_overview.png", out / "walk_torques.png", out / "walk_muscles.png",
-                out / "walk_sticks.png"]
-        plot_overview(run, pngs[0], s)
-        plot_torques(run, pngs[1])
-        plot_muscles(run, pngs[2])
-        plot_sticks(run, pngs[3], eq=data.eq)
-        print("plots: " + ", ".join(str(p) for p in pngs))
+        print("plots: " + ", ".join(str(p) for p in write_walk_plots(run, out, s, data.eq)))
     return 0
 
 

@@ -217,6 +217,21 @@ def _knee(eq, q, side, hip):
     return hip + THIGH * np.array([-np.sin(a), -np.cos(a)])
 
 
+def write_walk_plots(run, out, summary, eq=None):
+    """The walk plots of a run into folder `out`: overview, torques, muscles, stick
+    figures and the generic run plot (tools/plot_run.py). Returns their paths."""
+    out = Path(out)
+    pngs = [out / "walk_overview.png", out / "walk_torques.png", out / "walk_muscles.png",
+            out / "walk_sticks.png"]
+    plot_overview(run, pngs[0], summary)
+    plot_torques(run, pngs[1])
+    plot_muscles(run, pngs[2])
+    plot_sticks(run, pngs[3], eq=eq)
+    from plot_run import plot_run  # tools/ is on sys.path as the script folder
+    pngs.append(plot_run(out, out / "plot.png"))
+    return pngs
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description="Simulate the CoMan walking (GroundWalker, Hill-Geyer "
                                  "reflex controller, report Table 5.2) and write plots.",
@@ -276,15 +291,7 @@ def main(argv=None):
           f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; "
           f"loop {m['wall_time']:.1f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
     if not args.no_plots:
-        pngs = [out / "walk_overview.png", out / "walk_torques.png", out / "walk_muscles.png",
-                out / "walk_sticks.png"]
-        plot_overview(run, pngs[0], s)
-        plot_torques(run, pngs[1])
-        plot_muscles(run, pngs[2])
-        plot_sticks(run, pngs[3], eq=data.eq)
-        from plot_run import plot_run  # tools/ is on sys.path as the script folder
-        pngs.append(plot_run(out, out / "plot.png"))  # the generic run plot
-        print("plots: " + ", ".join(str(p) for p in pngs))
+        print("plots: " + ", ".join(str(p) for p in write_walk_plots(run, out, s, data.eq)))
     return 0
 
 
