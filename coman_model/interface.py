@@ -8,7 +8,8 @@ Compiled hooks (module-level ``@njit(cache=True)``, mbs.hooks signatures):
 
 * :func:`walk_controller` ``(t, q, qd, ux, user)``, every controller period (1 ms):
 
-  1. sagittal joint angles and rates ``q[i], qd[i]`` of RHipSag RKneeSag RAnkSag LHipSag
+  1. :func:`read_sensors` (the robot's sensors, ``controller.io`` SEN_* layout, the
+     report's virtual sensors): sagittal joint angles and rates ``q[i], qd[i]`` of RHipSag RKneeSag RAnkSag LHipSag
      LKneeSag LAnkSag (q indices stored in ``user``), the vertical ground force per foot
      ``user[U_GRF], user[U_GRF + 1]`` [N] (written by ``plant_step_update`` at the last
      accepted step), and the trunk pitch ``theta = q[FB_R2] (+ q[WaistSag] in 3D)``
@@ -17,7 +18,9 @@ Compiled hooks (module-level ``@njit(cache=True)``, mbs.hooks signatures):
      (``controller.io``: theta forward positive). The GroundWalker's upper body is
      frozen to the pelvis, so the pelvis pitch is the trunk pitch; the controller
      adds the 3.77 deg virtual-trunk offset itself.
-  2. :func:`controller.io.robot_to_inputs` (Geyer angles), on the first call
+     The measured joint torques are the SEA spring torques (report s.7.1.1).
+  2. :func:`controller.io.sensors_to_inputs` (Geyer angles; the same function the robot
+     runtime uses on the real sensors, foot force offsets zero here), on the first call
      :func:`controller.reset` with these very inputs and the stored seed (consistent
      initial muscle state and delay lines), then :func:`controller.step`;
   3. :func:`controller.io.outputs_to_robot` and the six references into
@@ -45,11 +48,13 @@ U_CTRL0 + ...      (plant's free controller block, 64 floats)
   C_IQ + j         q index of robot joint j (controller.io.ROBOT_JOINTS order)
   C_IACT + j       actuator block number of robot joint j
   C_TAU + j        last torque references, robot convention [N m]
-  C_QR, C_QDR      scratch (robot joint angles, rates of the period)
 P0 = EXTRA0        controller params (controller.params.N_PARAMS floats)
 S0                 controller state (controller.N_STATE floats)
 I0                 last controller inputs (N_IN floats, controller.io layout)
 O0                 last controller outputs (N_OUT floats, paper convention)
+SEN0               robot sensors of the period (controller.io.N_SEN floats, SEN_*)
+GRF_OFF0           foot force sensor offsets (2 floats, zero: the simulated sensors
+                   have none)
 WALK_EXTRA         number of floats appended to the plant's user array
 =================  ==============================================================
 """
@@ -61,7 +66,8 @@ from numba import njit
 import controller as _ctrl
 from controller import hg_main as _hg
 from controller.io import N_IN, N_OUT, ROBOT_JOINTS, IN_THETA, IN_DTHETA
-from controller.io import robot_to_inputs, outputs_to_robot
+from controller.io import (N_SEN, SEN_GRF, SEN_PITCH, SEN_PITCH_RATE, SEN_Q, SEN_QD, SEN_TAU,
+                           outputs_to_robot, sensors_to_inputs)
 from controller.params import N_PARAMS, N_MUSCLES
 
 from . import plant, sea
@@ -81,16 +87,16 @@ C_HOLDING = U_CTRL0 + 6
 C_IQ = U_CTRL0 + 8
 C_IACT = C_IQ + 6
 C_TAU = C_IACT + 6
-C_QR = C_TAU + 6      # scratch: robot joint angles / rates of this period
-C_QDR = C_QR + 6
-assert C_QDR + 6 <= U_CTRL0 + plant.CTRL_W
+assert C_TAU + 6 <= U_CTRL0 + plant.CTRL_W
 
 # ---- extra blocks appended after the plant layout ---------------------------------------
 P0 = EXTRA0
 S0 = P0 + N_PARAMS
 I0 = S0 + N_STATE
 O0 = I0 + N_IN
-WALK_EXTRA = O0 + N_OUT - EXTRA0
+SEN0 = O0 + N_OUT
+GRF_OFF0 = SEN0 + N_SEN
+WALK_EXTRA = GRF_OFF0 + 2 - EXTRA0
 
 # state offsets of the recorded controller quantities
 _S_STIM = _hg.S_STIM
@@ -136,17 +142,22 @@ def setup_user(user, eq, params, seed=0, hold_t=-1.0):
     user[S0:S0 + N_STATE] = 0.0
     user[I0:I0 + N_IN] = 0.0
     user[O0:O0 + N_OUT] = 0.0
+    user[SEN0:SEN0 + N_SEN] = 0.0
+    user[GRF_OFF0:GRF_OFF0 + 2] = 0.0
 
 
 @njit(cache=True)
-def fill_inputs(t, q, qd, user, inputs):
-    """Controller inputs (controller.io layout) from the plant state and user[U_GRF]."""
-    qr = user[C_QR:C_QR + 6]
-    qdr = user[C_QDR:C_QDR + 6]
+def read_sensors(q, qd, ux, user, sensors):
+    """The robot's sensors (controller.io SEN_* layout) from the plant state: sagittal
+    joint angles and rates (q indices user[C_IQ + j]), SEA spring torques, the foot
+    force sensors user[U_GRF] (plant step_update) and the trunk pitch
+    q[FB_R2] (+ q[WaistSag] in 3D) and its rate, the IMU of the simulated robot."""
     for j in range(6):
         i = int(user[C_IQ + j])
-        qr[j] = q[i]
-        qdr[j] = qd[i]
+        sensors[SEN_Q + j] = q[i]
+        sensors[SEN_QD + j] = qd[i]
+        sensors[SEN_TAU + j] = sea.measured_torque(user, ACT0 + int(user[C_IACT + j]) * ACT_W,
+                                                   q, ux)
     theta = 0.0
     dtheta = 0.0
     ip = int(user[C_IPITCH])
@@ -157,7 +168,19 @@ def fill_inputs(t, q, qd, user, inputs):
     if iw >= 0:
         theta += q[iw]
         dtheta += qd[iw]
-    robot_to_inputs(t, qr, qdr, user[U_GRF], user[U_GRF + 1], theta, dtheta, inputs)
+    sensors[SEN_GRF] = user[U_GRF]
+    sensors[SEN_GRF + 1] = user[U_GRF + 1]
+    sensors[SEN_PITCH] = theta
+    sensors[SEN_PITCH_RATE] = dtheta
+
+
+@njit(cache=True)
+def fill_inputs(t, q, qd, ux, user, inputs):
+    """Controller inputs (controller.io layout) from the plant state: read_sensors, then
+    controller.io.sensors_to_inputs (the mapping the robot runtime uses too)."""
+    sensors = user[SEN0:SEN0 + N_SEN]
+    read_sensors(q, qd, ux, user, sensors)
+    sensors_to_inputs(t, sensors, user[GRF_OFF0:GRF_OFF0 + 2], inputs)
 
 
 @njit(cache=True)
@@ -169,7 +192,7 @@ def walk_controller(t, q, qd, ux, user):
     params = user[P0:P0 + N_PARAMS]
     state = user[S0:S0 + N_STATE]
     out = user[O0:O0 + N_OUT]
-    fill_inputs(t, q, qd, user, inputs)
+    fill_inputs(t, q, qd, ux, user, inputs)
     if user[C_RESET] == 0.0:
         _ctrl.reset(inputs, state, params, int(user[C_SEED]))
         user[C_RESET] = 1.0
@@ -232,5 +255,5 @@ def robot_torques(run):
 
 
 __all__ = ["walk_controller", "record_walk", "walk_stop", "channels", "setup_user",
-           "fill_inputs", "WALK_EXTRA", "P0", "S0", "I0", "O0", "N_STATE", "MODE_POSITION",
+           "fill_inputs", "read_sensors", "WALK_EXTRA", "SEN0", "P0", "S0", "I0", "O0", "N_STATE", "MODE_POSITION",
            "IN_THETA", "IN_DTHETA", "sea"]

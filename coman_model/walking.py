@@ -26,6 +26,9 @@ Set-up
     report's Table 5.2 set was optimised for (report s.5.3.2: "the robot starts from
     home position, as will be the case with the tests we run"; s.3.2.1: the reflexes
     alone initiate the gait, the noise picks the first swing leg).
+  - ``"hang"``: the model's own home state, motionless: for ``coman_skywalker`` the
+    robot hanging from its neck ropes at rest (report s.7.1, 7.2.1: the robot is hung
+    while the Hill muscles start and the foot sensors are calibrated).
   - ``"step"``: report s.4.3.2 ("launch the simulation with the CoMan already
     walking"; the report gives no saved state, so this is a documented choice): right
     leg forward, the legs spread by ``step_angle`` each way at the hip, feet flat,
@@ -54,7 +57,7 @@ from controller.io import ROBOT_JOINTS
 GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
-STARTS = ("home", "step")
+STARTS = ("home", "step", "hang")
 
 
 def _actuators(eq, q0, hold):
@@ -129,7 +132,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
     controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
-    noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
+    noise on/off; start: 'home' | 'step' | 'hang'; initial_speed: forward base speed [m/s]
     (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
     config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m].
     """
@@ -156,6 +159,10 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         qd0 = np.zeros(eq.nq)
         v0 = 0.0 if initial_speed is None else float(initial_speed)
         qd0[eq.joint_index("FB_T1")] = v0
+    elif start == "hang":
+        q0 = eq.q0.copy()
+        qd0 = np.zeros(eq.nq)
+        v0 = 0.0
     else:
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)

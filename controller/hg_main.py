@@ -16,7 +16,8 @@ Order of one period (report s.3.1.1 list, appendix A):
  2. sensed MTU forces and CE lengths (from l_ce of the end of the previous period)
     and the other sensors are written into the delay lines;
  3. stance / double-support flags from the current foot forces; delayed signals are
-    read; stimulations from the reflex rules (controller.reflexes);
+    read; stimulations from the reflex rules (controller.reflexes), unless
+    state[S_OPEN_LOOP] is set (then the caller's state[S_STIM_RAW:] are kept);
  4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
     held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
  5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
@@ -80,7 +81,12 @@ S_INV_LOPT = S_TAU_SOFT_F + N_OUT  # scratch: 1/l_opt per muscle [1/m]
 S_INV_LSLACK = S_INV_LOPT + N_LANES  # scratch: 1/l_slack [1/m]
 S_VL = S_INV_LSLACK + N_LANES     # scratch: v_max l_opt [m/s]
 S_N_MUS = S_VL + N_LANES          # number of lanes (16), written by reset (see lower_steps)
-S_DELAY = S_N_MUS + 1             # delay lines: N_DSIG x N_DELAY_BUF
+# 0 (after reset): stimulations from the reflex rules; 1: the reflex rules are skipped
+# and the raw stimulations state[S_STIM_RAW + i] set by the caller are applied (muscles
+# running without reflexes: the report's Hill-muscle tests, s.7.1, and the start of the
+# walk-initiation test before "we start Hartmut Geyer's muscle-reflex model", s.7.2.1)
+S_OPEN_LOOP = S_N_MUS + 1
+S_DELAY = S_OPEN_LOOP + 1         # delay lines: N_DSIG x N_DELAY_BUF
 N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
 
 _U32 = 4294967296  # 2^32
@@ -308,6 +314,8 @@ def step(inputs, state, params, out):
         stance = state[S_STANCE + leg]
         if stance > 0.0:
             state[S_LEAN_TO + leg] = theta_d - p[P_THETA_REF]
+        if state[S_OPEN_LOOP] != 0.0:
+            continue
         dphik = knee_overextension(delay_read(state, S_DELAY, b + D_PHIK, k, nM),
                                    delay_read(state, S_DELAY, b + D_DPHIK, k, nM),
                                    p[P_PHI_KNEE_OFF])
@@ -394,6 +402,22 @@ def step(inputs, state, params, out):
                 tau = -lim
         out[j] = tau
     state[S_K] = k + 1
+
+
+@_jit
+def set_open_loop(state, stim):
+    """Skip the reflex rules from the next period on and apply the raw stimulations
+    ``stim`` (N_MUSCLES, index leg*7 + muscle; noise and the [0.01, 1] clip still
+    apply). See S_OPEN_LOOP."""
+    state[S_OPEN_LOOP] = 1.0
+    for i in range(N_MUSCLES):
+        state[S_STIM_RAW + i] = stim[i]
+
+
+@_jit
+def set_reflexes(state):
+    """Stimulations from the reflex rules again from the next period on."""
+    state[S_OPEN_LOOP] = 0.0
 
 
 @_jit

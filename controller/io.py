@@ -20,6 +20,17 @@ angle); the robot references are tau_ank = tau_a, tau_knee = -tau_k, tau_hip = t
 Other inputs: vertical ground reaction force under each foot [N] (>= 0 when loaded),
 trunk pitch w.r.t. gravity [rad] (forward lean positive) and its rate [rad/s], as
 measured (the controller adds the virtual-trunk offset itself, params.theta_offset).
+
+Robot sensors (``SEN_*`` layout, :func:`sensors_to_inputs`): what the CoMan measures, in
+robot units and signs, the same for the simulated robot (coman_model.interface reads
+them from the plant, the report's virtual sensors, appendix A) and the real one (the
+runtime decodes them from the robot's packets). :func:`sensors_to_inputs` is the one
+mapping sensors -> controller inputs used by both (report s.6.2-6.3: only the interface
+``user_compute_output`` / ``CoMan_compute`` changes between simulation and robot):
+joint angles and rates in ROBOT_JOINTS order, the foot force sensors minus their
+offsets (report s.6.2, 7.2.1: calibrated while the robot hangs; zero in simulation),
+and the IMU trunk pitch and rate (the 3.77 deg virtual-trunk correction of report s.6.2
+is added by the controller, params.theta_offset).
 """
 from __future__ import annotations
 
@@ -46,8 +57,21 @@ N_IN = 17
 OUT_HIP_R, OUT_KNEE_R, OUT_ANK_R, OUT_HIP_L, OUT_KNEE_L, OUT_ANK_L = range(6)
 N_OUT = 6         # OUT index = 3*leg + joint
 
+# ---- robot sensor layout (robot convention, see the module docstring) ----------------
+SEN_Q = 0         # joint angles [rad], ROBOT_JOINTS order (6)
+SEN_QD = 6        # joint rates [rad/s] (6)
+SEN_TAU = 12      # measured joint torques [N m] (6; logged, not a controller input)
+SEN_GRF = 18      # raw vertical foot force sensors [N], right, left (2)
+SEN_PITCH = 20    # IMU trunk pitch w.r.t. gravity [rad], forward lean positive
+SEN_PITCH_RATE = 21  # its rate [rad/s]
+N_SEN = 22
+
 # robot joint order used by the mapping helpers
 ROBOT_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")
+#: names of the SEN_* entries (logs, plots)
+SENSOR_NAMES = (tuple(f"q_{j}" for j in ROBOT_JOINTS) + tuple(f"qd_{j}" for j in ROBOT_JOINTS)
+                + tuple(f"tau_{j}" for j in ROBOT_JOINTS) + ("grf_r", "grf_l", "pitch", "pitch_rate"))
+assert len(SENSOR_NAMES) == N_SEN
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
@@ -75,6 +99,19 @@ def robot_to_inputs(t, q_robot, qd_robot, grf_r, grf_l, theta, dtheta, inputs):
     inputs[IN_GRF_L] = grf_l
     inputs[IN_THETA] = theta
     inputs[IN_DTHETA] = dtheta
+
+
+@_jit
+def sensors_to_inputs(t, sensors, grf_offset, inputs):
+    """Fill ``inputs`` (N_IN) from robot ``sensors`` (N_SEN, SEN_* layout) at time t [s].
+
+    grf_offset: (2,) foot force sensor offsets [N] subtracted from the raw readings
+    (calibrated while the robot hangs, report s.7.2.1; zeros in simulation). The one
+    mapping shared by the simulation interface and the robot runtime.
+    """
+    robot_to_inputs(t, sensors[SEN_Q:SEN_Q + 6], sensors[SEN_QD:SEN_QD + 6],
+                    sensors[SEN_GRF] - grf_offset[0], sensors[SEN_GRF + 1] - grf_offset[1],
+                    sensors[SEN_PITCH], sensors[SEN_PITCH_RATE], inputs)
 
 
 @_jit

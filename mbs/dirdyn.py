@@ -553,3 +553,77 @@ def _variable_step(data, w, loop, y0, n_steps, dt, save_every, method, rec, coun
     counter[0] = sol.y.shape[1]
     y0[:] = sol.y[:, -1] if sol.y.shape[1] else y0
     return state["status"], int(round((sol.t[-1] - data.t) / dt)) if sol.t.size else 0
+
+
+class Stepper:
+    """A fixed-step run advanced a few steps at a time by its caller (a simulated
+    robot's clock: each controller command moves it one period).
+
+    The same compiled loop, the same order of the discrete hooks and the same
+    arithmetic as :func:`simulate` (rk4 or euler): ``Stepper(data, hooks).advance(n)``
+    repeated gives the states ``simulate`` passes through, bit for bit. Between calls
+    the caller may change ``self.user`` (e.g. a torque reference), exactly as a
+    controller hook would at that step. Nothing is recorded; ``q``, ``qd``, ``ux``,
+    ``user`` are the live arrays of the state at time ``t``.
+    """
+
+    def __init__(self, data: MbsData, hooks: Hooks | None = None, dt=5e-4, integrator="rk4"):
+        if integrator not in ("rk4", "euler"):
+            raise ModelError(f"Stepper integrator must be 'rk4' or 'euler', got {integrator!r}")
+        self.hooks = hooks or Hooks()
+        self.eq = data.eq
+        self.dt = float(dt)
+        self.method = 0 if integrator == "rk4" else 1
+        self.w = make_work(data, self.hooks)
+        self.hk = HookSet(**self.hooks.resolved())
+        self.loop = loop_module(self.eq, self.hooks)
+        self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
+        self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
+        self._stage, self._K = np.zeros_like(self.y), np.zeros((4, self.y.size))
+        width = int(sum(self.hooks.channels.values()))
+        eq = self.eq
+        # one record row, written at step 0 only (save_every is larger than any run)
+        self._recs = (np.zeros(1), np.zeros((1, eq.nq)), np.zeros((1, eq.nq)), np.zeros((1, eq.nq)),
+                      np.zeros((1, eq.nq)), np.zeros((1, eq.nq)), np.zeros((1, self.hooks.n_ux)),
+                      np.zeros((1, width)))
+        self._counter = np.zeros(1, dtype=np.int64)
+        self._save_every = 2 ** 62
+        self.t_origin = float(data.t)
+        self.step = 0
+        self.status = 0
+        if self.loop._post_step(self.t_origin, self.y, self.w) != 0:
+            raise ModelError(f"{eq.name}: loop closure failed at the initial state")
+        self.hk.controller(self.t_origin, self.w.q, self.w.qd, self.w.ux, self.w.user)
+
+    @property
+    def t(self) -> float:
+        return self.t_origin + self.step * self.dt
+
+    @property
+    def q(self):
+        return self.w.q
+
+    @property
+    def qd(self):
+        return self.w.qd
+
+    @property
+    def ux(self):
+        return self.w.ux
+
+    @property
+    def user(self):
+        return self.w.user
+
+    def advance(self, n_steps: int) -> int:
+        """Run n_steps steps; returns the status (0 ok, 1 stop hook, >= 2 failure as in
+        simulate's STATUS), also kept in ``self.status``. A stopped run stays stopped."""
+        if self.status != 0:
+            return self.status
+        status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, int(n_steps),
+                                             self.method, self._save_every, self.ctrl_every,
+                                             self.y, self._stage, self._K, self.w, *self._recs,
+                                             self._counter)
+        self.step += steps
+        self.status = int(status)
+        return self.status
