@@ -63,6 +63,7 @@ class SimRobot:
         self.steps_per_period = int(round(steps))
         self.period = period
         self.stepper = Stepper(data, hooks, dt=dt)
+        self.stepper.advance(0)                  # compile / load the loop now, not in period 0
         self.blocks = [ACT0 + int(self.user[interface.C_IACT + j]) * sea.ACT_W for j in range(6)]
         self.hold_gains = [sea.position_loop_gains(self.user[b + sea.A_KS], Ds=self.user[b + sea.A_DS])
                            for b in self.blocks]

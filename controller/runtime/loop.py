@@ -62,7 +62,7 @@ class RuntimeConfig:
     torque_limit: float = 20.0      # |tau_ref| clamp [N m] (report: far below 50 on the robot)
     enable_at: float = 5.0          # reflex rules on, s after the controller start (report 25 s)
     converge_tol: float = 1e-3      # l_CE converged: max |dl_CE/dt| / l_opt below this [1/s]
-    converge_hold: float = 0.1      # ... for this long [s]
+    converge_hold: float = 0.1      # ... for this long [s] (converge_tol = inf: no wait)
     calibrate: float = 0.0          # foot-force offset averaging before the start [s]
     grf_offset: tuple = (0.0, 0.0)  # foot force sensor offsets [N] (added to a calibration)
     watchdog: float = 0.010         # max age of the newest sensor packet [s]
@@ -253,7 +253,8 @@ class Runtime:
                 dl = np.abs(self.state[hg_main.S_L_CE:hg_main.S_L_CE + N_MUSCLES] - self.l_prev)
                 rate = float((dl * self.inv_lopt).max()) / self.dt
                 self._conv_periods = self._conv_periods + 1 if rate < cfg.converge_tol else 0
-                if self._conv_periods and self._conv_periods * self.dt >= cfg.converge_hold - 1e-12:
+                if self._conv_periods and (math.isinf(cfg.converge_tol)
+                                           or self._conv_periods * self.dt >= cfg.converge_hold - 1e-12):
                     self.torque_on = True
                     self.phase = TORQUE if self.open_loop else REFLEX
                     self._event(k, "torques_on", l_ce_rate=rate)

@@ -34,6 +34,7 @@ BASE_EMPTY = ("qdd", "Qq", "Qc", "ux")
 CHANNELS = {
     "robot_t": 1,          # robot time of the sensor packet used [s]
     "sensor_seq": 1,       # its sequence number
+    "sensor_age": 1,       # wall time since that packet arrived [s] (watchdog input)
     "phase": 1,            # loop.PHASE_NAMES index
     "torque_on": 1,        # 1: torque references sent in torque mode
     "fault": 1,            # 1: watchdog or limit latched
@@ -99,6 +100,8 @@ class RunLog:
         r[self._qd] = sen[SEN_QD:SEN_QD + 6]
         r[s["robot_t"].start] = p.robot_t if p is not None else np.nan
         r[s["sensor_seq"].start] = p.seq if p is not None else -1
+        r[s["sensor_age"].start] = ((rt._t0_ns + wall_ns - rt._last_recv_ns) / 1e9
+                                    if rt._last_recv_ns is not None else np.nan)
         r[s["phase"].start] = rt.phase
         r[s["torque_on"].start] = rt.torque_on and rt.fault is None
         r[s["fault"].start] = rt.fault is not None
