@@ -78,6 +78,7 @@ def main(argv=None):
                 reflex_params=reflex, controller_config=ccfg.to_dict())
     rt = Runtime(io, params, cfg, RunLog(a.log), meta=meta)
     rt.warm_up()  # compile / load the controller before the first period
+    _fine_timer_slack()
     try:
         summary = rt.run(install_signals=True)
     finally:
@@ -89,6 +90,18 @@ def main(argv=None):
           f"{_fmt(t['period_us'])} us, rejected {json.dumps(summary['io']['rejected'])}"
           + (f", FAULT: {summary['fault']}" if summary["fault"] else ""), flush=True)
     return 0
+
+
+def _fine_timer_slack(ns=1000):
+    """Linux: wake from select() within ~1 us of the deadline instead of the default
+    50 us timer slack (prctl PR_SET_TIMERSLACK, this process only); elsewhere a no-op."""
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(29, ns, 0, 0, 0)  # 29 = PR_SET_TIMERSLACK
+    except (OSError, AttributeError):
+        pass
 
 
 def _fmt(p):

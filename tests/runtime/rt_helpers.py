@@ -135,3 +135,24 @@ def start_sim_robot(*args, timeout=600.0):
                 break
     proc.kill()
     raise RuntimeError(f"sim_robot did not start: {proc.stderr.read()}")
+
+
+def start_runtime(robot_address, log_dir, *args, timeout=300.0):
+    """python -m controller.runtime --udp ROBOT --log DIR ARGS as a subprocess (its own
+    process, as on a robot); returns (process, (host, port) it is bound to)."""
+    cmd = [sys.executable, "-m", "controller.runtime", "--udp", f"{robot_address[0]}:{robot_address[1]}",
+           "--log", str(log_dir), *args]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env=env(), cwd=str(ROOT))
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        r, _, _ = select.select([proc.stdout], [], [], 1.0)
+        if r:
+            line = proc.stdout.readline()
+            if "bound to" in line:
+                host, port = line.split("bound to ")[1].split(",")[0].rsplit(":", 1)
+                return proc, (host, int(port))
+            if not line and proc.poll() is not None:
+                break
+    proc.kill()
+    raise RuntimeError(f"runtime did not start: {proc.stderr.read()}")
