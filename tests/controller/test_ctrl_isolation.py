@@ -1,5 +1,6 @@
 """controller must import neither mbs nor coman_model (architecture: controller ->
-numpy/numba only), so the robot runtime never pulls in the simulator."""
+numpy/numba only), so the robot runtime (controller.runtime, a subpackage: walked too)
+never pulls in the simulator."""
 import ast
 import os
 import subprocess
@@ -29,8 +30,8 @@ def test_no_forbidden_import_statements():
 def test_importing_controller_loads_no_simulator_module():
     code = (
         "import sys, pkgutil, importlib, controller\n"
-        "for m in pkgutil.iter_modules(controller.__path__):\n"
-        "    importlib.import_module('controller.' + m.name)\n"
+        "for m in pkgutil.walk_packages(controller.__path__, 'controller.'):\n"
+        "    importlib.import_module(m.name)\n"
         "bad = [m for m in sys.modules if m.split('.')[0] in %r]\n"
         "print(','.join(bad))\n" % (FORBIDDEN,)
     )

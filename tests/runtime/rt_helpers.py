@@ -118,12 +118,15 @@ def env():
     return e
 
 
-def start_sim_robot(*args, timeout=600.0):
-    """tools/sim_robot.py --port 0 ARGS as a subprocess; returns (process, port) once it
-    listens."""
-    proc = subprocess.Popen([sys.executable, str(ROOT / "tools" / "sim_robot.py"), "--port", "0", *args],
+def spawn_sim_robot(*args):
+    """tools/sim_robot.py --port 0 ARGS as a subprocess (pass it to wait_listening)."""
+    return subprocess.Popen([sys.executable, str(ROOT / "tools" / "sim_robot.py"), "--port", "0", *args],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env(),
                             cwd=str(ROOT))
+
+
+def wait_listening(proc, timeout=600.0):
+    """(process, port) once the sim_robot process prints that it listens."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         r, _, _ = select.select([proc.stdout], [], [], 1.0)

@@ -145,3 +145,30 @@ def test_random_bytes_for_a_second_leave_the_loop_running(tmp_path):
     log = load_run(tmp_path / "log")
     assert np.isfinite(log["tau_ref_robot"]).all()
     assert s["controller_steps"] >= 0.9 * s["periods"]
+
+
+def test_sigterm_and_sigint_stop_cleanly_and_flush_the_log(tmp_path):
+    import signal
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        robot = UdpFakeRobot(sensors=posture(knee=0.2), run_for=120.0)
+        robot.start()
+        log_dir = tmp_path / sig.name
+        proc, _ = start_runtime(robot.address, log_dir, "--enable-at", "0", "--converge-tol", "inf",
+                                "--watchdog", "0.5")
+        try:
+            end = time.monotonic() + 60.0
+            while len(robot.commands) < 300 and time.monotonic() < end:
+                time.sleep(0.01)
+            proc.send_signal(sig)
+            out, err = proc.communicate(timeout=60)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+            robot.stop.set()
+            robot.join(5.0)
+        assert proc.returncode == 0, err
+        s = json.loads((log_dir / "summary.json").read_text())
+        assert s["stop_reason"] == sig.name
+        log = load_run(log_dir)
+        assert log.t.size == s["periods"] >= 300
+        assert json.loads((log_dir / "meta.json").read_text())["stop_reason"] == sig.name
