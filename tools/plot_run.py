@@ -1,8 +1,13 @@
-"""Plot a CoMan run folder: waist height, vertical GRF per foot, joint angles, SEA torques.
+"""Plot a CoMan run folder: waist height (or trunk pitch), vertical GRF per foot, joint
+angles, SEA torques and their references.
 
-    python tools/plot_run.py RUN_DIR [-o PNG]
+    python tools/plot_run.py RUN_DIR [-o PNG] [--compare OTHER_RUN_DIR] [--joints J1,J2,..]
 
-Reads the run (never re-simulates). Default output: RUN_DIR/plot.png.
+Reads simulation runs (tools/simulate.py, tools/walk.py) and robot runtime logs
+(python -m controller.runtime --log DIR) alike: both are mbs.results run folders.
+``--compare`` overlays a second run (thin black lines, matched by joint name), as the
+report compares simulation and robot (figures 7.8, 7.10, 7.20-7.25). Never re-simulates.
+Default output: RUN_DIR/plot.png.
 """
 from __future__ import annotations
 
@@ -21,60 +26,113 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from mbs.results import load_run  # noqa: E402
 
 
-def plot_run(run_dir, png=None, max_joints=12):
+def _label(run):
+    m = run.meta
+    if m.get("scenario") == "runtime":
+        return f"robot runtime ({m.get('robot_address', ['?'])[0]})"
+    return f"{m.get('scenario') or 'run'}: {m.get('model', '?')}"
+
+
+def _joints(run):
+    m = run.meta
+    return m.get("actuated_joints") or [j for j in m.get("joints", []) if not j.startswith("FB_")]
+
+
+def series(run):
+    """What the panels show, by name: t, waist (n,3) or None, pitch (n,) or None,
+    grf (n,2) or None, q {joint: (n,)}, tau {joint: (n,)}, ref {joint: (n,)}."""
+    m = run.meta
+    out = dict(t=run.t, waist=run.channels.get("waist_pos"), grf=run.channels.get("grf"))
+    if "trunk_pitch" in run.channels:
+        out["pitch"] = run["trunk_pitch"][:, 0]
+    elif "FB_R2" in m.get("joints", []):
+        out["pitch"] = run.joint("FB_R2")
+    else:
+        out["pitch"] = None
+    joints = _joints(run)
+    out["q"] = {j: run.joint(j) for j in joints if j in m.get("joints", [])}
+    out["tau"], out["ref"] = {}, {}
+    sea = set(m.get("sea_joints", joints))
+    if "joint_torque" in run.channels:
+        for k, j in enumerate(joints):
+            if j in sea:
+                out["tau"][j] = run["joint_torque"][:, k]
+                if "torque_ref" in run.channels and m.get("control") == "torque":
+                    out["ref"][j] = run["torque_ref"][:, k]
+    return out
+
+
+def plot_run(run_dir, png=None, max_joints=12, compare=None, joints=None):
     run = load_run(run_dir)
     meta = run.meta
-    t = run.t
+    other = load_run(compare) if compare else None
+    a, b = series(run), (series(other) if other is not None else None)
     png = Path(png) if png else Path(run_dir) / "plot.png"
     fig, axes = plt.subplots(4, 1, figsize=(10, 11), sharex=True)
-    title = f"{meta.get('scenario') or 'run'}: {meta.get('model', '?')}"
+    title = _label(run)
     if "total_mass" in meta:
         title += f", {meta['total_mass']:.2f} kg"
     title += f" - {meta.get('stop_reason', '')}"
+    if other is not None:
+        title += f"\nthin black: {_label(other)}"
     fig.suptitle(title)
+    t = a["t"]
 
     ax = axes[0]
-    if "waist_pos" in run.channels:
-        ax.plot(t, run["waist_pos"][:, 2], color="k", label="waist z")
+    if a["waist"] is not None:
+        ax.plot(t, a["waist"][:, 2], color="k", label="waist z")
         ax.set_ylabel("waist height [m]")
         ax2 = ax.twinx()
-        ax2.plot(t, run["waist_pos"][:, 0], color="tab:gray", ls="--", lw=1, label="waist x")
+        ax2.plot(t, a["waist"][:, 0], color="tab:gray", ls="--", lw=1, label="waist x")
         ax2.set_ylabel("waist x [m]", color="tab:gray")
         ax.legend(loc="upper left"), ax2.legend(loc="upper right")
+    elif a["pitch"] is not None:
+        ax.plot(t, np.degrees(a["pitch"]), color="tab:purple", label="trunk pitch")
+        if b is not None and b["pitch"] is not None:
+            ax.plot(b["t"], np.degrees(b["pitch"]), color="k", lw=0.7)
+        ax.set_ylabel("trunk pitch [deg]")
+        ax.legend(loc="upper right")
 
     ax = axes[1]
-    if "grf" in run.channels:
-        g = run["grf"]
+    if a["grf"] is not None:
+        g = a["grf"]
         ax.plot(t, g[:, 0], label="right foot", color="tab:red")
         ax.plot(t, g[:, 1], label="left foot", color="tab:blue", ls="--")
         ax.plot(t, g.sum(axis=1), label="sum", color="k", lw=0.8)
+        if b is not None and b["grf"] is not None:
+            ax.plot(b["t"], b["grf"][:, 0], color="k", lw=0.6)
+            ax.plot(b["t"], b["grf"][:, 1], color="k", lw=0.6, ls="--")
         if "total_mass" in meta:
             ax.axhline(meta["total_mass"] * 9.81, color="k", ls=":", lw=0.8, label="m g")
         ax.set_ylabel("vertical GRF [N]")
         ax.legend(loc="upper right", ncol=4)
 
-    joints = meta.get("actuated_joints") or [j for j in meta.get("joints", []) if not j.startswith("FB_")]
-    shown = joints[:max_joints]
+    names = joints or list(a["q"])[:max_joints]
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     ax = axes[2]
-    for k, j in enumerate(shown):
-        ax.plot(t, np.degrees(run.joint(j)), label=j, color=colors[k % len(colors)],
-                ls="-" if j.startswith("R") or not j[0] in "RL" else "--")
+    for k, j in enumerate(names):
+        if j not in a["q"]:
+            continue
+        ls = "-" if j.startswith("R") or j[0] not in "RL" else "--"
+        ax.plot(t, np.degrees(a["q"][j]), label=j, color=colors[k % len(colors)], ls=ls)
+        if b is not None and j in b["q"]:
+            ax.plot(b["t"], np.degrees(b["q"][j]), color="k", lw=0.6, ls=ls)
     ax.set_ylabel("joint angle [deg]")
-    ax.legend(loc="upper right", ncol=min(6, len(shown)), fontsize=7)
+    ax.legend(loc="upper right", ncol=min(6, max(1, len(names))), fontsize=7)
 
     ax = axes[3]
-    if "joint_torque" in run.channels:
-        tau = run["joint_torque"]
-        sea = set(meta.get("sea_joints", joints))
-        for k, j in enumerate(joints[:max_joints]):
-            if j not in sea:
-                continue
-            c = colors[k % len(colors)]
-            ax.plot(t, tau[:, k], color=c, label=j, ls="-" if j.startswith("R") else "--")
-            if "torque_ref" in run.channels and meta.get("control") == "torque":
-                ax.plot(t, run["torque_ref"][:, k], color="k", lw=0.6, ls=":")
-        ax.set_ylabel("SEA torque [N m]\n(spring deflection)")
+    for k, j in enumerate(names):
+        if j not in a["tau"]:
+            continue
+        c = colors[k % len(colors)]
+        ls = "-" if j.startswith("R") else "--"
+        ax.plot(t, a["tau"][j], color=c, label=j, ls=ls)
+        if j in a["ref"]:
+            ax.plot(t, a["ref"][j], color=c, lw=0.6, ls=":")
+        if b is not None and j in b["tau"]:
+            ax.plot(b["t"], b["tau"][j], color="k", lw=0.6, ls=ls)
+    if a["tau"]:
+        ax.set_ylabel("joint torque [N m]\n(dotted: references)")
         ax.legend(loc="upper right", ncol=6, fontsize=7)
     axes[-1].set_xlabel("t [s]")
     for ax in axes:
@@ -89,8 +147,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir")
     ap.add_argument("-o", "--output", default=None, help="PNG file (default RUN_DIR/plot.png)")
+    ap.add_argument("--compare", default=None, metavar="RUN_DIR",
+                    help="overlay this run (simulation or runtime log) in thin black")
+    ap.add_argument("--joints", default=None, help="comma-separated joints to show (default: all, up to 12)")
     args = ap.parse_args(argv)
-    print(plot_run(args.run_dir, args.output))
+    for d in [args.run_dir] + ([args.compare] if args.compare else []):
+        if not (Path(d) / "data.npz").exists():
+            ap.error(f"{d} is not a run folder (no data.npz)")
+    joints = args.joints.split(",") if args.joints else None
+    print(plot_run(args.run_dir, args.output, compare=args.compare, joints=joints))
     return 0
 
 

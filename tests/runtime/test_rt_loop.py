@@ -182,3 +182,25 @@ def test_config_errors_are_named():
         RuntimeConfig(torque_limit=-1).validate()
     with pytest.raises(ValueError, match="does not match rate"):
         Runtime(MemoryRobot(moving), PARAMS, RuntimeConfig(rate=500.0))
+
+
+def test_plot_run_reads_runtime_logs_and_compares(tmp_path):
+    import subprocess
+    import sys
+    from rt_helpers import ROOT, env
+    run_memory(moving, tmp_path, n=60, enable_at=0.0, converge_tol=float("inf"))
+    folder = tmp_path / "log"
+    png = tmp_path / "cmp.png"
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "plot_run.py"), str(folder),
+                        "--compare", str(folder), "-o", str(png)], capture_output=True, text=True,
+                       env=env(), timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert png.stat().st_size > 10000
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import plot_run
+    finally:
+        sys.path.pop(0)
+    s = plot_run.series(load_run(folder))
+    assert list(s["q"]) == list(controller.io.ROBOT_JOINTS) == list(s["tau"]) == list(s["ref"])
+    np.testing.assert_array_equal(s["ref"]["RKneeSag"], load_run(folder)["torque_ref"][:, 1])
