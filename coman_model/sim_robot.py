@@ -23,7 +23,10 @@ same virtual sensors the in-process controller reads.
   torque references fall back to zero (the robot side's own watchdog).
 
 A command without ``CF_TORQUE`` makes the robot leave torque mode: the sagittal joints
-switch to their motor position loop holding the angle they have at that moment.
+switch to their motor position loop holding the angle they have at that moment. The
+robot starts that way (holding its initial posture) until the first torque command; in
+torque mode the position gains are zero, so the first torque period is the same as in
+the in-process simulation, whose sagittal joints start in torque mode.
 """
 from __future__ import annotations
 
@@ -68,7 +71,10 @@ class SimRobot:
         self.hold_gains = [sea.position_loop_gains(self.user[b + sea.A_KS], Ds=self.user[b + sea.A_DS])
                            for b in self.blocks]
         self.sensors = np.zeros(N_SEN)
-        self.torque_mode = all(self.user[b + sea.A_MODE] == sea.MODE_TORQUE for b in self.blocks)
+        self.torque_mode = True
+        # until the first torque command the robot holds its initial posture with its
+        # motor position loops (a robot that is switched on but not yet in torque mode)
+        self.apply(np.zeros(6), False)
 
     @property
     def t(self):

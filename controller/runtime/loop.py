@@ -333,13 +333,14 @@ class Runtime:
                 got = self.io.read(0.0)
                 if got is not None:
                     pkt = got
+                due = nominal
                 if now - nominal > P:   # woke more than a period late: skip periods
                     skip = (now - nominal) // P
                     self.stats.skipped_periods += int(skip)
                     k += int(skip)
                     nominal = t0 + k * P
             self.tick_ns.append(now)
-            self.nominal_ns.append(nominal)
+            self.nominal_ns.append(nominal if cfg.lockstep else due)   # jitter: vs the due time
             self._period(k, now, pkt)
             done = time.monotonic_ns()
             if not cfg.lockstep and done > nominal + P:
