@@ -5,8 +5,8 @@ One period (default 1 ms, :class:`RuntimeConfig`):
 
 1. take the newest sensor packet (:class:`~controller.runtime.robot_io.RobotIO`);
 2. safety: watchdog (no fresh sensor packet for ``watchdog`` s: torque references zero,
-   latched, the reason logged), joint angle and rate limits (outside: leave torque
-   mode, latched);
+   latched, the reason logged), joint angle and rate limits and a robot that reports
+   it stopped (SF_STOPPED) leave torque mode (latched);
 3. ``controller.io.sensors_to_inputs`` (the same mapping the simulation interface uses),
    ``hg_main.step``, ``io.outputs_to_robot``;
 4. the start sequence of the report's walk-initiation test (s.7.2.1, s.3.1.1):
@@ -230,6 +230,10 @@ class Runtime:
             if bad is not None:
                 self._trip(k, "joint_limit", bad)
                 return self._send(p, False)
+            if p.flags & pr.SF_STOPPED:
+                self._trip(k, "robot_stopped", "the robot reports it stopped (fall or failure); "
+                           "leaving torque mode")
+                return self._send(p, False)
             sensors_to_inputs(p.robot_t, self.sensors, self.grf_offset, self.inputs)
             if self.stats.steps == 0:
                 hg_main.reset(self.inputs, self.state, self.params, cfg.seed)
@@ -266,6 +270,8 @@ class Runtime:
         return self._send(p, torque_flag)
 
     def _send(self, p, torque_flag):
+        if not torque_flag:
+            self.tau_cmd[:] = 0.0
         if p is None:
             self.io.write(self.zero6, False, pr.NO_ACK, 0.0)
         else:

@@ -35,8 +35,9 @@ class MemoryRobot:
     """RobotIO in memory: a fresh sensor packet on every read (use with lockstep=True);
     ``sensors_at(k)`` gives the sensors of packet k; commands are kept in ``commands``."""
 
-    def __init__(self, sensors_at, n_max=100000):
+    def __init__(self, sensors_at, n_max=100000, flags_at=lambda k: 0):
         self.sensors_at = sensors_at
+        self.flags_at = flags_at
         self.seq = 0
         self.n_max = n_max
         self.commands = []
@@ -46,7 +47,7 @@ class MemoryRobot:
             time.sleep(timeout)
             return None
         self.seq += 1
-        return pr.Packet(pr.KIND_SENSORS, 0, self.seq, 0, time.monotonic_ns(),
+        return pr.Packet(pr.KIND_SENSORS, self.flags_at(self.seq - 1), self.seq, 0, time.monotonic_ns(),
                          (self.seq - 1) * 1e-3, np.array(self.sensors_at(self.seq - 1), float))
 
     def write(self, tau, torque_on, ack, robot_t):

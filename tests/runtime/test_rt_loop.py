@@ -20,8 +20,8 @@ from rt_helpers import MemoryRobot, posture
 PARAMS = controller.build_params(None, controller.ControllerConfig(noise_amp=0.0))
 
 
-def run_memory(sensors_at, tmp_path, n=300, **cfg):
-    robot = MemoryRobot(sensors_at)
+def run_memory(sensors_at, tmp_path, n=300, flags_at=lambda k: 0, **cfg):
+    robot = MemoryRobot(sensors_at, flags_at=flags_at)
     cfg = RuntimeConfig(duration=n * 1e-3, lockstep=True, **cfg)
     rt = Runtime(robot, PARAMS, cfg, RunLog(tmp_path / "log"))
     summary = rt.run()
@@ -138,7 +138,17 @@ def test_joint_limits_leave_torque_mode(tmp_path, what):
     assert all(c[1] for c in robot.commands[:120])
     assert all(not c[1] and not c[0].any() for c in robot.commands[120:])   # latched
     assert log["fault"][119] == 0 and log["fault"][120:].all()
+    assert np.abs(log["torque_ref"][119]).max() > 0
+    np.testing.assert_array_equal(log["torque_ref"][120:], 0.0)   # the log says what was sent
+    assert log["torque_on"][120:].sum() == 0
     assert s["controller_steps"] == 120
+
+
+def test_robot_reporting_stopped_leaves_torque_mode(tmp_path):
+    robot, rt, s, log = run_memory(moving, tmp_path, n=100, enable_at=0.0, converge_tol=float("inf"),
+                                   flags_at=lambda k: pr.SF_STOPPED if k >= 40 else 0)
+    assert "stopped" in s["fault"] and s["controller_steps"] == 40
+    assert all(c[1] for c in robot.commands[:40]) and not any(c[1] for c in robot.commands[40:])
 
 
 def test_foot_sensor_calibration_while_hanging(tmp_path):
