@@ -30,7 +30,6 @@ the in-process simulation, whose sagittal joints start in torque mode.
 """
 from __future__ import annotations
 
-import select
 import socket
 import time
 
@@ -38,6 +37,7 @@ import numpy as np
 
 from controller.io import N_SEN, ROBOT_JOINTS
 from controller.runtime import protocol as pr
+from controller.runtime.robot_io import receive_newest
 from mbs.dirdyn import Stepper
 
 from . import interface, sea, walking
@@ -132,26 +132,11 @@ class _Link:
 
     def poll(self, timeout):
         """Newest accepted command within timeout [s] (None: none); learns the peer."""
-        newest = None
-        end = time.monotonic() + max(0.0, timeout)
-        while True:
-            while True:
-                try:
-                    data, addr = self.sock.recvfrom(4096)
-                except (BlockingIOError, InterruptedError):
-                    break
-                except OSError:
-                    break
-                pkt = self.receiver.accept(data, addr, time.monotonic_ns())
-                if pkt is not None:
-                    if self.peer is None:
-                        self.peer = tuple(addr[:2])
-                        self.receiver.peer = self.peer
-                    newest = pkt
-            left = end - time.monotonic()
-            if newest is not None or left <= 0.0:
-                return newest
-            select.select([self.sock], [], [], left)
+        pkt, addr = receive_newest(self.sock, self.receiver, timeout)
+        if pkt is not None and self.peer is None:
+            self.peer = tuple(addr[:2])
+            self.receiver.peer = self.peer
+        return pkt
 
     def send_sensors(self, robot, new=True):
         if self.peer is None:

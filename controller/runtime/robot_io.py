@@ -51,6 +51,32 @@ def parse_address(text: str, default_port: int | None = None) -> tuple:
     return host or "127.0.0.1", p
 
 
+def receive_newest(sock, receiver, timeout: float):
+    """(packet, address) of the newest datagram ``receiver`` accepts on the non-blocking
+    ``sock`` within ``timeout`` s (every waiting datagram is consumed; returns as soon as
+    one is accepted), or (None, None)."""
+    newest, source = None, None
+    end = time.monotonic() + max(0.0, timeout)
+    while True:
+        while True:
+            try:
+                data, addr = sock.recvfrom(4096)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError:  # e.g. ICMP port unreachable surfaced on Linux
+                break
+            pkt = receiver.accept(data, addr, time.monotonic_ns())
+            if pkt is not None:
+                newest, source = pkt, addr
+        left = end - time.monotonic()
+        if newest is not None or left <= 0.0:
+            return newest, source
+        try:
+            select.select([sock], [], [], left)
+        except InterruptedError:
+            return None, None
+
+
 class UdpRobotIO:
     """RobotIO over UDP (protocol: :mod:`controller.runtime.protocol`).
 
@@ -71,28 +97,7 @@ class UdpRobotIO:
         self.send_errors = 0
 
     def read(self, timeout: float):
-        newest = None
-        end = time.monotonic() + max(0.0, timeout)
-        while True:
-            while True:
-                try:
-                    data, addr = self.sock.recvfrom(4096)
-                except (BlockingIOError, InterruptedError):
-                    break
-                except OSError:  # e.g. ICMP port unreachable surfaced on Linux
-                    break
-                pkt = self.receiver.accept(data, addr, time.monotonic_ns())
-                if pkt is not None:
-                    newest = pkt
-            if newest is not None:
-                return newest
-            left = end - time.monotonic()
-            if left <= 0.0:
-                return None
-            try:
-                select.select([self.sock], [], [], left)
-            except InterruptedError:
-                return None
+        return receive_newest(self.sock, self.receiver, timeout)[0]
 
     def write(self, tau_robot, torque_on, ack, robot_t):
         self.seq = (self.seq + 1) & 0xFFFFFFFF

@@ -160,3 +160,23 @@ def start_runtime(robot_address, log_dir, *args, timeout=300.0):
                 break
     proc.kill()
     raise RuntimeError(f"runtime did not start: {proc.stderr.read()}")
+
+
+def run_runtime_against(robot, log_dir, args, during, timeout=120.0):
+    """Start the fake ``robot`` thread and the runtime CLI against it; once the runtime
+    talks to the robot call ``during(proc, runtime_address)``, then wait for the runtime
+    to exit. Returns (returncode, stderr); the robot thread is stopped in every case."""
+    robot.start()
+    proc, addr = start_runtime(robot.address, log_dir, *args)
+    try:
+        end = time.monotonic() + 60.0
+        while robot.peer is None and time.monotonic() < end:
+            time.sleep(0.01)
+        during(proc, addr)
+        _, err = proc.communicate(timeout=timeout)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        robot.stop.set()
+        robot.join(5.0)
+    return proc.returncode, err

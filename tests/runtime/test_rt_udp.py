@@ -14,7 +14,7 @@ from controller.runtime import Runtime, RuntimeConfig, RunLog, UdpRobotIO
 from controller.runtime import protocol as pr
 from mbs.results import load_run
 
-from rt_helpers import UdpFakeRobot, posture, start_runtime
+from rt_helpers import UdpFakeRobot, posture, run_runtime_against
 from test_rt_protocol import malformed_packets
 
 PARAMS = controller.build_params(None, controller.ControllerConfig(noise_amp=0.0))
@@ -100,35 +100,28 @@ def test_malformed_packets_on_the_wire_are_counted_and_the_loop_keeps_stepping(t
 
 
 def test_random_bytes_for_a_second_leave_the_loop_running(tmp_path):
-    robot = UdpFakeRobot(sensors=posture(knee=0.2), run_for=120.0)
-    robot.start()
-    proc, addr = start_runtime(robot.address, tmp_path / "log", "--duration", "2.0",
-                               "--enable-at", "0", "--converge-tol", "inf", "--watchdog", "0.5")
-    sent = 0
-    try:
-        end = time.monotonic() + 60.0
-        while robot.peer is None and time.monotonic() < end:
-            time.sleep(0.01)
+    sent = [0]
+
+    def fuzz(proc, addr):
         time.sleep(0.2)
         rng = np.random.default_rng(1)
-        fuzz = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         stop = time.monotonic() + 1.0
         while time.monotonic() < stop:
             n = int(rng.integers(0, 300))
             data = bytearray(os.urandom(n))
             if n > 8 and rng.random() < 0.5:
                 data[:6] = b"CMRT\x01\x01"  # plausible headers too
-            fuzz.sendto(bytes(data), addr)
-            sent += 1
+            sock.sendto(bytes(data), addr)
+            sent[0] += 1
             time.sleep(0.0005)
-        fuzz.close()
-        out, err = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        robot.stop.set()
-        robot.join(5.0)
-    assert proc.returncode == 0, err
+        sock.close()
+    rc, err = run_runtime_against(UdpFakeRobot(sensors=posture(knee=0.2), run_for=120.0),
+                                  tmp_path / "log", ["--duration", "2.0", "--enable-at", "0",
+                                                     "--converge-tol", "inf", "--watchdog", "0.5"],
+                                  fuzz)
+    assert rc == 0, err
+    sent = sent[0]
     s = json.loads((tmp_path / "log" / "summary.json").read_text())
     rej = s["io"]["rejected"]
     assert sent > 300
@@ -151,22 +144,16 @@ def test_sigterm_and_sigint_stop_cleanly_and_flush_the_log(tmp_path):
     import signal
     for sig in (signal.SIGTERM, signal.SIGINT):
         robot = UdpFakeRobot(sensors=posture(knee=0.2), run_for=120.0)
-        robot.start()
         log_dir = tmp_path / sig.name
-        proc, _ = start_runtime(robot.address, log_dir, "--enable-at", "0", "--converge-tol", "inf",
-                                "--watchdog", "0.5")
-        try:
+
+        def signal_later(proc, addr):
             end = time.monotonic() + 60.0
             while len(robot.commands) < 300 and time.monotonic() < end:
                 time.sleep(0.01)
             proc.send_signal(sig)
-            out, err = proc.communicate(timeout=60)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-            robot.stop.set()
-            robot.join(5.0)
-        assert proc.returncode == 0, err
+        rc, err = run_runtime_against(robot, log_dir, ["--enable-at", "0", "--converge-tol", "inf",
+                                                       "--watchdog", "0.5"], signal_later)
+        assert rc == 0, err
         s = json.loads((log_dir / "summary.json").read_text())
         assert s["stop_reason"] == sig.name
         log = load_run(log_dir)
