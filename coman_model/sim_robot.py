@@ -18,7 +18,8 @@ same virtual sensors the in-process controller reads.
   sensor packet is applied, the plant advances one period, the new sensors are sent; any
   other command (the runtime's request ``ack = NO_ACK``, or a resend) is answered by
   resending the last sensor packet.
-* real time: the plant advances one period per wall-clock period; the newest command is
+* real time: from the runtime's first packet on, the plant advances one period per
+  wall-clock period; the newest command is
   held (zero-order hold) and, when no command came for ``command_timeout`` s, the
   torque references fall back to zero (the robot side's own watchdog).
 
@@ -178,6 +179,8 @@ def serve(robot: SimRobot, port: int, lockstep: bool, duration=None, command_tim
                     link.send_sensors(robot, new=link.last_packet is None)
         else:
             P = int(round(robot.period * 1e9))
+            while link.peer is None and not stop():   # the clock starts with the runtime
+                link.poll(0.1)
             t0 = time.monotonic_ns()
             last_cmd_ns = None
             cmd_now = None

@@ -61,8 +61,12 @@ class RuntimeConfig:
     duration: float | None = None   # stop after this many s of loop time (None: signal)
     torque_limit: float = 20.0      # |tau_ref| clamp [N m] (report: far below 50 on the robot)
     enable_at: float = 5.0          # reflex rules on, s after the controller start (report 25 s)
-    converge_tol: float = 1e-3      # l_CE converged: max |dl_CE/dt| / l_opt below this [1/s]
-    converge_hold: float = 0.1      # ... for this long [s] (converge_tol = inf: no wait)
+    # l_CE converged: max |dl_CE/dt| / l_opt below converge_tol [1/s] for converge_hold s
+    # (converge_tol = inf: no wait). At rest the 5 % stimulation noise (report s.3.1.2)
+    # alone moves l_CE by up to 0.03 l_opt/s after each 0.1 s noise change (measured with
+    # the Table 5.2 set); a start far from equilibrium moves it by ~1 l_opt/s.
+    converge_tol: float = 0.05
+    converge_hold: float = 0.2
     calibrate: float = 0.0          # foot-force offset averaging before the start [s]
     grf_offset: tuple = (0.0, 0.0)  # foot force sensor offsets [N] (added to a calibration)
     watchdog: float = 0.010         # max age of the newest sensor packet [s]
@@ -151,6 +155,7 @@ class Runtime:
         self.watchdog_tripped = False
         self.stop_reason = None
         self._conv_periods = 0
+        self.l_ce_rate = math.nan       # max |dl_CE/dt| / l_opt of the last period [1/s]
         self._calib_sum = np.zeros(2)
         self._calib_n = 0
         self._phase_k0 = 0
@@ -253,9 +258,9 @@ class Runtime:
             stepped = True
             self.stats.steps += 1
             outputs_to_robot(self.out, self.tau_raw)
+            dl = np.abs(self.state[hg_main.S_L_CE:hg_main.S_L_CE + N_MUSCLES] - self.l_prev)
+            rate = self.l_ce_rate = float((dl * self.inv_lopt).max()) / self.dt
             if not self.torque_on:
-                dl = np.abs(self.state[hg_main.S_L_CE:hg_main.S_L_CE + N_MUSCLES] - self.l_prev)
-                rate = float((dl * self.inv_lopt).max()) / self.dt
                 self._conv_periods = self._conv_periods + 1 if rate < cfg.converge_tol else 0
                 if self._conv_periods and (math.isinf(cfg.converge_tol)
                                            or self._conv_periods * self.dt >= cfg.converge_hold - 1e-12):

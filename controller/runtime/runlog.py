@@ -46,6 +46,7 @@ CHANNELS = {
     "torque_ref": 6,       # the references sent (zero while disabled, clamped)
     "ctrl_in": N_IN,       # controller inputs (controller.io layout)
     "ctrl_out": N_OUT,     # controller outputs (paper convention)
+    "l_ce_rate": 1,        # max |dl_CE/dt| / l_opt over the muscles in the period [1/s]
     "stim": N_MUSCLES, "act": N_MUSCLES, "f_mtu": N_MUSCLES, "stance": 2, "ds": 2,
     "wall_t": 1,           # wall-clock start of the period from the loop start [s]
     "work_us": 1,          # time spent in the period's work [us]
@@ -113,6 +114,7 @@ class RunLog:
         r[s["torque_ref"]] = rt.tau_cmd
         r[s["ctrl_in"]] = rt.inputs
         r[s["ctrl_out"]] = rt.out
+        r[s["l_ce_rate"].start] = rt.l_ce_rate
         r[s["stim"]] = st[hg_main.S_STIM:hg_main.S_STIM + N_MUSCLES]
         r[s["act"]] = st[hg_main.S_ACT:hg_main.S_ACT + N_MUSCLES]
         r[s["f_mtu"]] = st[hg_main.S_F_MTU:hg_main.S_F_MTU + N_MUSCLES]

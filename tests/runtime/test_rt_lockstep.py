@@ -51,3 +51,30 @@ def test_lockstep_runtime_equals_in_process_simulation(tmp_path):
     cols = [ref.meta["joints"].index(j) for j in log.meta["joints"]]
     np.testing.assert_allclose(log.q, ref.q[:n][:, cols], rtol=0, atol=1e-12)
     np.testing.assert_allclose(log["stim"], ref["stim"][:n], rtol=0, atol=1e-12)
+
+
+def test_real_time_robot_paces_to_the_wall_clock(tmp_path):
+    """Real-time sim_robot: 1 s of robot time takes at least 1 s of wall time (it never
+    runs ahead), and the runtime drives it from its own clock."""
+    import time
+    robot = spawn_sim_robot("--model", "coman_skywalker", "--duration", "1.0")
+    try:
+        _, port = wait_listening(robot)
+        t0 = time.monotonic()
+        rt, _ = start_runtime(("127.0.0.1", port), tmp_path / "log", "--duration", "1.5",
+                              "--enable-at", "0.2", "--converge-tol", "inf", "--watchdog", "1.0")
+        r_out, r_err = robot.communicate(timeout=300)
+        wall = time.monotonic() - t0
+        out, err = rt.communicate(timeout=300)
+    finally:
+        if robot.poll() is None:
+            robot.kill()
+    assert robot.returncode == 0, r_err
+    assert rt.returncode == 0, err
+    rs = json.loads(r_out.strip().splitlines()[-1])
+    assert rs["periods"] == 1000 and rs["robot_t"] == 1.0
+    assert wall >= 1.0
+    s = json.loads((tmp_path / "log" / "summary.json").read_text())
+    ev = {e["what"] for e in s["events"]}
+    assert {"first_sensors", "controller_start", "torques_on"} <= ev
+    assert s["controller_steps"] > 0 and rs["accepted"] > 0
