@@ -2,7 +2,8 @@
 
 Modules: io (input/output layouts and robot mapping), muscles (Hill MTU), geometry
 (moment arms), reflexes (Geyer-Herr rules, delays), hg_main (one controller period),
-params (27 reflex parameters, configuration, dynamic scaling).
+params (27 reflex parameters, configuration, dynamic scaling); the subpackage runtime
+is the fixed-rate robot loop around hg_main.step (``python -m controller.runtime``).
 
 Use from Python::
 
