@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .kernels import compiled_module
 from .model import Model, ModelError
 
 
@@ -74,7 +75,7 @@ def _import_interpreted(folder: Path, modname: str):
     module.__file__ = str(folder / "__init__.py")
     namespace = {}
     for path in sorted(folder.glob("*.py")):
-        if path.name == "__init__.py":
+        if path.name in ("__init__.py", "kernels.py"):  # kernels.py: the LLVM kernels
             continue
         text = path.read_text().replace("from numba import njit", "njit = lambda **kw: (lambda f: f)")
         exec(compile(text, str(path), "exec"), namespace)
@@ -99,13 +100,15 @@ def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
         import hashlib
         tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
         module = _import_package(pkg, f"_mbs_generated_{model.name}_{tag}", jit)
+        if jit:
+            module = compiled_module(pkg, module.__name__)
         return GeneratedModel(module, pkg)
     name = str(model)
     pkg = project_root() / "generated" / name
     if not (pkg / "metadata.json").exists():
         raise StaleEquationsError(f"no generated equations for '{name}' in {pkg}: "
                                   f"run `python -m mbs.generate {name}`")
-    module = (importlib.import_module(f"generated.{name}") if jit
+    module = (compiled_module(pkg, f"generated.{name}") if jit
               else _import_interpreted(pkg, f"_mbs_interpreted_{name}"))
     eq = GeneratedModel(module, pkg)
     if check:

@@ -24,8 +24,9 @@ class Function:
     doc: str
     rec: Recorder
     stores: list = field(default_factory=list)    # (target text, expr)
-    prelude: list = field(default_factory=list)   # lines before the chunks
-    postlude: list = field(default_factory=list)  # lines after the chunks
+    shapes: dict = field(default_factory=dict)    # argument name -> array shape
+    zero: list = field(default_factory=list)      # outputs set to 0.0 before the stores
+    mirror: str | None = None                     # square output: lower triangle copied up
     ops: dict = field(default_factory=dict)
 
     def store(self, target: str, expr):
@@ -33,7 +34,20 @@ class Function:
         self.stores.append((target, expr))
 
 
-def _needed(fn: Function):
+def _prelude(fn: Function) -> list:
+    return [f"{name}[{', '.join([':'] * len(fn.shapes[name]))}] = 0.0" for name in fn.zero]
+
+
+def _postlude(fn: Function) -> list:
+    if fn.mirror is None:
+        return []
+    a = fn.mirror
+    return [f"for i in range({a}.shape[0]):",
+            "    for j in range(i):",
+            f"        {a}[j, i] = {a}[i, j]"]
+
+
+def needed(fn: Function):
     """Assignments reachable from the stores (dead code removed), in demand order.
 
     A depth-first walk from the stores places each assignment just before its first
@@ -61,7 +75,7 @@ def _needed(fn: Function):
 def emit(fn: Function) -> str:
     """Source text of the function and its chunks."""
     rec = fn.rec
-    body = _needed(fn)
+    body = needed(fn)
     counts = {"mul": 0, "add": 0, "call": 0}
     for _, expr in body:
         count_ops(expr, counts)
@@ -124,14 +138,14 @@ def emit(fn: Function) -> str:
     lines.append(f"    Operations: {counts['mul']} multiplications, {counts['add']} additions, "
                  f"{counts['call']} function calls.")
     lines.append('    """')
-    lines.extend("    " + line for line in fn.prelude)
+    lines.extend("    " + line for line in _prelude(fn))
     for k, cname in enumerate(names):
         call = f"{cname}({args}" + (", live" if k > 0 and live_out[k - 1] else "") + ")"
         if k < len(names) - 1 and live_out[k]:
             lines.append(f"    live = {call}")
         else:
             lines.append(f"    {call}")
-    lines.extend("    " + line for line in fn.postlude)
+    lines.extend("    " + line for line in _postlude(fn))
     return "\n".join(lines) + "\n"
 
 

@@ -1,0 +1,161 @@
+"""LLVM kernels of the generated functions, called from numba code by one direct call.
+
+The generator writes each function three ways into generated/<model>/: Python source
+(<function>.py, the reference and the ``jit=False`` path), LLVM IR (<function>.ll,
+:mod:`mbs.symbolic.llvm_writer`) and an njit wrapper in kernels.py that calls the kernel
+through :func:`declare`. The wrapper is what ``eq.compiled`` holds.
+
+:func:`declare` makes a numba ``@intrinsic`` that checks the arrays (float64, C order and
+number of dimensions when typed; the shapes at run time, raising ValueError) and calls
+the kernel by its symbol name with the arrays' data pointers. The IR joins numba's own
+code library of the caller (``add_linking_library``), so the caller's machine code holds
+the kernel, and numba's ``cache=True`` keeps working across processes; a call through a
+ctypes or function pointer would bake an address into the code, which numba refuses to
+cache.
+
+This relies on numba's code-library interface and on the IR dialect of the LLVM in
+llvmlite, so the versions are pinned (:data:`PINNED`, pyproject.toml). With other
+versions :func:`available` is False and :func:`kernel_module` returns None: the loader
+then uses the numba-compiled Python source (slower to compile, same results).
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.util
+import json
+import sys
+import warnings
+from functools import lru_cache
+from pathlib import Path
+
+import llvmlite
+import llvmlite.binding as llvm
+import numba
+from llvmlite import ir
+from numba.core import cgutils, types
+from numba.core.errors import TypingError
+from numba.extending import intrinsic
+
+# numba and llvmlite release series the kernels are written for (major.minor)
+PINNED = {"numba": "0.68", "llvmlite": "0.50"}
+
+
+def _series(version: str) -> str:
+    return ".".join(version.split(".")[:2])
+
+
+def available() -> bool:
+    """True when the installed numba and llvmlite are the pinned release series."""
+    return (_series(numba.__version__) == PINNED["numba"]
+            and _series(llvmlite.__version__) == PINNED["llvmlite"])
+
+
+@lru_cache(maxsize=1)
+def _warn_unavailable():
+    warnings.warn(f"mbs LLVM kernels need numba {PINNED['numba']}.x and llvmlite "
+                  f"{PINNED['llvmlite']}.x (installed: numba {numba.__version__}, llvmlite "
+                  f"{llvmlite.__version__}); using the numba-compiled Python functions "
+                  "instead (same results, slower compile)", RuntimeWarning, stacklevel=3)
+
+
+def _kernel_spec(folder: Path, name: str) -> dict:
+    meta = json.loads((folder / "metadata.json").read_text())
+    if name not in meta.get("kernels", {}):
+        raise FileNotFoundError(f"{folder / 'metadata.json'} lists no kernel '{name}': "
+                                "run `python -m mbs.generate`")
+    return dict(meta["kernels"][name], model=meta["name"])
+
+
+@lru_cache(maxsize=None)
+def _library(codegen, path: str, symbol: str):
+    """numba code library of one kernel, compiled once per process (and per codegen)."""
+    text = Path(path).read_text()
+    digest = hashlib.sha256(text.replace(f'"{symbol}"', '"mbs.kernel.symbol"').encode()).hexdigest()
+    if not symbol.endswith(digest[:16]):
+        raise RuntimeError(f"{path} does not match its kernel symbol {symbol} (edited or stale "
+                           "generated files): run `python -m mbs.generate`")
+    module = llvm.parse_assembly(text)
+    module.triple = codegen._llvm_module.triple
+    module.data_layout = codegen._llvm_module.data_layout
+    module.verify()
+    library = codegen.create_library(f"mbs_kernel_{symbol}")
+    library.add_llvm_module(module)
+    library.finalize()
+    return library
+
+
+def declare(module_file, name: str, symbol: str):
+    """The intrinsic calling kernel `name` of the generated package holding module_file.
+
+    Called from njit code as ``kernel((a1, ..., an))`` with the function's arrays in
+    argument order (a tuple: one intrinsic for any number of arrays).
+    """
+    folder = Path(module_file).resolve().parent
+    spec = _kernel_spec(folder, name)
+    if spec["symbol"] != symbol:
+        raise RuntimeError(f"{folder / 'kernels.py'} and metadata.json disagree on kernel "
+                           f"'{name}' (edited or stale generated files): run "
+                           "`python -m mbs.generate`")
+    args, shapes = spec["args"], [tuple(s) for s in spec["shapes"]]
+    label = f"{name} of '{spec['model']}'"
+    ll_path = str(folder / f"{name}.ll")
+
+    def typer(typingctx, arrays):
+        if not isinstance(arrays, types.BaseTuple) or len(arrays) != len(args):
+            raise TypingError(f"{label} takes a tuple of {len(args)} arrays ({', '.join(args)})")
+        for arg, shape, ty in zip(args, shapes, arrays):
+            if not (isinstance(ty, types.Array) and ty.dtype == types.float64
+                    and ty.ndim == len(shape) and ty.layout == "C"):
+                raise TypingError(f"{label}: argument {arg} must be a C-contiguous float64 "
+                                  f"array of {len(shape)} dimension(s), got {ty}")
+        return types.void(arrays), codegen
+
+    def codegen(context, builder, sig, call_args):
+        (arrays,) = sig.args
+        pointers = []
+        for k, (arg, shape, ty) in enumerate(zip(args, shapes, arrays)):
+            ary = context.make_array(ty)(context, builder, builder.extract_value(call_args[0], k))
+            bad = cgutils.false_bit
+            for dim, n in zip(cgutils.unpack_tuple(builder, ary.shape), shape):
+                bad = builder.or_(bad, builder.icmp_signed("!=", dim, dim.type(n)))
+            with cgutils.if_unlikely(builder, bad):
+                context.call_conv.return_user_exc(
+                    builder, ValueError, (f"{label}: argument {arg} must have shape {shape}",))
+            pointers.append(builder.bitcast(ary.data, ir.DoubleType().as_pointer()))
+        fnty = ir.FunctionType(ir.VoidType(), [ir.DoubleType().as_pointer()] * len(args))
+        builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
+        context.active_code_library.add_linking_library(
+            _library(context.codegen(), ll_path, symbol))
+        return context.get_dummy_value()
+
+    typer.__name__ = f"kernel_{name}"
+    return intrinsic(typer)
+
+
+def kernel_module(folder, package: str | None = None):
+    """The kernels.py module of a generated package folder, or None when the pinned
+    numba/llvmlite are not installed (a RuntimeWarning says so once) or the folder has no
+    kernels. package: its importable name (registered models: 'generated.<name>')."""
+    folder = Path(folder)
+    if not (folder / "kernels.py").exists():
+        return None
+    if not available():
+        _warn_unavailable()
+        return None
+    if package is not None:
+        return importlib.import_module(f"{package}.kernels")
+    name = f"_mbs_kernels_{hashlib.sha1(str(folder.resolve()).encode()).hexdigest()[:12]}"
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, folder / "kernels.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def compiled_module(folder, package: str):
+    """What ``eq.compiled`` holds: the LLVM kernels of the generated package `package`
+    (in `folder`), or the package's numba-compiled Python functions without them."""
+    return kernel_module(folder, package) or importlib.import_module(package)
