@@ -14,14 +14,16 @@ from .loader import build_registered, project_root, registry
 from .model import Model, ModelError
 from .symbolic import generate
 
+GENERATED_EXTENSIONS = ("py", "json", "ll")  # files of a generated model folder
+
 
 def _diff(files: dict, folder: Path) -> list[str]:
     """Names of files that differ from (or are missing in, or extra in) folder."""
     bad = [n for n, text in files.items()
            if not (folder / n).exists() or (folder / n).read_text() != text]
     if folder.exists():
-        bad += [p.name for p in folder.glob("*.py") if p.name not in files]
-        bad += [p.name for p in folder.glob("*.json") if p.name not in files]
+        bad += [p.name for ext in GENERATED_EXTENSIONS for p in folder.glob(f"*.{ext}")
+                if p.name not in files]
     return sorted(set(bad))
 
 
@@ -74,8 +76,9 @@ def main(argv=None) -> int:
             bad = _diff(files, folder)
             if bad:
                 if folder.exists():
-                    for old in list(folder.glob("*.py")) + list(folder.glob("*.json")):
-                        old.unlink()
+                    for ext in GENERATED_EXTENSIONS:
+                        for old in folder.glob(f"*.{ext}"):
+                            old.unlink()
                 folder.mkdir(parents=True, exist_ok=True)
                 for name, text in files.items():
                     (folder / name).write_text(text)

@@ -8,10 +8,10 @@ through :func:`declare`. The wrapper is what ``eq.compiled`` holds.
 :func:`declare` makes a numba ``@intrinsic`` that checks the arrays (float64, C order and
 number of dimensions when typed; the shapes at run time, raising ValueError) and calls
 the kernel by its symbol name with the arrays' data pointers. The IR joins numba's own
-code library of the caller (``add_linking_library``), so the caller's machine code holds
-the kernel, and numba's ``cache=True`` keeps working across processes; a call through a
-ctypes or function pointer would bake an address into the code, which numba refuses to
-cache.
+code library of the calling function (``add_llvm_module``), so the caller's machine code
+holds the kernel, other njit callers link it like any njit function, and numba's
+``cache=True`` keeps working across processes; a call through a ctypes or function
+pointer would bake an address into the code, which numba refuses to cache.
 
 This relies on numba's code-library interface and on the IR dialect of the LLVM in
 llvmlite, so the versions are pinned (:data:`PINNED`, pyproject.toml). With other
@@ -68,21 +68,34 @@ def _kernel_spec(folder: Path, name: str) -> dict:
 
 
 @lru_cache(maxsize=None)
-def _library(codegen, path: str, symbol: str):
-    """numba code library of one kernel, compiled once per process (and per codegen)."""
+def _ir_text(path: str, symbol: str) -> str:
+    """The kernel's IR, checked against the digest its symbol carries."""
     text = Path(path).read_text()
     digest = hashlib.sha256(text.replace(f'"{symbol}"', '"mbs.kernel.symbol"').encode()).hexdigest()
     if not symbol.endswith(digest[:16]):
         raise RuntimeError(f"{path} does not match its kernel symbol {symbol} (edited or stale "
                            "generated files): run `python -m mbs.generate`")
-    module = llvm.parse_assembly(text)
+    return text
+
+
+def _add_kernel(context, path: str, symbol: str) -> None:
+    """Put the kernel's IR into the code library being compiled (once per library).
+
+    The library's final module is then optimised and compiled once, with the kernel in
+    it; numba links that library into its callers like any njit function's.
+    """
+    library = context.active_code_library
+    try:
+        library._final_module.get_function(symbol)
+        return  # already there (a second call in the same function)
+    except NameError:
+        pass
+    module = llvm.parse_assembly(_ir_text(path, symbol))
+    codegen = context.codegen()
     module.triple = codegen._llvm_module.triple
     module.data_layout = codegen._llvm_module.data_layout
     module.verify()
-    library = codegen.create_library(f"mbs_kernel_{symbol}")
     library.add_llvm_module(module)
-    library.finalize()
-    return library
 
 
 def declare(module_file, name: str, symbol: str):
@@ -125,8 +138,7 @@ def declare(module_file, name: str, symbol: str):
             pointers.append(builder.bitcast(ary.data, ir.DoubleType().as_pointer()))
         fnty = ir.FunctionType(ir.VoidType(), [ir.DoubleType().as_pointer()] * len(args))
         builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
-        context.active_code_library.add_linking_library(
-            _library(context.codegen(), ll_path, symbol))
+        _add_kernel(context, ll_path, symbol)
         return context.get_dummy_value()
 
     typer.__name__ = f"kernel_{name}"
