@@ -16,7 +16,8 @@ pointer would bake an address into the code, which numba refuses to cache.
 This relies on numba's code-library interface and on the IR dialect of the LLVM in
 llvmlite, so the versions are pinned (:data:`PINNED`, pyproject.toml). With other
 versions :func:`available` is False and :func:`kernel_module` returns None: the loader
-then uses the numba-compiled Python source (slower to compile, same results).
+then uses the numba-compiled Python source (slower to compile, same results), as it does
+when the environment variable ``MBS_BACKEND=numba`` asks for it.
 """
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ import hashlib
 import importlib
 import importlib.util
 import json
+import os
 import sys
 import warnings
 from functools import lru_cache
@@ -169,5 +171,10 @@ def kernel_module(folder, package: str | None = None):
 
 def compiled_module(folder, package: str):
     """What ``eq.compiled`` holds: the LLVM kernels of the generated package `package`
-    (in `folder`), or the package's numba-compiled Python functions without them."""
-    return kernel_module(folder, package) or importlib.import_module(package)
+    (in `folder`), or the package's numba-compiled Python functions without them or when
+    the environment variable MBS_BACKEND is 'numba' (for comparisons)."""
+    backend = os.environ.get("MBS_BACKEND", "llvm")
+    if backend not in ("llvm", "numba"):
+        raise ValueError(f"MBS_BACKEND={backend!r}: expected 'llvm' or 'numba'")
+    kernels = kernel_module(folder, package) if backend == "llvm" else None
+    return kernels or importlib.import_module(package)

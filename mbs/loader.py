@@ -6,10 +6,14 @@ wrappers (convenient, for scripts and tests) beside the compiled in-place functi
 """
 from __future__ import annotations
 
+import hashlib
 import importlib
 import importlib.util
 import json
+import os
+import shutil
 import sys
+import tempfile
 import tomllib
 from functools import lru_cache
 from pathlib import Path
@@ -25,12 +29,43 @@ class StaleEquationsError(RuntimeError):
 
 
 def project_root() -> Path:
-    """The folder holding pyproject.toml with [tool.mbs.models] (package dir, then cwd)."""
-    for start in (Path(__file__).resolve().parent.parent, Path.cwd()):
-        for folder in (start, *start.parents):
-            if (folder / "pyproject.toml").exists() and (folder / "mbs").is_dir():
-                return folder
-    raise FileNotFoundError("cannot find the project's pyproject.toml")
+    """The project folder: the one holding this mbs package and its pyproject.toml (never
+    looked up from the current directory, so it is the same wherever Python runs)."""
+    folder = Path(__file__).resolve().parent.parent
+    if not (folder / "pyproject.toml").exists():
+        raise FileNotFoundError(f"no pyproject.toml beside the mbs package in {folder}: "
+                                "install the project from its checkout (pip install -e .)")
+    return folder
+
+
+def cache_root() -> Path:
+    """mbs's cache folder: $MBS_CACHE_DIR, else ~/.cache/mbs."""
+    return Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs"))
+
+
+def _generator_stamp() -> str:
+    """Digest of the generator's sources: generated files depend on them too."""
+    digest = hashlib.sha256()
+    for path in sorted((Path(__file__).parent / "symbolic").glob("*.py")):
+        digest.update(path.name.encode() + path.read_bytes())
+    return digest.hexdigest()
+
+
+def cached_package(model: Model) -> Path:
+    """The generated package of `model` in the cache, generated only on the first call for
+    this description and generator (folder <cache>/models/<name>-<digest>/<name>)."""
+    from .symbolic import generate
+    key = hashlib.sha256((model.description_hash() + _generator_stamp()).encode()).hexdigest()[:16]
+    final = cache_root() / "models" / f"{model.name}-{key}"
+    if not final.exists():
+        final.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{model.name}-", dir=final.parent))
+        generate(model, tmp / model.name)
+        try:
+            os.rename(tmp, final)  # atomic: a parallel process sees all files or none
+        except OSError:  # another process made it first
+            shutil.rmtree(tmp, ignore_errors=True)
+    return final / model.name
 
 
 @lru_cache(maxsize=None)
@@ -86,18 +121,19 @@ def _import_interpreted(folder: Path, modname: str):
 def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
     """Generated equations of a registered model name, or of a Model object.
 
-    A Model not registered is generated into `folder` (a temporary folder by default)
-    and compiled there; a name is read from generated/<name>/ and, with check=True,
+    A Model not registered is generated into `folder`, or by default into the cache
+    (:func:`cached_package`: once per description), and compiled there; a name is read
+    from generated/<name>/ and, with check=True,
     verified against the current description. jit=False runs the generated code as
     plain Python (no compile wait; for tests on many models).
     """
     if isinstance(model, Model):
         from .symbolic import generate
-        import tempfile
-        folder = Path(folder or tempfile.mkdtemp(prefix=f"mbs_{model.name}_"))
-        pkg = folder / model.name
-        generate(model, pkg)
-        import hashlib
+        if folder is None:
+            pkg = cached_package(model)
+        else:
+            pkg = Path(folder) / model.name
+            generate(model, pkg)
         tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
         module = _import_package(pkg, f"_mbs_generated_{model.name}_{tag}", jit)
         if jit:

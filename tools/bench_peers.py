@@ -28,6 +28,7 @@ integrator RK4 from Python, and mujoco.rollout (C loop). Final states are compar
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import platform
@@ -322,6 +323,9 @@ def rk4_python(f, q, qd, dt, nstep):
 
 def run(args):
     model, eq = load_model(args.model, jit=True)
+    if args.backend == "numba" and eq.compiled.__name__.endswith(".kernels"):
+        # the numba-compiled Python functions of the same package (eq.compiled: LLVM kernels)
+        eq.compiled = importlib.import_module(eq.compiled.__name__.rsplit(".", 1)[0])
     nq, rng = eq.nq, np.random.default_rng(args.seed)
     K = 64
     Q = rng.uniform(-1.0, 1.0, (K, nq))
@@ -486,7 +490,8 @@ def run(args):
             except Exception as exc:  # noqa: BLE001 - optional feature of the installed MuJoCo
                 sim["mj_c_error"] = repr(exc)
         checks["free_fall_final_q_max_abs_diff"] = finals
-    return dict(model=eq.name, nq=nq, bodies=eq.nbody, repeat=rep, stat=args.stat, calls_njit=n_jit, calls_python=n_py,
+    return dict(model=eq.name, backend=args.backend, compiled=eq.compiled.__name__,
+                nq=nq, bodies=eq.nbody, repeat=rep, stat=args.stat, calls_njit=n_jit, calls_python=n_py,
                 dt=args.dt, sim_time=args.sim_time, nstep=nstep, compile_loops_s=compile_s,
                 per_call_s=res, sim_s=sim, checks=checks, machine=machine_info())
 
@@ -501,7 +506,7 @@ def _ratio(a, b):
 
 def table(r) -> str:
     m = r["machine"]
-    lines = [f"Model `{r['model']}` ({r['nq']} coordinates, {r['bodies']} bodies); per call in µs, "
+    lines = [f"Model `{r['model']}` ({r['nq']} coordinates, {r['bodies']} bodies), our functions: {r['compiled']}; per call in µs, "
              f"{r['stat']} of {r['repeat']} runs; ratios ours / peer (< 1: ours faster).", "",
              "| operation | ours, njit loop | ours, from Python | Pinocchio, C++ loop | Pinocchio, from Python "
              "| MuJoCo, from Python | ours/Pin (C++ vs njit) | ours/Pin (Python) | ours/MuJoCo (Python) |",
@@ -547,6 +552,9 @@ def main(argv=None) -> int:
     ap.add_argument("--stat", choices=("median", "min"), default="median",
                     help="statistic over the repeats (default median; min is steadier on a busy machine)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--backend", choices=("llvm", "numba"), default="llvm",
+                    help="our functions: the LLVM kernels (default, what mbs.load gives) or the "
+                         "numba-compiled Python source")
     args = ap.parse_args(argv)
     global STAT
     STAT = statistics.median if args.stat == "median" else min

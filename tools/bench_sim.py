@@ -10,13 +10,21 @@ kinematics, tree solve) measured alone in a compiled loop.
 
     python tools/bench_sim.py                # everything (the 3D model compiles ~1 min cold)
     python tools/bench_sim.py --cases planar --t-end 5
+    python tools/bench_sim.py --cold --cases 3d  # first simulate() with empty caches, per backend
+
+--cold: the first simulate() (10 steps) in a fresh process with empty numba and loop
+caches (NUMBA_CACHE_DIR, MBS_CACHE_DIR), once with the LLVM kernels (MBS_BACKEND=llvm,
+the default) and once with the numba-compiled Python functions (MBS_BACKEND=numba).
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -110,6 +118,51 @@ def run_case(name, t_end, dt, python_hooks):
     return eq, wall, steps, run
 
 
+def cold_worker(case, dt):
+    """In this (fresh) process: seconds to load the model and run the first simulate()."""
+    t = time.perf_counter()
+    model, points = CASES[case]
+    eq = mbs.load(model)
+    user = np.array([5e4, 500.0] + [eq.point_index(p) for p in points], dtype=float)
+    hooks = Hooks(joint_forces=joint_pd, ext_forces=penalty_contact, user=user)
+    t_load = time.perf_counter()
+    simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)
+    end = time.perf_counter()
+    print(json.dumps({"load_s": t_load - t, "first_simulate_s": end - t_load,
+                      "compiled": eq.compiled.__name__}))
+
+
+def cold_simulate(case, backend, dt) -> dict:
+    """cold_worker in a fresh process with empty caches; its timings and the process wall time."""
+    with tempfile.TemporaryDirectory(prefix="mbs_cold_") as tmp:
+        env = dict(os.environ, NUMBA_CACHE_DIR=f"{tmp}/numba", MBS_CACHE_DIR=f"{tmp}/mbs",
+                   MBS_BACKEND=backend, PYTHONPATH=str(Path(__file__).resolve().parent.parent))
+        t = time.perf_counter()
+        proc = subprocess.run([sys.executable, __file__, "--cold-worker", case, "--dt", str(dt)],
+                              capture_output=True, text=True, env=env, timeout=3600)
+        wall = time.perf_counter() - t
+    if proc.returncode:
+        raise RuntimeError(f"cold run of {case} ({backend}) failed:\n{proc.stderr[-3000:]}")
+    return dict(json.loads(proc.stdout.strip().splitlines()[-1]), process_s=wall)
+
+
+def main_cold(args):
+    rows = []
+    for case in args.cases:
+        for backend in ("llvm", "numba"):
+            r = dict(cold_simulate(case, backend, args.dt), case=case, backend_requested=backend)
+            print(f"{case} {backend}: load {r['load_s']:.1f} s, first simulate() "
+                  f"{r['first_simulate_s']:.1f} s, process {r['process_s']:.1f} s", file=sys.stderr)
+            rows.append(r)
+    print("| case | backend | load [s] | first simulate() [s] | process [s] |")
+    print("|---|---|---:|---:|---:|")
+    for r in rows:
+        print(f"| {r['case']} | {r['backend_requested']} | {r['load_s']:.1f} | "
+              f"{r['first_simulate_s']:.1f} | {r['process_s']:.1f} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
@@ -118,7 +171,14 @@ def main(argv=None):
     ap.add_argument("--python-t-end", type=float, default=1.0,
                     help="simulated seconds for the Python-hook runs (scaled to --t-end in the table)")
     ap.add_argument("--json", metavar="FILE")
+    ap.add_argument("--cold", action="store_true",
+                    help="time the first simulate() with empty caches, LLVM kernels vs numba")
+    ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.cold_worker:
+        return cold_worker(args.cold_worker, args.dt)
+    if args.cold:
+        return main_cold(args)
     rows = []
     for case in args.cases:
         eq, wall, steps, run = run_case(case, args.t_end, args.dt, python_hooks=False)
