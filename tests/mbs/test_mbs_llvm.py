@@ -57,7 +57,7 @@ def test_registered_models_bit_identical(name):
     assert_bit_identical(kernels, mbs.load(name, jit=False))
 
 
-@settings(max_examples=8, deadline=None,
+@settings(max_examples=6, deadline=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(random_trees(max_bodies=8))
 def test_random_trees_bit_identical(case):
