@@ -47,20 +47,26 @@ import controller as ctrl
 from mbs.data import MbsData
 from mbs.hooks import Hooks
 
-from . import ground, interface, plant, sea
+from . import ground, interface, perturb, plant, sea
 from .description import HIP_HEIGHT
 from controller.io import ROBOT_JOINTS
 
 GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
-STARTS = ("home", "step")
+STARTS = ("home", "step", "gh2010")
+#: sagittal actuation: the SEA torque loops of the robot, or ideal unlimited torque
+#: sources (the controller's torques applied exactly, as in Geyer's model)
+ACTUATIONS = ("sea", "ideal")
 
 
-def _actuators(eq, q0, hold):
+def _actuators(eq, q0, hold, actuation="sea"):
     out = []
     sag = set(ROBOT_JOINTS)
     for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
+        if actuation == "ideal" and joint in sag:
+            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=np.inf)))
+            continue
         q_ref = float(q0[eq.joint_index(joint)])
         kp, dp = sea.position_loop_gains(K, Ds=D)
         if joint in sag and not hold:
@@ -122,47 +128,21 @@ def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARG
     return q, qd
 
 
-def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
-         initial_speed=None, hold=0.0, config=None, ground_kind="coman",
-         fall_z=plant.FALL_Z, step_angle=0.2):
-    """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
-
-    reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
-    controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
-    noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
-    (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
-    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m].
-    """
-    if start not in STARTS:
-        raise ValueError(f"start must be one of {STARTS}")
-    eq = model if isinstance(model, mbs.GeneratedModel) else mbs.load(model)
-    missing = [n for n in ROBOT_JOINTS + ("FB_T1", "FB_T3", "FB_R2") if n not in eq.joints]
-    if missing:
-        raise ValueError(f"model {eq.name} lacks the joints {missing}")
-    cfg = config if config is not None else ctrl.ControllerConfig()
-    if not noise:
-        cfg = ctrl.ControllerConfig.from_dict({**cfg.to_dict(), "noise_amp": 0.0})
-    reflex = ctrl.default_reflex_params() if reflex is None else ctrl.validate_reflex_params(reflex)
-    params = ctrl.build_params(reflex, cfg)
-
-    gp = ground.ground_params(ground_kind)
-    contacts = ground.contact_points(eq)
-    n_pts = len(contacts)
-    mass = plant.total_mass(eq)
-    sink = mass * GRAVITY / (n_pts * gp["k_gz"])
-    if start == "home":
-        q0 = eq.q0.copy()
-        q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
-        qd0 = np.zeros(eq.nq)
-        v0 = 0.0 if initial_speed is None else float(initial_speed)
-        qd0[eq.joint_index("FB_T1")] = v0
-    else:
-        v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
-        q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
-    acts = _actuators(eq, q0, hold > 0.0)
-    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z,
-                                 extra=interface.WALK_EXTRA)
+def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.0,
+             fall_z=plant.FALL_Z, controller_dt=1e-3, push=None):
+    """(data, hooks) of a reflex-controlled walk of any planar walker model: the plant
+    (actuators ``acts`` as for :func:`plant.make_user`, ground contact ``contacts`` with
+    ``ground_params``), the controller (flat ``params`` of controller.build_params) wired
+    through :mod:`coman_model.interface`, initial state (q0, qd0), motors (if any) at
+    their joints and moving with them; push: optional horizontal push on the trunk, a
+    dict of :func:`coman_model.perturb.push_spec` arguments (force [N], t_start [s],
+    duration [s])."""
+    extra = interface.WALK_EXTRA + (perturb.PUSH_W if push is not None else 0)
+    user, n_ux = plant.make_user(eq, acts, contacts, ground_params, fall_z=fall_z,
+                                 extra=extra)
     interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    if push is not None:
+        perturb.setup_push(user, eq, push)
     data = MbsData(eq, n_ux)
     data.q[:] = q0
     data.qd[:] = qd0
@@ -173,18 +153,78 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         if u >= 0:
             ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
     data.ux = ux
-    n_act = len(acts)
     hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
+                  ext_forces=plant.plant_ext_forces if push is None else perturb.push_ext_forces,
+                  step_update=plant.plant_step_update,
                   controller=interface.walk_controller, record=interface.record_walk,
-                  stop=interface.walk_stop, controller_period=cfg.dt,
-                  channels=interface.channels(n_act, n_pts), user=user, n_ux=n_ux)
+                  stop=interface.walk_stop, controller_period=controller_dt,
+                  channels=interface.channels(len(acts), len(contacts)), user=user, n_ux=n_ux)
+    return data, hooks
+
+
+def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
+         initial_speed=None, hold=0.0, config=None, ground_kind="coman",
+         fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
+         push=None):
+    """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
+
+    reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
+    controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
+    noise on/off; start: 'home' | 'step'; initial_speed: forward base speed [m/s]
+    (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
+    config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m];
+    start 'gh2010': Geyer & Herr's mid-stride state (coman_model.human.initial_state:
+    left leg in stance, right leg swinging forward), forward speed initial_speed
+    (default 1.3 sqrt(0.427) = 0.85 m/s, Geyer's 1.3 m/s dynamically scaled);
+    actuation: 'sea' (the robot's torque loops) or 'ideal' (ACTUATIONS);
+    ground_overrides: dict of coman_model.ground parameter changes; push: a horizontal
+    push on the trunk (:func:`assemble`).
+    """
+    if start not in STARTS:
+        raise ValueError(f"start must be one of {STARTS}")
+    if actuation not in ACTUATIONS:
+        raise ValueError(f"actuation must be one of {ACTUATIONS}")
+    eq = model if isinstance(model, mbs.GeneratedModel) else mbs.load(model)
+    missing = [n for n in ROBOT_JOINTS + ("FB_T1", "FB_T3", "FB_R2") if n not in eq.joints]
+    if missing:
+        raise ValueError(f"model {eq.name} lacks the joints {missing}")
+    cfg = config if config is not None else ctrl.ControllerConfig()
+    if not noise:
+        cfg = ctrl.ControllerConfig.from_dict({**cfg.to_dict(), "noise_amp": 0.0})
+    reflex = (ctrl.default_reflex_params(cfg.rules) if reflex is None
+              else ctrl.validate_reflex_params(reflex, cfg.rules))
+    params = ctrl.build_params(reflex, cfg)
+
+    gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
+    contacts = ground.contact_points(eq)
+    n_pts = len(contacts)
+    mass = plant.total_mass(eq)
+    sink = mass * GRAVITY / (n_pts * gp["k_gz"])
+    if start == "home":
+        q0 = eq.q0.copy()
+        q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        qd0 = np.zeros(eq.nq)
+        v0 = 0.0 if initial_speed is None else float(initial_speed)
+        qd0[eq.joint_index("FB_T1")] = v0
+    elif start == "step":
+        v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
+        q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
+    else:
+        from . import human
+        v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
+              else float(initial_speed))
+        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink)
+    acts = _actuators(eq, q0, hold > 0.0, actuation)
+    data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
+                           fall_z=fall_z, controller_dt=cfg.dt, push=push)
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts],
                 sea_joints=[a[0] for a in acts if a[1] == sea.KIND_SEA],
                 contact_points=[c[0] for c in contacts], fall_z=fall_z,
                 walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
+                          actuation=actuation,
+                          push=None if push is None else perturb.push_spec(**push),
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),
@@ -241,3 +281,44 @@ def summarize(run, min_stance=0.05, min_swing=0.05):
                 min_waist_z=float(z.min()) if t.size else float("nan"),
                 strike_times=[s[0] for s in strikes],
                 strike_legs=["right" if s[1] == 0 else "left" for s in strikes])
+
+
+def run_walk(data, hooks, meta, t_end, dt=5e-4, out=None, record_dt=0.002):
+    """Simulate a walk set up by :func:`walk` (or :func:`coman_model.human.walk_human`)
+    and summarise it: returns (run, summary). With ``out``, writes the run folder and
+    ``summary.json``. A diverging simulation keeps its record (the summary says so)."""
+    import json
+    from pathlib import Path
+    from mbs.dirdyn import SimulationError, simulate
+    save_every = max(1, int(round(record_dt / dt)))
+    diverged = None
+    try:
+        run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=save_every, out=out,
+                       meta=meta)
+    except SimulationError as exc:
+        diverged = str(exc)
+        run = exc.result
+        if run is None or len(run.t) == 0:
+            raise
+        if out is not None:
+            run.save(out)
+    s = summarize(run)
+    m = run.meta
+    stopped = m["stop_reason"] == "stop condition"
+    z_final = m["final_state"]["q"][data.eq.joint_index("FB_T3")]
+    fell = stopped and z_final < m["fall_z"]
+    if diverged:
+        outcome = f"simulation diverged at t = {m['t_stop']:.3f} s"
+    elif fell:
+        outcome = f"fell at t = {m['t_stop']:.3f} s"
+    elif stopped:
+        outcome = f"stopped at t = {m['t_stop']:.3f} s (non-finite controller torque)"
+    else:
+        outcome = f"walked {t_end:g} s without falling"
+    s.update(outcome=outcome, fell=bool(fell), walked=not (fell or diverged or stopped),
+             diverged=diverged,
+             t_stop=m["t_stop"], stop_reason=m["stop_reason"], wall_time=m["wall_time"])
+    if out is not None:
+        (Path(out) / "summary.json").write_text(json.dumps(
+            {k: v for k, v in s.items() if k != "strike_times"}, indent=2) + "\n")
+    return run, s
