@@ -53,15 +53,20 @@ import numpy as np
 from numba import njit
 
 
+#: the coman_model modules with numba-compiled (cached) functions
+COMPILED_MODULES = ("ground", "plant", "sea", "interface", "perturb")
+
+
 def _drop_stale_numba_cache() -> None:
-    """numba's cache=True keys a function on its own file only: the cached plant and
-    interface hooks (and the mbs loop module compiled around them) would keep old
-    sea/ground/controller code after an edit of sea.py, ground.py or any controller
-    module (the interface inlines controller.step). When any of these sources changed,
-    remove the numba cache files of the plant modules and the mbs loop files importing
-    this module (they are rewritten and recompiled on the next run)."""
+    """numba's cache=True keys a function on its own file only: a cached hook inlines the
+    code and freezes the module constants (user-layout offsets) of every module it
+    calls, so it would keep old code after an edit of another compiled coman_model
+    module or of any controller module (the interface inlines controller.step). When
+    any of these sources changed, remove the numba cache files of the compiled
+    coman_model modules and the mbs loop files importing this module (they are rewritten
+    and recompiled on the next run)."""
     here = Path(__file__).resolve().parent
-    names = ("ground", "plant", "sea", "interface")
+    names = COMPILED_MODULES
     sources = [here / f"{n}.py" for n in names]
     sources += sorted((here.parent / "controller").glob("*.py"))
     digest = hashlib.sha256(b"".join(f.name.encode() + f.read_bytes()
