@@ -432,6 +432,17 @@ def coman_foot_segment(eq):
     return dict(inertia=i_ankle, mass=0.0, ball_to_ankle=r, ball_to_com=r)
 
 
+def coman_gh2010_config(scale_time=True, **changes):
+    """The gh2010 controller for the CoMan GroundWalker (bridge step B4, and the gait
+    optimization's ``--rules gh2010``): muscles scaled to the CoMan (report s.6.1), time
+    constants scaled too by default (the bridge's finding), the load sensor's constants
+    from the CoMan's segments, the 3.77 deg virtual-trunk offset (report s.6.2), and the
+    soft limits in the controller with the report's 50 ms filter (the robot's SEAs cannot
+    apply an unfiltered limit torque; report s.3.1.1)."""
+    cfg = bridge_config(scale_time, segments={**scaled_segments(), **coman_segments()})
+    return cfg.replace(theta_offset=3.77 * _D, soft_tau=0.05, **changes)
+
+
 #: the segments B2 takes from the CoMan (the others stay Geyer's scaled)
 SEGMENTS = ("foot", "shank", "thigh", "hat")
 
@@ -471,13 +482,10 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     dt = 2.5e-4
     eq = mbs.load("coman_groundwalker")
     gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))
-    # the CoMan's virtual trunk (report s.6.2); noise as walk_human's (gh2010_config has none)
-    cfg = cfg.replace(theta_offset=3.77 * _D, noise_amp=0.05 if noise else 0.0)
+    cfg = coman_gh2010_config(scale_time, noise_amp=0.05 if noise else 0.0)
     limits = plant_soft_limits(cfg) if step == "B3" else []
     if step == "B3":   # GH2010's limits in the mechanics, like B0-B2
         cfg = without_controller_limits(cfg)
-    else:              # the robot: in the controller, 50 ms filter (report s.3.1.1)
-        cfg = cfg.replace(soft_tau=0.05)
     data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
                                      start="gh2010", initial_speed=speed, config=cfg,
                                      ground_kind="geyer80", ground_overrides=gnd,

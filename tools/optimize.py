@@ -144,8 +144,13 @@ def build_parser():
     ap.add_argument("--fitness-param", nargs="*", default=[], metavar="KEY=VALUE",
                     help="fitness constants, e.g. k_a=0.05 v_pace=0.25 (fields of "
                          "coman_model.optimize.fitness.FitnessSettings)")
-    ap.add_argument("--start", choices=("home", "step"), default="home",
-                    help="initial state of every walk (default home, as the report)")
+    ap.add_argument("--start", choices=("home", "step", "gh2010"), default="home",
+                    help="initial state of every walk (default home, as the report; gh2010: "
+                         "Geyer & Herr's mid-stride state at 0.85 m/s)")
+    ap.add_argument("--rules", choices=("coman2013", "gh2010"), default="coman2013",
+                    help="controller rule set: the report's (default, Table 5.2 bounds) or "
+                         "Geyer & Herr's (coman_model.human.coman_gh2010_config: latched double "
+                         "support, load filter, scaled time; --config overrides it)")
     ap.add_argument("--config", nargs="*", default=[], metavar="KEY=VALUE",
                     help="controller.ControllerConfig options, e.g. torque_limit=50")
     ap.add_argument("--out", default=None, help="output folder (required for a new run)")
@@ -184,8 +189,13 @@ def main(argv=None):
             ap.error("--spread must be in (0, 1] (unit cube)")
         try:
             config = parse_config(args.config)
+            space_name = "reflex"
+            if args.rules == "gh2010":
+                from coman_model.human import coman_gh2010_config
+                config = {**coman_gh2010_config().to_dict(), **config}
+                space_name = "gh2010"
             settings = WalkSettings(t_end=args.t_end, fitness=args.fitness, start=args.start,
-                                    config=config,
+                                    config=config, space=space_name,
                                     fitness_settings=parse_fitness_params(args.fitness_param))
         except (ValueError, TypeError) as exc:
             print(f"error: {exc}", file=sys.stderr)

@@ -83,7 +83,8 @@ class ParameterSpace:
 
     def load(self, path) -> np.ndarray:
         """Parameter vector from a JSON file: a {name: value} object, or a
-        best_params.json of tools/optimize.py (its "params" entry)."""
+        best_params.json of tools/optimize.py (its "params" entry), or a shipped file of
+        coman_model/params (its "reflex" entry)."""
         path = Path(path)
         try:
             d = json.loads(path.read_text())
@@ -91,8 +92,9 @@ class ParameterSpace:
             raise cparams.ParameterError(f"{path}: cannot read: {e}") from e
         except json.JSONDecodeError as e:
             raise cparams.ParameterError(f"{path}: invalid JSON: {e}") from e
-        if isinstance(d, dict) and isinstance(d.get("params"), dict):
-            d = d["params"]
+        for key in ("params", "reflex"):   # best_params.json, a shipped parameter file
+            if isinstance(d, dict) and isinstance(d.get(key), dict):
+                d = d[key]
         try:
             return self.vector(d)
         except cparams.ParameterError as e:
