@@ -438,9 +438,11 @@ def coman_gh2010_config(scale_time=True, **changes):
     constants scaled too by default (the bridge's finding), the load sensor's constants
     from the CoMan's segments, the 3.77 deg virtual-trunk offset (report s.6.2), and the
     soft limits in the controller with the report's 50 ms filter (the robot's SEAs cannot
-    apply an unfiltered limit torque; report s.3.1.1)."""
+    apply an unfiltered limit torque; report s.3.1.1), and the report's 5 % stimulation
+    noise held 0.1 s (Table 5.1; gh2010_config itself has none)."""
     cfg = bridge_config(scale_time, segments={**scaled_segments(), **coman_segments()})
-    return cfg.replace(theta_offset=3.77 * _D, soft_tau=0.05, **changes)
+    return cfg.replace(**{"theta_offset": 3.77 * _D, "soft_tau": 0.05, "noise_amp": 0.05,
+                          "noise_hold": 0.1, **changes})
 
 
 #: the segments B2 takes from the CoMan (the others stay Geyer's scaled)
