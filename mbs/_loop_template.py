@@ -152,9 +152,15 @@ def _solve_accelerations(w):
 
 @njit(cache=True, inline="always", _nrt=False)
 def _evaluate(t, y, ydot, w):
-    """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok)."""
+    """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok).
+
+    Each hook output is checked as it is written (one sum per array, see
+    mbs.dirdyn._nonfinite_index), so a non-finite number is blamed on the hook and
+    the entry that produced it (w.fault), not on the state it spoils a step later."""
     _load_state(w, y)
     hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    if _check_driven(w, t):
+        return FAULT_DRIVEN
     _set_driven(w)
     if _close_loops(w) < 0:
         return 2
@@ -162,15 +168,25 @@ def _evaluate(t, y, ydot, w):
     _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
+        if _check_point_forces(w, t):
+            return FAULT_F
         _apply_point_forces(w)
     if w.flags[F_LINK]:
         _link_kinematics(w)
         hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
+        if _check_output(w, FAULT_FL, w.Fl, t):
+            return FAULT_FL
         _apply_link_forces(w)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
+    if _check_output(w, FAULT_QQ, w.Qq, t):
+        return FAULT_QQ
     if not _solve_accelerations(w):
         return 3
+    if _check_output(w, FAULT_QDD, w.qdd, t):
+        return FAULT_QDD
     hook_derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
+    if _check_output(w, FAULT_UXD, w.uxd, t):
+        return FAULT_UXD
     _store_derivative(w, ydot)
     return 0
 
@@ -221,7 +237,7 @@ def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage,
             status = _evaluate(tj, stage, K[j], w)
             if j == 0:
                 if status == 0:
-                    status = _first_nonfinite(w, y)
+                    status = _first_nonfinite(w, y, t)
                 if status != 0:
                     return status, s
                 if step % save_every == 0:

@@ -31,7 +31,7 @@ Work = namedtuple("Work", [
     "iu", "iv", "ic", "idrv", "parent_u",
     "qc", "qdc", "qddc", "qdd_c",
     "point_body", "point_dpt", "body_com", "link_pts",
-    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol",
+    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
 ])
 
 # flags
@@ -165,22 +165,92 @@ def _combine(method, y, K, dt):
 # ---------------------------------------------------------------------------------------
 # compiled evaluation and loop
 # ---------------------------------------------------------------------------------------
+# Fault codes of the NaN guard: which hook output (or which computed quantity) was the
+# first non-finite one. w.fault = [code, index, t, value] says where: the index is into
+# the array named by FAULTS[code] (F: point * 6 + component; driven: kind * n_driven + k).
+FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
+
+
 @njit(cache=True, inline="always")
-def _first_nonfinite(w, y):
-    """0 if the state is finite, else a code of the first non-finite quantity."""
-    for i in range(y.shape[0]):
-        if not math.isfinite(y[i]):
-            return 10
-    for i in range(w.qdd.shape[0]):
-        if not math.isfinite(w.qdd[i]):
-            return 11
-    for i in range(w.Qq.shape[0]):
-        if not math.isfinite(w.Qq[i]):
-            return 12
-    for i in range(w.uxd.shape[0]):
-        if not math.isfinite(w.uxd[i]):
-            return 13
+def _fault(w, code, index, t, value):
+    """Note where the first non-finite number was found; return its code."""
+    w.fault[0] = code
+    w.fault[1] = index
+    w.fault[2] = t
+    w.fault[3] = value
+    return code
+
+
+@njit(cache=True, inline="always")
+def _nonfinite_index(a):
+    """-1 if every entry of the 1-D array a is finite, else the first non-finite index.
+    One sum decides the common case (NaN and inf propagate through it); the scan only
+    runs when the sum is not finite."""
+    s = 0.0
+    for i in range(a.shape[0]):
+        s += a[i]
+    if math.isfinite(s):
+        return -1
+    for i in range(a.shape[0]):
+        if not math.isfinite(a[i]):
+            return i
+    return -1  # every entry finite, only the sum overflowed
+
+
+@njit(cache=True, inline="always")
+def _nonfinite_index2(a):
+    """As _nonfinite_index for a 2-D array; the index is row * ncols + col."""
+    s = 0.0
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            s += a[i, j]
+    if math.isfinite(s):
+        return -1
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            if not math.isfinite(a[i, j]):
+                return i * a.shape[1] + j
+    return -1
+
+
+@njit(cache=True, inline="always")
+def _check_driven(w, t):
+    """0, or FAULT_DRIVEN if the driven_joints hook wrote a non-finite qc, qdc or qddc."""
+    nd = w.idrv.shape[0]
+    if nd == 0:
+        return 0
+    for kind in range(3):
+        a = w.qc if kind == 0 else (w.qdc if kind == 1 else w.qddc)
+        k = _nonfinite_index(a)
+        if k >= 0:
+            return _fault(w, FAULT_DRIVEN, kind * nd + k, t, a[k])
     return 0
+
+
+@njit(cache=True, inline="always")
+def _check_output(w, code, a, t):
+    """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
+    k = _nonfinite_index(a)
+    if k < 0:
+        return 0
+    return _fault(w, code, k, t, a[k])
+
+
+@njit(cache=True, inline="always")
+def _check_point_forces(w, t):
+    k = _nonfinite_index2(w.F)
+    if k < 0:
+        return 0
+    return _fault(w, FAULT_F, k, t, w.F[k // 6, k % 6])
+
+
+@njit(cache=True, inline="always")
+def _first_nonfinite(w, y, t):
+    """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
+    k = _nonfinite_index(y)
+    if k < 0:
+        return 0
+    return _fault(w, FAULT_STATE, k, t, y[k])
 
 
 # ---------------------------------------------------------------------------------------
@@ -195,9 +265,10 @@ class SimulationError(RuntimeError):
 
 
 STATUS = {0: "t_end reached", 1: "stop condition", 2: "loop closure failed (Newton-Raphson)",
-          3: "mass matrix not positive definite", 10: "non-finite state (q, qd or ux)",
-          11: "non-finite acceleration qdd", 12: "non-finite joint force Qq",
-          13: "non-finite user derivative uxd"}
+          3: "mass matrix not positive definite", FAULT_STATE: "non-finite state (q, qd or ux)",
+          FAULT_QDD: "non-finite acceleration qdd", FAULT_QQ: "non-finite joint force Qq",
+          FAULT_UXD: "non-finite user derivative uxd", FAULT_F: "non-finite point force F",
+          FAULT_FL: "non-finite link force Fl", FAULT_DRIVEN: "non-finite driven joint motion"}
 
 
 def _partition(data: MbsData, eq):
@@ -238,7 +309,9 @@ from numba import njit
 
 from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
                         _apply_point_forces, _clear_forces, _combine, _first_nonfinite,
-                        _load_state, _set_driven, _stage_input, _store_derivative)
+                        _load_state, _set_driven, _stage_input, _store_derivative,
+                        FAULT_DRIVEN, FAULT_F, FAULT_FL, FAULT_QDD, FAULT_QQ, FAULT_UXD,
+                        _check_driven, _check_output, _check_point_forces)
 from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
 '''
 
@@ -380,7 +453,85 @@ def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
         link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
         Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
         G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
-        tol=np.array([nr_tol]))
+        tol=np.array([nr_tol]), fault=np.zeros(4))
+
+
+SCIPY_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+INTEGRATORS = ("rk4", "euler") + SCIPY_METHODS
+
+
+def _integrator_name(integrator) -> str:
+    """The canonical spelling of an integrator name (case does not matter)."""
+    by_lower = {name.lower(): name for name in INTEGRATORS}
+    name = by_lower.get(integrator.lower()) if isinstance(integrator, str) else None
+    if name is None:
+        raise ModelError(f"integrator={integrator!r} is not known: use one of {', '.join(INTEGRATORS)}")
+    return name
+
+
+def _is_number(value) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float, np.integer, np.floating))
+
+
+def _positive_finite(name, value) -> float:
+    if not _is_number(value):
+        raise ModelError(f"{name}={value!r} must be a number")
+    value = float(value)
+    if not (math.isfinite(value) and value > 0.0):
+        raise ModelError(f"{name}={value} must be a finite number > 0")
+    return value
+
+
+def _positive_int(name, value, least=1) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+        raise ModelError(f"{name}={value!r} must be an integer >= {least}")
+    return int(value)
+
+
+def check_time_arguments(t0, t_end, dt, save_every, integrator, chunk_steps=1):
+    """Validate the time arguments of simulate(); return (t_end, dt, save_every, integrator).
+
+    Raises ModelError naming the argument: dt and t_end must be finite, dt > 0 and no
+    longer than the run (t_end - t0), save_every and chunk_steps integers >= 1, the
+    integrator one of INTEGRATORS (any case)."""
+    dt = _positive_finite("dt", dt)
+    if not (_is_number(t_end) and math.isfinite(t_end)):
+        raise ModelError(f"t_end={t_end!r} must be a finite number [s]")
+    t_end = float(t_end)
+    if t_end < t0:
+        raise ModelError(f"t_end={t_end} is before the start time t={t0}")
+    if t_end > t0 and dt > (t_end - t0) * (1.0 + 1e-12):
+        raise ModelError(f"dt={dt} is longer than the run (t_end - t = {t_end - t0:g} s): "
+                         "no step would be taken")
+    _positive_int("chunk_steps", chunk_steps)
+    return t_end, dt, _positive_int("save_every", save_every), _integrator_name(integrator)
+
+
+def _check_data(data: MbsData):
+    """The run data arrays have the model's shapes (names the first one that does not)."""
+    eq = data.eq
+    for name, n in (("q", eq.nq), ("qd", eq.nq), ("params", eq.params.size)):
+        arr = getattr(data, name)
+        if not (isinstance(arr, np.ndarray) and arr.dtype == np.float64 and arr.shape == (n,)):
+            raise ModelError(f"data.{name} must be a float64 array of shape ({n},) for model "
+                             f"'{eq.name}', got {type(arr).__name__} "
+                             f"{getattr(arr, 'dtype', '')} {getattr(arr, 'shape', '')}")
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size:
+            names = eq.param_names if name == "params" else eq.joints
+            raise ModelError(f"data.{name}[{names[bad[0]]}] = {arr[bad[0]]} is not finite")
+    if not (_is_number(data.t) and math.isfinite(data.t)):
+        raise ModelError(f"data.t = {data.t!r} must be a finite number [s]")
+
+
+def _check_hooks(hooks: Hooks):
+    _positive_finite("hooks.controller_period", hooks.controller_period)
+    _positive_int("hooks.n_ux", hooks.n_ux, least=0)
+    for name, width in hooks.channels.items():
+        _positive_int(f"hooks.channels['{name}']", width)
+    for name, fn in hooks.resolved().items():
+        if not callable(fn):
+            raise ModelError(f"hook {name} is not callable (got {type(fn).__name__})")
 
 
 def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, integrator="rk4",
@@ -391,12 +542,25 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     integrator: 'rk4' (default), 'euler' (fixed step dt), or any scipy solve_ivp method
     name ('DOP853', 'RK45', 'Radau', ...; variable step for accuracy checks: records at
     multiples of dt*save_every, the discrete hooks step_update/controller are not called).
-    save_every: record every n-th step. out: run folder to write (data.npz, meta.json).
-    progress: tqdm bar (None: when the run is long and stderr is a terminal).
-    Returns a Run; on divergence raises SimulationError whose .result keeps the record.
+    Names are matched in any case. save_every: record every n-th step. out: run folder
+    to write (data.npz, meta.json). progress: tqdm bar (None: when the run is long and
+    stderr is a terminal). Returns a Run; on divergence raises SimulationError whose
+    .result keeps the record.
+
+    The run folder is checked and meta.json written (stop_reason "running") before the
+    first step, and the record is written on every exit path: normal end and stop
+    condition; the NaN guard, a singular mass matrix or a failed loop closure
+    (SimulationError); an exception raised by a hook (SimulationError naming the hook,
+    chained to it); SIGINT / SIGTERM (KeyboardInterrupt / results.RunInterrupted,
+    re-raised after writing). It then holds every recorded row up to the stop, and
+    meta.json's stop_reason says what happened.
     """
     hooks = hooks or Hooks()
     eq = data.eq
+    t_end, dt, save_every, integrator = check_time_arguments(data.t, t_end, dt, save_every,
+                                                             integrator, chunk_steps)
+    _check_data(data)
+    _check_hooks(hooks)
     w = make_work(data, hooks)
     hk = HookSet(**hooks.resolved())
     compiled = hooks.compiled if python_hooks is None else not python_hooks
@@ -408,9 +572,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
         t_origin, step0 = data.t_origin, data.step
     else:
         t_origin, step0 = data.t, 0
-    n_steps = int(round((t_end - t_origin) / dt)) - step0
-    if n_steps < 0:
-        raise ModelError(f"t_end={t_end} is before the start time t={data.t}")
+    n_steps = max(0, int(round((t_end - t_origin) / dt)) - step0)
     ctrl_every = max(1, int(round(hooks.controller_period / dt)))
     if abs(ctrl_every * dt - hooks.controller_period) > 1e-9 * hooks.controller_period and hooks.is_set("controller"):
         raise ModelError(f"controller_period {hooks.controller_period} is not a multiple of dt {dt}")
@@ -428,16 +590,22 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
                 independent=[eq.joints[i] for i in w.iu], dependent=[eq.joints[i] for i in w.iv],
                 locked=[eq.joints[i] for i, n in enumerate(data.nature) if n == "locked"],
                 driven=[eq.joints[i] for i in w.idrv], **(meta or {}))
+    if out is not None:  # fail now, not after the run, if the folder cannot be written
+        _results.start_run(out, _results.describe(dict(info, stop_reason=_results.RUNNING), eq, data))
     wall = time.perf_counter()
-    if integrator in ("rk4", "euler"):
-        status, steps = _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every,
-                                    ctrl_every, integrator, rec, counter, progress, chunk_steps,
-                                    t_origin, step0)
-    else:
-        status, steps = _variable_step(data, w, loop, y, n_steps, dt, save_every,
-                                       integrator, rec, counter, rtol, atol)
+    try:
+        with _results.signals_raise():
+            if integrator in ("rk4", "euler"):
+                status, steps = _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every,
+                                            ctrl_every, integrator, rec, counter, progress,
+                                            chunk_steps, t_origin, step0)
+            else:
+                status, steps = _variable_step(data, w, loop, y, n_steps, dt, save_every,
+                                               integrator, rec, counter, rtol, atol)
+    except BaseException as exc:  # noqa: BLE001 - the record is written, then it is raised
+        info["wall_time"] = time.perf_counter() - wall
+        _abnormal_end(exc, data, hooks, w, rec, counter, info, out, dt, t_origin, integrator)
     info["wall_time"] = time.perf_counter() - wall
-    k = int(counter[0])
     t_stop = t_origin + (step0 + steps) * dt if integrator in ("rk4", "euler") else data.t + steps * dt
     # hand the final state back to data
     _load_state(w, y)
@@ -446,35 +614,124 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     data.t = t_stop
     if integrator in ("rk4", "euler"):
         data.t_origin, data.step = t_origin, step0 + steps
-    info.update(stop_reason=STATUS.get(status, f"status {status}"), t_stop=t_stop, steps=steps,
+    what = STATUS.get(status, f"status {status}")
+    detail = fault_detail(eq, w, status)
+    info.update(stop_reason=what + (f": {detail}" if detail else ""), t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
                 user_final=w.user.tolist() if w.user.size < 10000 else None,
                 max_constraint_residual=float(np.abs(w.h).max()) if eq.nh else 0.0)
-    channels = _results.split_channels(rec["ch"][:k], hooks.channels)
-    run = _results.Run(t=rec["t"][:k], q=rec["q"][:k], qd=rec["qd"][:k], qdd=rec["qdd"][:k],
-                       Qq=rec["Qq"][:k], Qc=rec["Qc"][:k], ux=rec["ux"][:k], channels=channels,
-                       meta=_results.describe(info, eq, data))
+    run = _record_so_far(rec, counter, hooks, info, eq, data)
     if out is not None:
         run.save(out)
     if status >= 2:
-        what = STATUS.get(status, f"status {status}")
         raise SimulationError(
             f"simulation of '{eq.name}' stopped at t={t_stop:.6g} s (step {steps}): {what}"
-            + _nonfinite_detail(eq, w, y) + (f"; the record up to there is in {out}" if out else
-                                             "; the record up to there is in .result"), run)
+            + (f": {detail}" if detail else "")
+            + (f"; the record up to there is in {out}" if out else
+               "; the record up to there is in .result"), run)
     return run
 
 
-def _nonfinite_detail(eq, w, y):
-    for name, arr, names in (("q", w.q, eq.joints), ("qd", w.qd, eq.joints),
-                             ("qdd", w.qdd, eq.joints), ("Qq", w.Qq, eq.joints)):
-        bad = np.flatnonzero(~np.isfinite(arr))
-        if bad.size:
-            return f" (first non-finite: {name}[{names[bad[0]]}] = {arr[bad[0]]})"
-    bad = np.flatnonzero(~np.isfinite(w.ux))
-    if bad.size:
-        return f" (first non-finite: ux[{bad[0]}])"
-    return ""
+def _record_so_far(rec, counter, hooks, info, eq, data) -> "_results.Run":
+    k = int(counter[0])
+    channels = _results.split_channels(rec["ch"][:k], hooks.channels)
+    return _results.Run(t=rec["t"][:k], q=rec["q"][:k], qd=rec["qd"][:k], qdd=rec["qdd"][:k],
+                        Qq=rec["Qq"][:k], Qc=rec["Qc"][:k], ux=rec["ux"][:k], channels=channels,
+                        meta=_results.describe(info, eq, data))
+
+
+def _raising_hook(exc, hooks: Hooks):
+    """The name of the hook whose code raised exc (innermost in its traceback), or None."""
+    codes = {}
+    for name, fn in hooks.resolved().items():
+        code = getattr(getattr(fn, "py_func", fn), "__code__", None)
+        if code is not None:
+            codes[code] = name
+    tb, found = exc.__traceback__, None
+    while tb is not None:
+        found = codes.get(tb.tb_frame.f_code, found)
+        tb = tb.tb_next
+    return found
+
+
+def _abnormal_end(exc, data, hooks, w, rec, counter, info, out, dt, t_origin, integrator):
+    """A run ended by an exception or a signal: save what was recorded, then raise.
+
+    The state handed back (to data, and meta's final_state) is the last recorded row:
+    the state inside the interrupted step is not consistent."""
+    eq = data.eq
+    k = int(counter[0])
+    if k:
+        data.t, data.q[:], data.qd[:] = float(rec["t"][k - 1]), rec["q"][k - 1], rec["qd"][k - 1]
+        data.ux = rec["ux"][k - 1].copy()
+        if integrator in ("rk4", "euler"):
+            data.t_origin, data.step = t_origin, int(round((data.t - t_origin) / dt))
+    if isinstance(exc, KeyboardInterrupt):
+        reason = f"interrupted ({getattr(exc, 'signal_name', 'SIGINT')})"
+    else:
+        hook = _raising_hook(exc, hooks)
+        where = f"hook {hook}" if hook else "the simulation loop"
+        reason = f"exception in {where}: {type(exc).__name__}: {exc}"
+    info.update(stop_reason=reason, t_stop=data.t, steps=int(round((data.t - t_origin) / dt)),
+                final_state={"t": data.t, "q": data.q.tolist(), "qd": data.qd.tolist(),
+                             "ux": data.ux.tolist()},
+                user_final=w.user.tolist() if w.user.size < 10000 else None)
+    run = _record_so_far(rec, counter, hooks, info, eq, data)
+    saved = ""
+    if out is not None:
+        run.save(out)
+        saved = f"; the {k} rows recorded up to t={data.t:.6g} s are in {out}"
+    if not isinstance(exc, Exception):  # KeyboardInterrupt, RunInterrupted, SystemExit
+        exc.add_note(f"simulation of '{eq.name}' {reason}" + (saved or ""))
+        raise exc
+    raise SimulationError(f"simulation of '{eq.name}' stopped near t={data.t:.6g} s: {reason}"
+                          + (saved or "; the record up to there is in .result"), run) from exc
+
+
+FAULT_NAMES = {FAULT_QQ: "joint_forces", FAULT_F: "ext_forces", FAULT_FL: "link_forces",
+               FAULT_UXD: "derivatives", FAULT_DRIVEN: "driven_joints"}
+POINT_COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
+
+
+def fault_detail(eq, w, status) -> str:
+    """What the NaN guard found (hook output and coordinate), or why M is singular."""
+    code, index, t, value = int(w.fault[0]), int(w.fault[1]), float(w.fault[2]), float(w.fault[3])
+    if status == 3:
+        return (_singular_detail(eq, w.q)
+                or "no aligned joint axes found: check the masses and inertias")
+    if status < 10 or code != status:
+        return ""
+    if code == FAULT_QDD:
+        why = _singular_detail(eq, w.q)
+        return (f"the dynamics gave qdd[{eq.joints[index]}] = {value} at t={t:.6g} s from finite "
+                "forces" + (f" ({why})" if why else ""))
+    if code == FAULT_STATE:
+        nu = w.iu.shape[0]
+        if index < 2 * nu:
+            name = ("q" if index < nu else "qd") + f"[{eq.joints[w.iu[index % nu]]}]"
+        else:
+            name = f"ux[{index - 2 * nu}]"
+        return f"{name} = {value} at t={t:.6g} s"
+    if code == FAULT_QQ:
+        entry = f"Qq[{eq.joints[index]}]"
+    elif code == FAULT_F:
+        entry = f"F[{eq.points[index // 6]}, {POINT_COMPONENTS[index % 6]}]"
+    elif code == FAULT_FL:
+        entry = f"Fl[{eq.meta['links'][index][0]}]"
+    elif code == FAULT_UXD:
+        entry = f"uxd[{index}]"
+    else:
+        nd = w.idrv.shape[0]
+        entry = f"{('qc', 'qdc', 'qddc')[index // nd]}[{eq.joints[w.idrv[index % nd]]}]"
+    return f"{FAULT_NAMES[code]} wrote {entry} = {value} at t={t:.6g} s"
+
+
+def _singular_detail(eq, q) -> str:
+    from .singular import explain_singular
+    try:
+        return explain_singular(eq, q, tol=1e-3)
+    except (OSError, ModelError):  # no model.json beside the generated code
+        return ""
 
 
 def _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every, ctrl_every,
@@ -503,7 +760,7 @@ def _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every, ctrl_every
         # the final state is recorded too (evaluated for its accelerations)
         if (step0 + done) % save_every == 0 and counter[0] < rec["t"].shape[0]:
             t = t_origin + (step0 + done) * dt
-            status = loop._evaluate(t, y, K[0], w) or _first_nonfinite(w, y)
+            status = loop._evaluate(t, y, K[0], w) or _first_nonfinite(w, y, t)
             if status != 0:
                 return status, done
             loop._record(int(counter[0]), t, w, *recs)

@@ -11,7 +11,8 @@ import tempfile
 from pathlib import Path
 
 from .loader import build_registered, project_root, registry
-from .model import Model, ModelError
+from .manifest import MANIFEST
+from .model import Model, ModelError, check_model_name
 from .symbolic import generate
 
 
@@ -23,6 +24,34 @@ def _diff(files: dict, folder: Path) -> list[str]:
         bad += [p.name for p in folder.glob("*.py") if p.name not in files]
         bad += [p.name for p in folder.glob("*.json") if p.name not in files]
     return sorted(set(bad))
+
+
+def _is_generated_folder(folder: Path) -> bool:
+    """An existing folder the generator may clear: empty, or written by the generator."""
+    entries = [p for p in folder.iterdir() if p.name != "__pycache__"]
+    return not entries or (folder / MANIFEST).exists() or (folder / "metadata.json").exists()
+
+
+def _write_package(folder: Path, files: dict) -> None:
+    """Replace the generated files of `folder` (and only those) by `files`."""
+    if folder.exists():
+        if not folder.is_dir() or not _is_generated_folder(folder):
+            raise ModelError(f"{folder} exists and is not a generated model folder: choose "
+                             "another --name or --out (nothing was deleted)")
+        for old in list(folder.glob("*.py")) + list(folder.glob("*.json")):
+            if old.name not in files:
+                old.unlink()
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        path = folder / name
+        if not path.exists() or path.read_bytes() != text.encode():  # keep numba's cache valid
+            path.write_text(text)
+
+
+def _how_to_load(model_name: str, out_root: Path, root: Path) -> str:
+    if out_root.resolve() == (root / "generated").resolve():
+        return f"mbs.load('{model_name}')"
+    return f"mbs.load('{model_name}', folder='{out_root}')"
 
 
 def main(argv=None) -> int:
@@ -48,6 +77,7 @@ def main(argv=None) -> int:
         if args.urdf or args.json:
             if not args.name:
                 ap.error("--urdf/--json need --name")
+            check_model_name(args.name)
             if args.urdf:
                 from .urdf import read_urdf
                 model = read_urdf(args.urdf, name=args.name)
@@ -57,7 +87,7 @@ def main(argv=None) -> int:
             models = [model]
         else:
             names = args.names or sorted(registry())
-            models = [build_registered(n) for n in names]
+            models = [build_registered(check_model_name(n)) for n in names]
     except ModelError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -72,16 +102,17 @@ def main(argv=None) -> int:
             tmp = Path(tempfile.mkdtemp())
             files = generate(model, tmp / model.name, verbose=not args.quiet)
             bad = _diff(files, folder)
-            if bad:
-                if folder.exists():
-                    for old in list(folder.glob("*.py")) + list(folder.glob("*.json")):
-                        old.unlink()
-                folder.mkdir(parents=True, exist_ok=True)
-                for name, text in files.items():
-                    (folder / name).write_text(text)
             shutil.rmtree(tmp, ignore_errors=True)
+            if bad:
+                try:
+                    _write_package(folder, files)
+                except ModelError as exc:
+                    print(f"error: {exc}", file=sys.stderr)
+                    return 2
             if not args.quiet:
                 print(f"  -> {folder} ({'updated: ' + ', '.join(bad) if bad else 'unchanged'})")
+            if (args.urdf or args.json) and not args.quiet:
+                print(f"  load it with {_how_to_load(model.name, out_root, root)}")
     init = out_root / "__init__.py"
     if not args.check and not init.exists():
         init.write_text('"""Machine-written equations (python -m mbs.generate). Do not edit."""\n')

@@ -16,11 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .model import Model, ModelError
+from .manifest import GeneratedFilesError, verify
+from .model import Model, ModelError, check_model_name
 
 
-class StaleEquationsError(RuntimeError):
-    """The generated files were made from another description than the current one."""
+class StaleEquationsError(GeneratedFilesError):
+    """The generated files were made from another description than the current one,
+    are missing, or were edited after generation."""
 
 
 def project_root() -> Path:
@@ -83,39 +85,81 @@ def _import_interpreted(folder: Path, modname: str):
 
 
 def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
-    """Generated equations of a registered model name, or of a Model object.
+    """Generated equations of a model name, or of a Model object.
 
     A Model not registered is generated into `folder` (a temporary folder by default)
-    and compiled there; a name is read from generated/<name>/ and, with check=True,
-    verified against the current description. jit=False runs the generated code as
-    plain Python (no compile wait; for tests on many models).
+    and compiled there. A name is read from <folder>/<name>/ (default: the project's
+    generated/), after checking its files against their recorded hashes (hashes.json);
+    with check=True a registered name is also checked against its current description,
+    a name generated with `python -m mbs.generate --urdf/--json` against the model.json
+    written beside it. jit=False runs the generated code as plain Python (no compile
+    wait; for tests on many models).
     """
     if isinstance(model, Model):
         from .symbolic import generate
         import tempfile
+        check_model_name(model.name)
         folder = Path(folder or tempfile.mkdtemp(prefix=f"mbs_{model.name}_"))
         pkg = folder / model.name
         generate(model, pkg)
+        verify(pkg, "mbs.load(model) again")
         import hashlib
         tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
         module = _import_package(pkg, f"_mbs_generated_{model.name}_{tag}", jit)
         return GeneratedModel(module, pkg)
-    name = str(model)
-    pkg = project_root() / "generated" / name
+    if not isinstance(model, str):
+        raise ModelError(f"mbs.load expects a model name or a Model, got {type(model).__name__}")
+    name = check_model_name(model)
+    registered = name in registry()
+    in_project = folder is None
+    pkg = (project_root() / "generated" if in_project else Path(folder)) / name
+    regenerate = _regenerate_command(name, registered, pkg)
     if not (pkg / "metadata.json").exists():
         raise StaleEquationsError(f"no generated equations for '{name}' in {pkg}: "
-                                  f"run `python -m mbs.generate {name}`")
-    module = (importlib.import_module(f"generated.{name}") if jit
-              else _import_interpreted(pkg, f"_mbs_interpreted_{name}"))
+                                  f"run `{regenerate}`" + _where_else(name, registered, in_project))
+    verify(pkg, regenerate)
+    if in_project:
+        module = (importlib.import_module(f"generated.{name}") if jit
+                  else _import_interpreted(pkg, f"_mbs_interpreted_{name}"))
+    else:
+        import hashlib
+        tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
+        module = _import_package(pkg, f"_mbs_generated_{name}_{tag}", jit)
     eq = GeneratedModel(module, pkg)
     if check:
-        current = build_registered(name).description_hash()
+        current = (build_registered(name) if registered and in_project
+                   else Model.load(pkg / "model.json")).description_hash()
         if current != eq.meta["description_hash"]:
             raise StaleEquationsError(
-                f"generated/{name} was made from another description of '{name}' "
+                f"{pkg} was made from another description of '{name}' "
                 f"(hash {eq.meta['description_hash'][:12]} vs current {current[:12]}): "
-                f"run `python -m mbs.generate {name}`")
+                f"run `{regenerate}`")
     return eq
+
+
+def _regenerate_command(name, registered, pkg) -> str:
+    if registered:
+        return f"python -m mbs.generate {name}"
+    return f"python -m mbs.generate --json {pkg / 'model.json'} --name {name}" + (
+        "" if pkg.parent == project_root() / "generated" else f" --out {pkg.parent}")
+
+
+def _where_else(name, registered, in_project) -> str:
+    if registered or not in_project:
+        return ""
+    reg = ", ".join(sorted(registry())) or "none"
+    return (f"; '{name}' is not registered (registered: {reg}): generate it with "
+            f"`python -m mbs.generate --urdf FILE --name {name}` (or --json), or register its "
+            "description function in pyproject.toml [tool.mbs.models]; a model generated with "
+            f"--out DIR loads with mbs.load('{name}', folder='DIR')")
+
+
+class SingularConfigurationWarning(RuntimeWarning):
+    """The mass matrix is singular at this state (aligned joint axes; see mbs.singular)."""
+
+
+class SingularConfigurationError(ModelError):
+    """A computation needs M^-1 where M is singular (aligned joint axes)."""
 
 
 class GeneratedModel:
@@ -139,6 +183,7 @@ class GeneratedModel:
         self.q0 = np.array(m["q0"], dtype=float)
         self.qd0 = np.array(m["qd0"], dtype=float)
         self.parent = np.array(m["parent"], dtype=np.int64)
+        self._runs = None  # rotation_runs(), read when first needed
 
     # ---- names -> indices -------------------------------------------------------
     def joint_index(self, name: str) -> int:
@@ -175,10 +220,10 @@ class GeneratedModel:
 
     def check_params(self, params) -> None:
         """Structural zeros were pruned at generation: they cannot be changed at run time."""
-        params = np.asarray(params, dtype=float)
-        if params.shape != self.params.shape:
+        if np.shape(params) != self.params.shape:
             raise ModelError(f"model '{self.name}' expects {self.params.size} parameters, "
-                             f"got {params.shape}")
+                             f"got shape {np.shape(params)}")
+        params = self._input("check_params", "params", params, self.params.shape)
         for name in self.meta["structural_zeros"]:
             i = self.param_names.index(name)
             if params[i] != 0.0:
@@ -186,45 +231,133 @@ class GeneratedModel:
                                  f"'{self.name}' and was pruned at generation: set it in the "
                                  "description and run `python -m mbs.generate`")
 
-    # ---- allocating wrappers ---------------------------------------------------------
-    def _p(self, params):
-        return self.params if params is None else np.asarray(params, dtype=float)
+    # ---- argument checks (the allocating wrappers' boundary) ----------------------------
+    def shapes(self, function: str) -> dict:
+        """{argument: shape} of a compiled in-place function, outputs last (in call order).
 
-    def _forces(self, frc, trq):
+        The compiled functions (``eq.compiled.*``) check nothing, to keep hot loops
+        free of checks: a wrong shape there reads or writes out of bounds. Call
+        :meth:`check_arguments` once before a hot loop, or use the allocating wrappers,
+        which check every argument."""
+        n, nb, npt = self.nq, self.nbody, self.npt
+        nl, nh, npar = len(self.meta["links"]), self.nh, self.params.size
+        q, p, f = {"q": (n,)}, {"params": (npar,)}, {"frc": (nb, 3), "trq": (nb, 3)}
+        kin = {"P": (npt, 3), "R": (npt, 3, 3), "V": (npt, 3), "OM": (npt, 3)}
+        table = {
+            "mass_matrix": {**q, **p, "M": (n, n)},
+            "nonlinear_terms": {**q, "qd": (n,), **f, **p, "c": (n,)},
+            "inverse_dynamics": {**q, "qd": (n,), "qdd": (n,), **f, **p, "Q": (n,)},
+            "point_kinematics": {**q, "qd": (n,), **p, **kin},
+            "sensors": {**q, "qd": (n,), **p, **kin, "J": (npt, 6, n), "JdQd": (npt, 6)},
+            "link_kinematics": {**q, "qd": (n,), **p, "Z": (nl,), "Zd": (nl,), "JZ": (nl, n)},
+            "constraints": {**q, "qd": (n,), **p, "h": (nh,), "J": (nh, n), "jd": (nh,)},
+        }
+        if function not in table:
+            raise ModelError(f"no generated function '{function}' (functions: {', '.join(table)})")
+        return table[function]
+
+    def check_arguments(self, function: str, *args) -> None:
+        """Check the arguments of an in-place call eq.compiled.<function>(*args): float64,
+        C-contiguous (writable for outputs) arrays of the shapes given by :meth:`shapes`.
+        Raises ModelError naming the function and the argument."""
+        shapes = self.shapes(function)
+        if len(args) != len(shapes):
+            raise ModelError(f"{function} takes {len(shapes)} arrays ({', '.join(shapes)}), "
+                             f"got {len(args)}")
+        for (name, shape), value in zip(shapes.items(), args):
+            if not isinstance(value, np.ndarray) or value.dtype != np.float64:
+                raise ModelError(f"{function}: argument {name} must be a float64 array, got "
+                                 f"{type(value).__name__} {getattr(value, 'dtype', '')}")
+            if value.shape != shape:
+                raise ModelError(f"{function}: argument {name} has shape {value.shape}, model "
+                                 f"'{self.name}' needs {shape}")
+            if not (value.flags.c_contiguous and value.flags.writeable):
+                raise ModelError(f"{function}: argument {name} must be C-contiguous and writable")
+
+    def _input(self, function, name, value, shape=None):
+        """value as a float64 array of the expected shape, or ModelError naming it."""
+        shape = shape or self.shapes(function)[name]
+        arr = np.asarray(value)
+        if arr.dtype.kind not in "iuf":
+            raise ModelError(f"{function}: argument {name} must be real numbers, got dtype "
+                             f"{arr.dtype} ({type(value).__name__})")
+        if arr.shape != shape:
+            raise ModelError(f"{function}: argument {name} has shape {arr.shape}, model "
+                             f"'{self.name}' needs {shape}")
+        return np.ascontiguousarray(arr, dtype=np.float64)
+
+    # ---- allocating wrappers ---------------------------------------------------------
+    def _p(self, params, function):
+        return self.params if params is None else self._input(function, "params", params)
+
+    def _forces(self, frc, trq, function):
         z = np.zeros((self.nbody, 3))
-        return (z if frc is None else np.asarray(frc, float)), (z if trq is None else np.asarray(trq, float))
+        return ((z if frc is None else self._input(function, "frc", frc)),
+                (z if trq is None else self._input(function, "trq", trq)))
+
+    def _state(self, function, **values):
+        return [self._input(function, name, value) for name, value in values.items()]
 
     def mass_matrix(self, q, params=None):
+        """M(q) [kg, kg m, kg m^2]. A near-singular M (aligned joint axes, e.g. the
+        Euler-angle base at pitch +-90 deg) gives a warning naming the joints."""
         M = np.zeros((self.nq, self.nq))
-        self.compiled.mass_matrix(np.asarray(q, float), self._p(params), M)
+        (q,) = self._state("mass_matrix", q=q)
+        self.compiled.mass_matrix(q, self._p(params, "mass_matrix"), M)
+        self._warn_if_aligned(q)
         return M
+
+    def _warn_if_aligned(self, q):
+        from .singular import explain_singular
+        why = explain_singular(self, q)
+        if why:
+            import warnings
+            warnings.warn(f"model '{self.name}': the mass matrix is singular at this q: {why}",
+                          SingularConfigurationWarning, stacklevel=3)
+
+    def rotation_runs(self):
+        """(Model from model.json, its mbs.singular.rotation_runs), read once."""
+        if self._runs is None:
+            from .singular import rotation_runs
+            path = self.folder / "model.json"
+            model = Model.load(path) if path.exists() else Model(self.name)
+            self._runs = (model, rotation_runs(model))
+        return self._runs
 
     def nonlinear_terms(self, q, qd, frc=None, trq=None, params=None):
         c = np.zeros(self.nq)
-        frc, trq = self._forces(frc, trq)
-        self.compiled.nonlinear_terms(np.asarray(q, float), np.asarray(qd, float), frc, trq,
-                                      self._p(params), c)
+        frc, trq = self._forces(frc, trq, "nonlinear_terms")
+        q, qd = self._state("nonlinear_terms", q=q, qd=qd)
+        self.compiled.nonlinear_terms(q, qd, frc, trq, self._p(params, "nonlinear_terms"), c)
         return c
 
     def inverse_dynamics(self, q, qd, qdd, frc=None, trq=None, params=None):
         Q = np.zeros(self.nq)
-        frc, trq = self._forces(frc, trq)
-        self.compiled.inverse_dynamics(np.asarray(q, float), np.asarray(qd, float),
-                                       np.asarray(qdd, float), frc, trq, self._p(params), Q)
+        frc, trq = self._forces(frc, trq, "inverse_dynamics")
+        q, qd, qdd = self._state("inverse_dynamics", q=q, qd=qd, qdd=qdd)
+        self.compiled.inverse_dynamics(q, qd, qdd, frc, trq, self._p(params, "inverse_dynamics"), Q)
         return Q
 
     def forward_dynamics(self, q, qd, Qq=None, frc=None, trq=None, params=None):
-        """qdd = M^-1 (Qq - c) (dense solve; the simulator uses the tree factorisation)."""
-        M = self.mass_matrix(q, params)
+        """qdd = M^-1 (Qq - c) (dense solve; the simulator uses the tree factorisation).
+        SingularConfigurationError names aligned joint axes if M is singular."""
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", SingularConfigurationWarning)
+            try:
+                M = self.mass_matrix(q, params)
+            except SingularConfigurationWarning as exc:
+                raise SingularConfigurationError(str(exc)) from None
         c = self.nonlinear_terms(q, qd, frc, trq, params)
-        Qq = np.zeros(self.nq) if Qq is None else np.asarray(Qq, float)
+        Qq = np.zeros(self.nq) if Qq is None else self._input("forward_dynamics", "Qq", Qq, (self.nq,))
         return np.linalg.solve(M, Qq - c)
 
     def all_sensors(self, q, qd, params=None) -> dict:
         n = self.npt
         out = {"P": np.zeros((n, 3)), "R": np.zeros((n, 3, 3)), "V": np.zeros((n, 3)),
                "OM": np.zeros((n, 3)), "J": np.zeros((n, 6, self.nq)), "JdQd": np.zeros((n, 6))}
-        self.compiled.sensors(np.asarray(q, float), np.asarray(qd, float), self._p(params),
+        q, qd = self._state("sensors", q=q, qd=qd)
+        self.compiled.sensors(q, qd, self._p(params, "sensors"),
                               out["P"], out["R"], out["V"], out["OM"], out["J"], out["JdQd"])
         return out
 
@@ -241,15 +374,15 @@ class GeneratedModel:
         self._require("link_kinematics", "links")
         nl = len(self.meta["links"])
         Z, Zd, JZ = np.zeros(nl), np.zeros(nl), np.zeros((nl, self.nq))
-        self.compiled.link_kinematics(np.asarray(q, float), np.asarray(qd, float),
-                                      self._p(params), Z, Zd, JZ)
+        q, qd = self._state("link_kinematics", q=q, qd=qd)
+        self.compiled.link_kinematics(q, qd, self._p(params, "link_kinematics"), Z, Zd, JZ)
         return Z, Zd, JZ
 
     def constraints(self, q, qd, params=None):
         self._require("constraints", "constraints")
         h, J, jd = np.zeros(self.nh), np.zeros((self.nh, self.nq)), np.zeros(self.nh)
-        self.compiled.constraints(np.asarray(q, float), np.asarray(qd, float),
-                                  self._p(params), h, J, jd)
+        q, qd = self._state("constraints", q=q, qd=qd)
+        self.compiled.constraints(q, qd, self._p(params, "constraints"), h, J, jd)
         return h, J, jd
 
     def __repr__(self):

@@ -32,6 +32,16 @@ class ModelError(ValueError):
     """An invalid model description. The message names the offending item."""
 
 
+def check_model_name(name) -> str:
+    """A model name is a Python identifier: it names the generated package and its
+    folder, so it may not be a path ('..', 'a/b') or hold spaces or dots."""
+    if not isinstance(name, str) or not name.isidentifier() or name.startswith("__"):
+        raise ModelError(f"model name {name!r} must be a Python identifier (letters, digits, "
+                         "underscores; not starting with a digit or '__'): it names the "
+                         "generated package and folder")
+    return name
+
+
 def _vec(value, n, what):
     arr = np.array(value, dtype=float).reshape(-1)
     if arr.size != n:
@@ -373,7 +383,10 @@ class Model:
         }
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Model":
+    def from_dict(cls, d: dict, source="model description") -> "Model":
+        """A Model from its to_dict() form. ModelError names the first field of the wrong
+        type (JSON types: numbers, strings, true/false, lists), e.g. bodies[2].mass."""
+        check_description_types(d, source)
         try:
             return cls(
                 name=d["name"], gravity=d.get("gravity", [0, 0, -9.81]),
@@ -391,12 +404,99 @@ class Model:
     @classmethod
     def load(cls, path) -> "Model":
         try:
-            data = json.loads(Path(path).read_text())
+            data = json.loads(Path(path).read_bytes().decode("utf-8"))
+        except OSError as exc:
+            raise ModelError(f"{path}: cannot read the model file ({exc.strerror or exc})") from exc
+        except UnicodeDecodeError as exc:
+            raise ModelError(f"{path}: not a text (UTF-8 JSON) file: {exc.reason} at byte "
+                             f"{exc.start}") from exc
         except json.JSONDecodeError as exc:
             raise ModelError(f"{path}: not valid JSON ({exc})") from exc
-        return cls.from_dict(data)
+        return cls.from_dict(data, source=str(path))
 
     def description_hash(self) -> str:
         """SHA-256 of the canonical JSON description (what the generated code was made from)."""
         text = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
+
+
+# ---- types of a JSON description (Model.from_dict) -----------------------------------
+# field: (JSON type, required); "number" excludes true/false, "vector3" is 3 numbers,
+# "tensor3" a 3x3 nested list or 6 numbers, "name" a string, "name?" a string or null
+_MODEL_FIELDS = {"name": ("name", True), "gravity": ("vector3", False),
+                 "freeze_locked": ("bool", False), "bodies": ("list", False),
+                 "points": ("list", False), "links": ("list", False),
+                 "constraints": ("list", False)}
+_ITEM_FIELDS = {
+    "bodies": {"name": ("name", True), "parent": ("name", False), "anchor": ("vector3", False),
+               "joints": ("list", False), "mass": ("number", False), "com": ("vector3", False),
+               "inertia": ("tensor3", False)},
+    "joints": {"name": ("name", True), "type": ("name", True), "nature": ("name", False),
+               "q0": ("number", False), "qd0": ("number", False)},
+    "points": {"name": ("name", True), "body": ("name", True), "position": ("vector3", False)},
+    "links": {"name": ("name", True), "point1": ("name", True), "point2": ("name", True)},
+    "constraints": {"name": ("name", True), "kind": ("name", True), "point1": ("name", True),
+                    "point2": ("name?", False), "length": ("number", False),
+                    "position": ("vector3", False)},
+}
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _type_ok(kind, v) -> bool:
+    if kind == "number":
+        return _is_number(v)
+    if kind == "bool":
+        return isinstance(v, bool)
+    if kind == "name":
+        return isinstance(v, str)
+    if kind == "name?":
+        return v is None or isinstance(v, str)
+    if kind == "list":
+        return isinstance(v, list)
+    if kind == "vector3":
+        return isinstance(v, list) and len(v) == 3 and all(map(_is_number, v))
+    if kind == "tensor3":
+        flat = [x for row in v for x in (row if isinstance(row, list) else [row])] \
+            if isinstance(v, list) else None
+        return flat is not None and len(flat) in (6, 9) and all(map(_is_number, flat)) and (
+            len(flat) == 6 or (len(v) == 3 and all(isinstance(r, list) and len(r) == 3 for r in v)))
+    raise AssertionError(kind)
+
+
+_EXPECTED = {"number": "a number", "bool": "true or false", "name": "a string",
+             "name?": "a string or null", "list": "a list", "vector3": "a list of 3 numbers",
+             "tensor3": "a 3x3 list of numbers or 6 numbers"}
+
+
+def _check_fields(obj, fields, where, source):
+    if not isinstance(obj, dict):
+        raise ModelError(f"{source}: {where} must be an object, got {type(obj).__name__}")
+    unknown = sorted(set(obj) - set(fields))
+    if unknown:
+        raise ModelError(f"{source}: {where} has unknown field(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(fields)})")
+    for key, (kind, required) in fields.items():
+        if key not in obj:
+            if required:
+                raise ModelError(f"{source}: {where} has no '{key}'")
+            continue
+        if not _type_ok(kind, obj[key]):
+            raise ModelError(f"{source}: {where}.{key} must be {_EXPECTED[kind]}, got {obj[key]!r}")
+
+
+def check_description_types(d, source="model description"):
+    """Raise ModelError naming the first field of `d` (a Model.to_dict() form, e.g. read
+    from JSON) whose JSON type is wrong: "bodies[2] ('thigh').mass must be a number"."""
+    _check_fields(d, _MODEL_FIELDS, "model", source)
+    for group in ("bodies", "points", "links", "constraints"):
+        for i, item in enumerate(d.get(group, [])):
+            label = f"{group}[{i}]" + (f" ('{item['name']}')" if isinstance(item, dict)
+                                       and isinstance(item.get("name"), str) else "")
+            _check_fields(item, _ITEM_FIELDS[group], label, source)
+            for k, joint in enumerate(item.get("joints", []) if group == "bodies" else []):
+                jl = f"{label}.joints[{k}]" + (f" ('{joint['name']}')" if isinstance(joint, dict)
+                                               and isinstance(joint.get("name"), str) else "")
+                _check_fields(joint, _ITEM_FIELDS["joints"], jl, source)

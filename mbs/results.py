@@ -4,18 +4,115 @@ data.npz holds t, q, qd, qdd, Qq, Qc and ux, plus any named channels the hooks
 recorded (e.g. grf, joint_torque, muscle_force). meta.json holds the model name and
 description hash, parameters, options, stop reason, package version and git revision.
 Plot and animation tools read runs; they never re-simulate.
+
+Records are strict JSON (RFC 8259, which has no NaN or infinity): a non-finite float
+is written as the string "NaN", "Infinity" or "-Infinity" (Python's float() and
+JavaScript's Number() read these back), so jq, browsers and other languages parse
+every meta.json and summary.json. :func:`write_json` is the one writer.
+
+A run folder belongs to its run: :func:`start_run` (called by simulate before the
+first step) checks that it can be written, removes the files a previous run left
+there (RUN_FILES and, if it was a run folder, its *.png) and writes meta.json with stop_reason "running"; the
+record and the final meta.json are written on every exit path. A meta.json still
+saying "running" is a process that was killed (SIGKILL) or is still running.
 """
 from __future__ import annotations
 
+import contextlib
 import json
+import math
+import os
 import platform
+import signal
 import subprocess
+import threading
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 BASE = ("t", "q", "qd", "qdd", "Qq", "Qc", "ux")
+#: files a run (and the tools writing into its folder) produce; removed by start_run
+RUN_FILES = ("data.npz", "meta.json", "summary.json")
+RUNNING = "running (or killed)"
+
+
+class RunFolderError(ValueError):
+    """A run folder that cannot be written, or read as a run. Names the folder or file."""
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """SIGTERM during a simulation (raised by :func:`signals_raise`)."""
+
+    def __init__(self, signal_name):
+        super().__init__(signal_name)
+        self.signal_name = signal_name
+
+
+def strict(obj):
+    """obj with every non-finite float replaced by "NaN", "Infinity" or "-Infinity" and
+    numpy values by Python ones, for strict JSON."""
+    if isinstance(obj, dict):
+        return {str(k): strict(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [strict(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return strict(obj.tolist())
+    if isinstance(obj, (np.floating, np.integer, np.bool_)):
+        obj = obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return "NaN" if math.isnan(obj) else ("Infinity" if obj > 0 else "-Infinity")
+    if obj is None or isinstance(obj, (str, int, float, bool)):
+        return obj
+    return str(obj)
+
+
+def write_json(path, obj) -> Path:
+    """Write obj as strict JSON (see the module docstring), atomically."""
+    path = Path(path)
+    text = json.dumps(strict(obj), indent=1, allow_nan=False) + "\n"
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return path
+
+
+def start_run(folder, meta: dict) -> Path:
+    """Make `folder` ready for a new run: create it, remove a previous run's files,
+    write meta.json (stop_reason "running"). RunFolderError if it cannot be written."""
+    folder = Path(folder)
+    try:
+        if folder.exists() and not folder.is_dir():
+            raise RunFolderError(f"out={folder} is a file, not a run folder")
+        folder.mkdir(parents=True, exist_ok=True)
+        if (folder / "meta.json").exists() or (folder / "data.npz").exists():  # a previous run
+            for stale in [folder / name for name in RUN_FILES] + list(folder.glob("*.png")):
+                stale.unlink(missing_ok=True)
+        write_json(folder / "meta.json", meta)
+    except OSError as exc:
+        raise RunFolderError(f"out={folder}: cannot write the run folder "
+                             f"({type(exc).__name__}: {exc.strerror or exc})") from exc
+    return folder
+
+
+@contextlib.contextmanager
+def signals_raise():
+    """Within the block, SIGTERM raises RunInterrupted (as SIGINT raises
+    KeyboardInterrupt), so the run is written before the process ends. Only in the
+    main thread and only if SIGTERM still has its default handler."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        yield
+        return
+
+    def handler(signum, frame):
+        raise RunInterrupted(signal.Signals(signum).name)
+    signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def split_channels(block: np.ndarray, widths: dict) -> dict:
@@ -84,26 +181,39 @@ class Run:
         if clash:
             raise ValueError(f"channel names clash with base arrays: {clash}")
         arrays.update(self.channels)
-        np.savez_compressed(folder / "data.npz", **arrays)
-        (folder / "meta.json").write_text(json.dumps(self.meta, indent=1, default=_json_default) + "\n")
+        tmp = folder / f".data.{os.getpid()}.npz"
+        np.savez_compressed(tmp, **arrays)
+        os.replace(tmp, folder / "data.npz")  # a reader never sees half a file
+        write_json(folder / "meta.json", self.meta)
         return folder
 
 
-def _json_default(x):
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    if isinstance(x, (np.floating, np.integer)):
-        return x.item()
-    return str(x)
-
-
 def load_run(folder) -> Run:
+    """Read a run folder. RunFolderError names the missing, truncated or malformed file."""
     folder = Path(folder)
-    if not (folder / "data.npz").exists():
-        raise FileNotFoundError(f"{folder} is not a run folder (no data.npz)")
-    with np.load(folder / "data.npz") as z:
-        arrays = {k: z[k] for k in z.files}
-    meta = json.loads((folder / "meta.json").read_text()) if (folder / "meta.json").exists() else {}
+    if not folder.is_dir():
+        raise RunFolderError(f"{folder} is not a folder")
+    data, meta_path = folder / "data.npz", folder / "meta.json"
+    if not data.exists():
+        raise RunFolderError(f"{folder} is not a run folder: no data.npz"
+                             + (" (meta.json says the run is still running or was killed)"
+                                if meta_path.exists() and RUNNING in meta_path.read_text() else ""))
+    try:
+        with np.load(data) as z:
+            arrays = {k: z[k] for k in z.files}
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        raise RunFolderError(f"{data} is truncated or not an npz file ({exc})") from exc
+    missing = [k for k in BASE if k not in arrays]
+    if missing:
+        raise RunFolderError(f"{data} has no {', '.join(missing)}: not a run record")
+    if not meta_path.exists():
+        raise RunFolderError(f"{folder} has no meta.json (the run's description)")
+    try:
+        meta = json.loads(meta_path.read_text())
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise RunFolderError(f"{meta_path} is not valid JSON ({exc})") from exc
+    if not isinstance(meta, dict):
+        raise RunFolderError(f"{meta_path} must hold a JSON object")
     base = {k: arrays.pop(k) for k in BASE}
     return Run(**base, channels=arrays, meta=meta)
 

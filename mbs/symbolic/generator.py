@@ -8,6 +8,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..model import Model
+from ..manifest import MANIFEST, manifest_text
 from .codegen import Function, emit
 from .dynamics import Builder
 from .expressions import ZERO, Recorder, dot, sub
@@ -250,6 +251,7 @@ def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
     files["__init__.py"] = init
     files["metadata.json"] = json.dumps(metadata(model, tree, ops), indent=1) + "\n"
     files["model.json"] = json.dumps(model.to_dict(), indent=1) + "\n"
+    files[MANIFEST] = manifest_text(files)  # checked at load (mbs.manifest)
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)

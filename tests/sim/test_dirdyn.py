@@ -149,9 +149,9 @@ def test_nan_guard_names_time_and_keeps_record(load, tmp_path):
     with pytest.raises(SimulationError) as err:
         simulate(data, sm.hooks(sm.user(EXPLODE=0.25)), t_end=1.0, dt=1e-3, out=tmp_path / "bad")
     msg = str(err.value)
-    # the NaN force enters in the last RK4 stage of step 249, so the state at step 250 is
-    # the first non-finite quantity the guard sees
-    assert "t=0.25 s" in msg and "step 250" in msg and "qd[j1] = nan" in msg
+    # the NaN force enters in the last RK4 stage of step 249 (at t = 0.25 s): the guard
+    # blames the hook output as it is written, not the state it spoils a step later
+    assert "step 249" in msg and "joint_forces wrote Qq[j1] = nan at t=0.25 s" in msg
     run = err.value.result
     assert len(run.t) == 250 and np.isclose(run.t[-1], 0.249)
     assert np.all(np.isfinite(run.q)) and load_run(tmp_path / "bad").q.shape == run.q.shape
