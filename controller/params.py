@@ -253,6 +253,9 @@ class ControllerConfig:
     hip_up: float = 230 * _D
     torque_limit: float = 0.0      # off by default; the CoMan actuators stop at 50 N m
 
+    def __post_init__(self):
+        check_config_values(self)
+
     def to_dict(self) -> dict:
         return asdict(self)
 
@@ -262,7 +265,35 @@ class ControllerConfig:
         unknown = set(d) - names
         if unknown:
             raise ParameterError(f"unknown controller config keys: {sorted(unknown)}")
-        return cls(**d)
+        # strict-JSON records (mbs.results) write an infinite limit as "Infinity"/"-Infinity"
+        return cls(**{k: float(v) if k in LIMIT_FIELDS and v in ("Infinity", "-Infinity") else v
+                      for k, v in d.items()})
+
+
+#: soft-limit bounds [rad] that may be infinite (-inf / +inf: no limit on that side)
+LIMIT_FIELDS = ("ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up")
+
+
+def check_config_values(config) -> None:
+    """Raise ParameterError naming every ControllerConfig field that is not a number of
+    its type, is NaN, or is infinite outside the soft-limit bounds (LIMIT_FIELDS)."""
+    errors = []
+    for f in fields(config):
+        v = getattr(config, f.name)
+        if f.type in ("bool", bool):
+            if not isinstance(v, (bool, np.bool_)):
+                errors.append(f"{f.name}: expected true/false, got {v!r}")
+            continue
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
+            errors.append(f"{f.name}: not a number ({v!r})")
+        elif math.isnan(v):
+            errors.append(f"{f.name}: NaN")
+        elif math.isinf(v) and f.name not in LIMIT_FIELDS:
+            errors.append(f"{f.name}: not finite ({v})")
+        elif f.type in ("int", int) and float(v) != int(v):
+            errors.append(f"{f.name}: expected an integer, got {v!r}")
+    if errors:
+        raise ParameterError("ControllerConfig: " + "; ".join(errors))
 
 
 def validate_reflex_params(d: dict) -> dict:

@@ -75,7 +75,7 @@ def main(argv=None) -> int:
         return 0
     try:
         if args.urdf or args.json:
-            if not args.name:
+            if args.name is None:
                 ap.error("--urdf/--json need --name")
             check_model_name(args.name)
             if args.urdf:

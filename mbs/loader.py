@@ -16,13 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .manifest import GeneratedFilesError, verify
+from .manifest import StaleEquationsError, verify  # noqa: F401 (StaleEquationsError: API)
 from .model import Model, ModelError, check_model_name
-
-
-class StaleEquationsError(GeneratedFilesError):
-    """The generated files were made from another description than the current one,
-    are missing, or were edited after generation."""
 
 
 def project_root() -> Path:

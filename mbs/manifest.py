@@ -14,8 +14,9 @@ from pathlib import Path
 MANIFEST = "hashes.json"
 
 
-class GeneratedFilesError(RuntimeError):
-    """Generated files that differ from what the generator wrote (names the file)."""
+class StaleEquationsError(RuntimeError):
+    """Generated files missing, edited after generation (they differ from their recorded
+    hashes), or made from another description than the current one. Names the file."""
 
 
 def _sha256(data: bytes) -> str:
@@ -29,27 +30,27 @@ def manifest_text(files: dict) -> str:
 
 
 def verify(folder, regenerate: str) -> None:
-    """Raise GeneratedFilesError if a file of `folder` is missing, extra or differs from
+    """Raise StaleEquationsError if a file of `folder` is missing, extra or differs from
     its recorded hash. regenerate: the command that rewrites the folder (for the message)."""
     folder = Path(folder)
     path = folder / MANIFEST
     try:
         recorded = json.loads(path.read_text())["sha256"]
     except FileNotFoundError:
-        raise GeneratedFilesError(f"{path} is missing, so the generated files cannot be checked: "
+        raise StaleEquationsError(f"{path} is missing, so the generated files cannot be checked: "
                                   f"run `{regenerate}`") from None
     except (ValueError, KeyError, TypeError) as exc:
-        raise GeneratedFilesError(f"{path} is not a valid hash record ({exc}): "
+        raise StaleEquationsError(f"{path} is not a valid hash record ({exc}): "
                                   f"run `{regenerate}`") from exc
     for name, digest in recorded.items():
         file = folder / name
         if not file.exists():
-            raise GeneratedFilesError(f"{file} is missing: run `{regenerate}`")
+            raise StaleEquationsError(f"{file} is missing: run `{regenerate}`")
         if _sha256(file.read_bytes()) != digest:
-            raise GeneratedFilesError(
+            raise StaleEquationsError(
                 f"{file} differs from what the generator wrote (edited by hand?); generated "
                 f"files must not be edited: change the description and run `{regenerate}`")
     extra = sorted(p.name for p in folder.glob("*.py") if p.name not in recorded)
     if extra:
-        raise GeneratedFilesError(f"{folder} holds files the generator did not write "
+        raise StaleEquationsError(f"{folder} holds files the generator did not write "
                                   f"({', '.join(extra)}): run `{regenerate}`")

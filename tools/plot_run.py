@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from mbs.results import load_run  # noqa: E402
+from mbs.results import RunFolderError, load_run  # noqa: E402
 
 
 def plot_run(run_dir, png=None, max_joints=12):
@@ -90,7 +90,11 @@ def main(argv=None):
     ap.add_argument("run_dir")
     ap.add_argument("-o", "--output", default=None, help="PNG file (default RUN_DIR/plot.png)")
     args = ap.parse_args(argv)
-    print(plot_run(args.run_dir, args.output))
+    try:
+        print(plot_run(args.run_dir, args.output))
+    except RunFolderError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -44,6 +44,12 @@ def main(argv=None):
     ap.add_argument("--plot", action="store_true", help="write RUN_DIR/plot.png with tools/plot_run.py")
     args = ap.parse_args(argv)
 
+    from mbs.dirdyn import check_time_arguments
+    from mbs.model import ModelError
+    try:
+        check_time_arguments(0.0, args.t_end, args.dt, args.save_every or 1, "rk4")
+    except ModelError as exc:
+        ap.error(f"--t-end/--dt/--save-every: {exc}")
     opts = {"ground_kind": args.ground}
     if args.scenario in ("stand", "drop"):
         opts["model"] = args.model or "coman_groundwalker"
@@ -56,12 +62,16 @@ def main(argv=None):
         opts.update(ropes=args.ropes, hold=args.hold)
     wall = time.perf_counter()
     from mbs.dirdyn import SimulationError
+    from mbs.results import RunFolderError
     try:
         run = scenarios.run(args.scenario, args.t_end, out=args.out, dt=args.dt,
                             save_every=args.save_every, **opts)
-    except SimulationError as exc:
+    except (SimulationError, ModelError, RunFolderError) as exc:  # the record is in --out
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:
+        print(f"interrupted: {' '.join(getattr(exc, '__notes__', []))}", file=sys.stderr)
+        return 130
     m = run.meta
     print(f"{args.scenario}: {m['model']} ({m['total_mass']:.3f} kg), t = {m['t_stop']:.3f} s, "
           f"{m['stop_reason']}; loop {m['wall_time']:.2f} s, total {time.perf_counter() - wall:.2f} s "

@@ -23,7 +23,7 @@ reports "fell at t = ..." and still writes the plots; the exit status is 0 eithe
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -238,6 +238,7 @@ def main(argv=None):
     import controller
     from coman_model.walking import walk, summarize
     from mbs.dirdyn import SimulationError, simulate
+    from mbs.results import RunFolderError, write_json
 
     reflex = None
     if args.params:
@@ -246,9 +247,11 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
-    ratio = 1e-3 / args.dt
-    if args.dt <= 0 or abs(ratio - round(ratio)) > 1e-9:
-        ap.error("--dt must divide the 1 ms controller period (e.g. 5e-4, 2.5e-4, 1e-3)")
+    if not (math.isfinite(args.dt) and args.dt > 0) or abs(1e-3 / args.dt - round(1e-3 / args.dt)) > 1e-9:
+        ap.error(f"--dt {args.dt}: must be > 0 and divide the 1 ms controller period "
+                 "(e.g. 5e-4, 2.5e-4, 1e-3)")
+    if not (math.isfinite(args.t_end) and args.t_end >= args.dt):
+        ap.error(f"--t-end {args.t_end}: must be a finite time of at least one step (--dt {args.dt})")
     out = Path(args.out)
     wall = time.perf_counter()
     data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,
@@ -262,13 +265,18 @@ def main(argv=None):
     try:
         run = simulate(data, hooks, t_end=args.t_end, dt=args.dt, save_every=save_every,
                        out=out, meta=meta)
-    except SimulationError as exc:
+    except RunFolderError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as exc:  # simulate wrote the record before re-raising
+        print(f"interrupted: {' '.join(getattr(exc, '__notes__', []))}", file=sys.stderr)
+        return 130
+    except SimulationError as exc:  # simulate wrote the record up to the failure
         diverged = str(exc)
         run = exc.result
         if run is None or len(run.t) == 0:
             print(f"error: {exc}", file=sys.stderr)
             return 2
-        run.save(out)
     s = summarize(run)
     m = run.meta
     stopped = m["stop_reason"] == "stop condition"
@@ -284,8 +292,7 @@ def main(argv=None):
         outcome = f"walked {args.t_end:g} s without falling"
     s.update(outcome=outcome, fell=bool(fell), diverged=diverged, t_stop=m["t_stop"],
              stop_reason=m["stop_reason"], wall_time=m["wall_time"])
-    (out / "summary.json").write_text(json.dumps({k: v for k, v in s.items() if k != "strike_times"},
-                                                 indent=2) + "\n")
+    write_json(out / "summary.json", {k: v for k, v in s.items() if k != "strike_times"})
     print(f"{outcome}: distance {s['distance']:.3f} m, mean speed {s['mean_speed']:.3f} m/s, "
           f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; "
           f"loop {m['wall_time']:.1f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
