@@ -473,18 +473,18 @@ _EXPECTED = {"number": "a number", "bool": "true or false", "name": "a string",
 
 def _check_fields(obj, fields, where, source):
     if not isinstance(obj, dict):
-        raise ModelError(f"{source}: {where} must be an object, got {type(obj).__name__}")
+        raise ModelError(f"{source}: malformed model description: {where} must be an object, got {type(obj).__name__}")
     unknown = sorted(set(obj) - set(fields))
     if unknown:
-        raise ModelError(f"{source}: {where} has unknown field(s) {', '.join(unknown)} "
+        raise ModelError(f"{source}: malformed model description: {where} has unknown field(s) {', '.join(unknown)} "
                          f"(known: {', '.join(fields)})")
     for key, (kind, required) in fields.items():
         if key not in obj:
             if required:
-                raise ModelError(f"{source}: {where} has no '{key}'")
+                raise ModelError(f"{source}: malformed model description: {where} has no '{key}'")
             continue
         if not _type_ok(kind, obj[key]):
-            raise ModelError(f"{source}: {where}.{key} must be {_EXPECTED[kind]}, got {obj[key]!r}")
+            raise ModelError(f"{source}: malformed model description: {where}.{key} must be {_EXPECTED[kind]}, got {obj[key]!r}")
 
 
 def check_description_types(d, source="model description"):
