@@ -47,7 +47,8 @@ def main(argv=None):
     from mbs.dirdyn import check_time_arguments
     from mbs.model import ModelError
     try:
-        check_time_arguments(0.0, args.t_end, args.dt, args.save_every or 1, "rk4")
+        check_time_arguments(0.0, args.t_end, args.dt,
+                             1 if args.save_every is None else args.save_every, "rk4")
     except ModelError as exc:
         ap.error(f"--t-end/--dt/--save-every: {exc}")
     opts = {"ground_kind": args.ground}
