@@ -4,7 +4,6 @@ Each case asserts the error type and that the message names the offending item."
 import json
 import shutil
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest

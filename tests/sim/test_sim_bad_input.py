@@ -4,7 +4,6 @@ lock. Each case asserts the error type and that the message names the argument, 
 hook output and coordinate, or the folder; and that the run folder keeps the record."""
 import json
 import math
-import os
 import signal
 import subprocess
 import sys
