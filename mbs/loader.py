@@ -97,7 +97,8 @@ def load(model, check=True, folder=None, jit=True) -> "GeneratedModel":
         folder = Path(folder or tempfile.mkdtemp(prefix=f"mbs_{model.name}_"))
         pkg = folder / model.name
         generate(model, pkg)
-        verify(pkg, "mbs.load(model) again")
+        # just written; a folder that other files share (a test cache) may hold more
+        verify(pkg, "mbs.load(model) again", allow_extra=True)
         import hashlib
         tag = hashlib.sha1(str(pkg.resolve()).encode()).hexdigest()[:12]
         module = _import_package(pkg, f"_mbs_generated_{model.name}_{tag}", jit)

@@ -29,9 +29,10 @@ def manifest_text(files: dict) -> str:
     return json.dumps({"sha256": hashes}, indent=1) + "\n"
 
 
-def verify(folder, regenerate: str) -> None:
-    """Raise StaleEquationsError if a file of `folder` is missing, extra or differs from
-    its recorded hash. regenerate: the command that rewrites the folder (for the message)."""
+def verify(folder, regenerate: str, allow_extra=False) -> None:
+    """Raise StaleEquationsError if a file of `folder` is missing, differs from its
+    recorded hash, or (unless allow_extra) is a .py file the generator did not write.
+    regenerate: the command that rewrites the folder (for the message)."""
     folder = Path(folder)
     path = folder / MANIFEST
     try:
@@ -51,6 +52,6 @@ def verify(folder, regenerate: str) -> None:
                 f"{file} differs from what the generator wrote (edited by hand?); generated "
                 f"files must not be edited: change the description and run `{regenerate}`")
     extra = sorted(p.name for p in folder.glob("*.py") if p.name not in recorded)
-    if extra:
+    if extra and not allow_extra:
         raise StaleEquationsError(f"{folder} holds files the generator did not write "
                                   f"({', '.join(extra)}): run `{regenerate}`")

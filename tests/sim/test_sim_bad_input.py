@@ -165,6 +165,8 @@ CHILD = textwrap.dedent("""
         hooks, save_every = Hooks(joint_forces=slow_forces), 1
     else:
         hooks, save_every = sm.hooks(sm.user(K=1.0)), 100
+    simulate(MbsData(eq), hooks, t_end=0.01, dt=1e-3)  # compiles or loads the loop
+    print("ready", flush=True)
     simulate(data, hooks, t_end=1e4, dt=1e-3, save_every=save_every, out={out!r},
              chunk_steps=20000)
 """)
@@ -179,7 +181,9 @@ def test_signal_during_a_run_keeps_the_record(load, model_dir, tmp_path, sig, py
     out = tmp_path / "run"
     script = CHILD.format(here=str(HERE), root=str(HERE.parents[1]), models=str(model_dir),
                           python=python, out=str(out))
-    child = subprocess.Popen([sys.executable, "-c", script], stderr=subprocess.PIPE, text=True)
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    assert child.stdout.readline() == "ready\n", child.stderr.read()  # after the warm-up run
     deadline = time.time() + 240
     while not (out / "meta.json").exists():  # written before the first step
         assert child.poll() is None, child.stderr.read()
