@@ -154,13 +154,13 @@ def _solve_accelerations(w):
 def _evaluate(t, y, ydot, w):
     """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok).
 
-    Each hook output is checked as it is written (one sum per array, see
-    mbs.dirdyn._nonfinite_index), so a non-finite number is blamed on the hook and
-    the entry that produced it (w.fault), not on the state it spoils a step later."""
+    The NaN guard checks the accelerations (and the reactions at imposed coordinates)
+    where they are computed, in every RK4 stage: a non-finite hook output (driven
+    motion, point, link or joint forces) always reaches them, and stays in w for
+    mbs.dirdyn.fault_detail to name the hook and the entry. One sum per array: see
+    mbs.dirdyn._nonfinite_index."""
     _load_state(w, y)
     hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    if _check_driven(w, t):
-        return FAULT_DRIVEN
     _set_driven(w)
     if _close_loops(w) < 0:
         return 2
@@ -168,21 +168,15 @@ def _evaluate(t, y, ydot, w):
     _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
-        if _check_point_forces(w, t):
-            return FAULT_F
         _apply_point_forces(w)
     if w.flags[F_LINK]:
         _link_kinematics(w)
         hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
-        if _check_output(w, FAULT_FL, w.Fl, t):
-            return FAULT_FL
         _apply_link_forces(w)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
-    if _check_output(w, FAULT_QQ, w.Qq, t):
-        return FAULT_QQ
     if not _solve_accelerations(w):
         return 3
-    if _check_output(w, FAULT_QDD, w.qdd, t):
+    if _check_dynamics(w, t):
         return FAULT_QDD
     hook_derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
     if _check_output(w, FAULT_UXD, w.uxd, t):

@@ -166,8 +166,9 @@ def _combine(method, y, K, dt):
 # compiled evaluation and loop
 # ---------------------------------------------------------------------------------------
 # Fault codes of the NaN guard: which hook output (or which computed quantity) was the
-# first non-finite one. w.fault = [code, index, t, value] says where: the index is into
-# the array named by FAULTS[code] (F: point * 6 + component; driven: kind * n_driven + k).
+# first non-finite one. w.fault = [code, index, t, value] says where the loop found it
+# (FAULT_STATE: index into y; FAULT_QDD: joint, + nq for Qc; FAULT_UXD: user state);
+# fault_detail then names the hook output it came from (FAULT_QQ ... FAULT_DRIVEN).
 FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
 
 
@@ -198,32 +199,24 @@ def _nonfinite_index(a):
 
 
 @njit(cache=True, inline="always")
-def _nonfinite_index2(a):
-    """As _nonfinite_index for a 2-D array; the index is row * ncols + col."""
-    s = 0.0
-    for i in range(a.shape[0]):
-        for j in range(a.shape[1]):
-            s += a[i, j]
-    if math.isfinite(s):
-        return -1
-    for i in range(a.shape[0]):
-        for j in range(a.shape[1]):
-            if not math.isfinite(a[i, j]):
-                return i * a.shape[1] + j
-    return -1
-
-
-@njit(cache=True, inline="always")
-def _check_driven(w, t):
-    """0, or FAULT_DRIVEN if the driven_joints hook wrote a non-finite qc, qdc or qddc."""
-    nd = w.idrv.shape[0]
-    if nd == 0:
+def _check_dynamics(w, t):
+    """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
+    locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
+    k = _nonfinite_index(w.qdd)
+    if k >= 0:
+        return _fault(w, FAULT_QDD, k, t, w.qdd[k])
+    nc = w.ic.shape[0]
+    if nc == 0:
         return 0
-    for kind in range(3):
-        a = w.qc if kind == 0 else (w.qdc if kind == 1 else w.qddc)
-        k = _nonfinite_index(a)
-        if k >= 0:
-            return _fault(w, FAULT_DRIVEN, kind * nd + k, t, a[k])
+    s = 0.0
+    for k in range(nc):
+        s += w.Qc[w.ic[k]]
+    if math.isfinite(s):
+        return 0
+    for k in range(nc):
+        i = w.ic[k]
+        if not math.isfinite(w.Qc[i]):
+            return _fault(w, FAULT_QDD, w.q.shape[0] + i, t, w.Qc[i])
     return 0
 
 
@@ -234,14 +227,6 @@ def _check_output(w, code, a, t):
     if k < 0:
         return 0
     return _fault(w, code, k, t, a[k])
-
-
-@njit(cache=True, inline="always")
-def _check_point_forces(w, t):
-    k = _nonfinite_index2(w.F)
-    if k < 0:
-        return 0
-    return _fault(w, FAULT_F, k, t, w.F[k // 6, k % 6])
 
 
 @njit(cache=True, inline="always")
@@ -310,8 +295,7 @@ from numba import njit
 from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
                         _apply_point_forces, _clear_forces, _combine, _first_nonfinite,
                         _load_state, _set_driven, _stage_input, _store_derivative,
-                        FAULT_DRIVEN, FAULT_F, FAULT_FL, FAULT_QDD, FAULT_QQ, FAULT_UXD,
-                        _check_driven, _check_output, _check_point_forces)
+                        FAULT_QDD, FAULT_UXD, _check_dynamics, _check_output)
 from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
 '''
 
@@ -398,6 +382,7 @@ def loop_module(eq, hooks: Hooks):
     return module
 
 
+PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
 COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_solve_accelerations")
 
 
@@ -409,6 +394,8 @@ def python_loop(mod, hooks: Hooks):
     exec(compile(mod.__loader__.get_source(mod.__name__).replace("from numba import njit\n", ""),
                  mod.__file__, "exec"), namespace)
     namespace.update({name: getattr(mod, name) for name in COMPILED_PIECES})
+    # the checks as Python: each compiled call would unbox all of w (tens of arrays)
+    namespace.update({name: globals()[name].py_func for name in PYTHON_CHECKS})
     namespace.update({f"hook_{k}": f for k, f in hooks.resolved().items()})
     return types.SimpleNamespace(**{k: namespace[k] for k in ("_run_steps", "_post_step",
                                                               "_evaluate", "_record")})
@@ -614,8 +601,8 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     data.t = t_stop
     if integrator in ("rk4", "euler"):
         data.t_origin, data.step = t_origin, step0 + steps
+    status, detail = fault_detail(eq, w, status)
     what = STATUS.get(status, f"status {status}")
-    detail = fault_detail(eq, w, status)
     info.update(stop_reason=what + (f": {detail}" if detail else ""), t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
                 user_final=w.user.tolist() if w.user.size < 10000 else None,
@@ -693,37 +680,58 @@ FAULT_NAMES = {FAULT_QQ: "joint_forces", FAULT_F: "ext_forces", FAULT_FL: "link_
 POINT_COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 
 
-def fault_detail(eq, w, status) -> str:
-    """What the NaN guard found (hook output and coordinate), or why M is singular."""
+def _blame(eq, w):
+    """(fault code, entry, value) of the first non-finite hook output left in w by the
+    failing evaluation, in the order they are written, or None."""
+    for kind, arr in (("qc", w.qc), ("qdc", w.qdc), ("qddc", w.qddc)):
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size:
+            return FAULT_DRIVEN, f"{kind}[{eq.joints[w.idrv[bad[0]]]}]", arr[bad[0]]
+    if w.flags[F_EXT]:
+        on_bodies = w.point_body >= 0  # forces at ground points act on nothing
+        bad = np.argwhere(~np.isfinite(w.F) & on_bodies[:, None])
+        if bad.size:
+            k, j = bad[0]
+            return FAULT_F, f"F[{eq.points[k]}, {POINT_COMPONENTS[j]}]", w.F[k, j]
+    if w.flags[F_LINK]:
+        bad = np.flatnonzero(~np.isfinite(w.Fl))
+        if bad.size:
+            return FAULT_FL, f"Fl[{eq.meta['links'][bad[0]][0]}]", w.Fl[bad[0]]
+    bad = np.flatnonzero(~np.isfinite(w.Qq))
+    if bad.size:
+        return FAULT_QQ, f"Qq[{eq.joints[bad[0]]}]", w.Qq[bad[0]]
+    return None
+
+
+def fault_detail(eq, w, status):
+    """(status, text): what the NaN guard found, refined to the hook output and the
+    coordinate it came from, or why M is singular. status is unchanged unless a hook
+    output is to blame (then FAULT_QQ, FAULT_F, FAULT_FL or FAULT_DRIVEN)."""
     code, index, t, value = int(w.fault[0]), int(w.fault[1]), float(w.fault[2]), float(w.fault[3])
+    blamed = _blame(eq, w) if status in (2, 3, FAULT_QDD) else None
+    if blamed:  # a non-finite hook output spoilt the loop closure, M or qdd
+        refined, entry, bad = blamed
+        at = f" at t={t:.6g} s" if status == FAULT_QDD else ""
+        return refined, f"{FAULT_NAMES[refined]} wrote {entry} = {bad}{at}"
     if status == 3:
-        return (_singular_detail(eq, w.q)
-                or "no aligned joint axes found: check the masses and inertias")
+        return status, (_singular_detail(eq, w.q)
+                        or "no aligned joint axes found: check the masses and inertias")
     if status < 10 or code != status:
-        return ""
+        return status, ""
     if code == FAULT_QDD:
+        n = eq.nq
+        what = f"qdd[{eq.joints[index]}]" if index < n else f"Qc[{eq.joints[index - n]}]"
         why = _singular_detail(eq, w.q)
-        return (f"the dynamics gave qdd[{eq.joints[index]}] = {value} at t={t:.6g} s from finite "
-                "forces" + (f" ({why})" if why else ""))
+        return status, (f"the dynamics gave {what} = {value} at t={t:.6g} s from finite forces"
+                        + (f" ({why})" if why else ""))
     if code == FAULT_STATE:
         nu = w.iu.shape[0]
         if index < 2 * nu:
             name = ("q" if index < nu else "qd") + f"[{eq.joints[w.iu[index % nu]]}]"
         else:
             name = f"ux[{index - 2 * nu}]"
-        return f"{name} = {value} at t={t:.6g} s"
-    if code == FAULT_QQ:
-        entry = f"Qq[{eq.joints[index]}]"
-    elif code == FAULT_F:
-        entry = f"F[{eq.points[index // 6]}, {POINT_COMPONENTS[index % 6]}]"
-    elif code == FAULT_FL:
-        entry = f"Fl[{eq.meta['links'][index][0]}]"
-    elif code == FAULT_UXD:
-        entry = f"uxd[{index}]"
-    else:
-        nd = w.idrv.shape[0]
-        entry = f"{('qc', 'qdc', 'qddc')[index // nd]}[{eq.joints[w.idrv[index % nd]]}]"
-    return f"{FAULT_NAMES[code]} wrote {entry} = {value} at t={t:.6g} s"
+        return status, f"{name} = {value} at t={t:.6g} s"
+    return status, f"derivatives wrote uxd[{index}] = {value} at t={t:.6g} s"
 
 
 def _singular_detail(eq, q) -> str:
