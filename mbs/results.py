@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import functools
 import math
 import os
 import platform
@@ -125,7 +126,9 @@ def split_channels(block: np.ndarray, widths: dict) -> dict:
     return out
 
 
+@functools.lru_cache(maxsize=None)
 def git_revision() -> str | None:
+    """HEAD of the source tree (asked once per process: it is recorded in every Run)."""
     try:
         root = Path(__file__).resolve().parent.parent
         rev = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
