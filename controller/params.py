@@ -394,14 +394,17 @@ LIMIT_FIELDS = ("ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up")
 
 
 def check_config_values(config) -> None:
-    """Raise ParameterError naming every ControllerConfig field that is not a number of
-    its type, is NaN, or is infinite outside the soft-limit bounds (LIMIT_FIELDS)."""
+    """Raise ParameterError naming every numeric (or bool) ControllerConfig field that is
+    not a number of its type, is NaN, or is infinite outside the soft-limit bounds
+    (LIMIT_FIELDS)."""
     errors = []
     for f in fields(config):
         v = getattr(config, f.name)
         if f.type in ("bool", bool):
             if not isinstance(v, (bool, np.bool_)):
                 errors.append(f"{f.name}: expected true/false, got {v!r}")
+            continue
+        if f.type not in ("float", "int", float, int):  # named options are checked where used
             continue
         if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
             errors.append(f"{f.name}: not a number ({v!r})")

@@ -513,24 +513,20 @@ class Model:
 
 
 # ---- types of a JSON description (Model.from_dict) -----------------------------------
-# field: (JSON type, required); "number" excludes true/false, "vector3" is 3 numbers,
-# "tensor3" a 3x3 nested list or 6 numbers, "name" a string, "name?" a string or null
-_MODEL_FIELDS = {"name": ("name", True), "gravity": ("vector3", False),
-                 "freeze_locked": ("bool", False), "bodies": ("list", False),
-                 "points": ("list", False), "links": ("list", False),
-                 "constraints": ("list", False)}
-_ITEM_FIELDS = {
-    "bodies": {"name": ("name", True), "parent": ("name", False), "anchor": ("vector3", False),
-               "joints": ("list", False), "mass": ("number", False), "com": ("vector3", False),
-               "inertia": ("tensor3", False)},
-    "joints": {"name": ("name", True), "type": ("name", True), "nature": ("name", False),
-               "q0": ("number", False), "qd0": ("number", False)},
-    "points": {"name": ("name", True), "body": ("name", True), "position": ("vector3", False)},
-    "links": {"name": ("name", True), "point1": ("name", True), "point2": ("name", True)},
-    "constraints": {"name": ("name", True), "kind": ("name", True), "point1": ("name", True),
-                    "point2": ("name?", False), "length": ("number", False),
-                    "position": ("vector3", False)},
-}
+# The JSON type of each field follows its dataclass annotation ("float" -> a number,
+# not true/false; "str | None" -> a string or null; "np.ndarray" -> 3 numbers, or for
+# an inertia a 3x3 list or 6 numbers); required fields are those without a default.
+_KIND_OF_ANNOTATION = {"float": "number", "bool": "bool", "str": "name", "str | None": "name?",
+                       "list": "list", "np.ndarray": "vector3"}
+
+
+def _schema(cls) -> dict:
+    from dataclasses import MISSING, fields
+    out = {}
+    for f in fields(cls):
+        kind = "tensor3" if f.name == "inertia" else _KIND_OF_ANNOTATION.get(str(f.type), "any")
+        out[f.name] = (kind, f.default is MISSING and f.default_factory is MISSING)
+    return out
 
 
 def _is_number(v) -> bool:
@@ -538,6 +534,8 @@ def _is_number(v) -> bool:
 
 
 def _type_ok(kind, v) -> bool:
+    if kind == "any":
+        return True
     if kind == "number":
         return _is_number(v)
     if kind == "bool":
@@ -582,13 +580,17 @@ def _check_fields(obj, fields, where, source):
 def check_description_types(d, source="model description"):
     """Raise ModelError naming the first field of `d` (a Model.to_dict() form, e.g. read
     from JSON) whose JSON type is wrong: "bodies[2] ('thigh').mass must be a number"."""
-    _check_fields(d, _MODEL_FIELDS, "model", source)
-    for group in ("bodies", "points", "links", "constraints"):
+    groups = {"bodies": Body, "points": Point, "links": Link, "constraints": Constraint}
+    _check_fields(d, _schema(Model), "model", source)
+    for group, cls in groups.items():
         for i, item in enumerate(d.get(group, [])):
-            label = f"{group}[{i}]" + (f" ('{item['name']}')" if isinstance(item, dict)
-                                       and isinstance(item.get("name"), str) else "")
-            _check_fields(item, _ITEM_FIELDS[group], label, source)
+            label = f"{group}[{i}]" + _quoted_name(item)
+            _check_fields(item, _schema(cls), label, source)
             for k, joint in enumerate(item.get("joints", []) if group == "bodies" else []):
-                jl = f"{label}.joints[{k}]" + (f" ('{joint['name']}')" if isinstance(joint, dict)
-                                               and isinstance(joint.get("name"), str) else "")
-                _check_fields(joint, _ITEM_FIELDS["joints"], jl, source)
+                _check_fields(joint, _schema(Joint), f"{label}.joints[{k}]" + _quoted_name(joint),
+                              source)
+
+
+def _quoted_name(item) -> str:
+    name = item.get("name") if isinstance(item, dict) else None
+    return f" ('{name}')" if isinstance(name, str) else ""

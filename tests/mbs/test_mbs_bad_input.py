@@ -217,8 +217,10 @@ def test_model_json_wrong_types_name_the_field(tmp_path_factory, data):
     old = holder[key]
     value = data.draw(WRONG)
     same_type = (type(value) is type(old) and not isinstance(value, (list, dict))) or (
-        value is None and key == "point2")
-    if same_type or (isinstance(old, float) and type(value) is int):
+        value is None and key in ("point1", "point2", "joint", "master"))
+    empty_list = value == [] and key in ("bodies", "joints", "points", "links", "constraints",
+                                         "unphysical_ok")
+    if same_type or empty_list or (isinstance(old, float) and type(value) is int):
         return
     holder[key] = value
     file = tmp_path_factory.mktemp("json") / "m.json"
