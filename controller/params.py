@@ -388,6 +388,10 @@ class ControllerConfig:
         return cls(**{k: float(v) if k in LIMIT_FIELDS and v in ("Infinity", "-Infinity") else v
                       for k, v in d.items()})
 
+    def replace(self, **changes) -> "ControllerConfig":
+        """A copy with some fields changed (unknown names: ParameterError)."""
+        return ControllerConfig.from_dict({**self.to_dict(), **changes})
+
 
 #: soft-limit bounds [rad] that may be infinite (-inf / +inf: no limit on that side)
 LIMIT_FIELDS = ("ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up")
@@ -416,10 +420,6 @@ def check_config_values(config) -> None:
             errors.append(f"{f.name}: expected an integer, got {v!r}")
     if errors:
         raise ParameterError("ControllerConfig: " + "; ".join(errors))
-
-    def replace(self, **changes) -> "ControllerConfig":
-        """A copy with some fields changed (unknown names: ParameterError)."""
-        return ControllerConfig.from_dict({**self.to_dict(), **changes})
 
 
 def gh2010_config(**changes) -> ControllerConfig:
