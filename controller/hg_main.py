@@ -18,7 +18,8 @@ Order of one period (report s.3.1.1 list, appendix A):
  3. stance flags from the foot forces (delayed by stance_delay, GH2010's 10 ms, or
     not), double-support flags (report's lower-force rule or GH2010's latch); delayed
     signals are read (the load from the foot forces low-passed by load_tau); the
-    stimulations from the rule set's rules (controller.reflexes: coman2013, gh2010);
+    stimulations from the rule set's rules (controller.reflexes: coman2013, gh2010),
+    unless state[S_OPEN_LOOP] is set (then the caller's state[S_STIM_RAW:] are kept);
  4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
     held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
  5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
@@ -87,7 +88,12 @@ S_VL = S_INV_LSLACK + N_LANES     # scratch: v_max l_opt [m/s]
 S_N_MUS = S_VL + N_LANES          # number of lanes (16), written by reset (see lower_steps)
 S_GRF_F = S_N_MUS + 1             # load signal per leg: foot force low-passed by load_tau [N]
 S_DL_MTU = S_GRF_F + 2            # l_mtu rate over the sub-steps (lmtu_interp) [m/s]
-S_DELAY = S_DL_MTU + N_LANES      # delay lines: N_DSIG x N_DELAY_BUF
+# 0 (after reset): stimulations from the reflex rules; 1: the reflex rules are skipped
+# and the raw stimulations state[S_STIM_RAW + i] set by the caller are applied (muscles
+# running without reflexes: the report's Hill-muscle tests, s.7.1, and the start of the
+# walk-initiation test before "we start Hartmut Geyer's muscle-reflex model", s.7.2.1)
+S_OPEN_LOOP = S_DL_MTU + N_LANES
+S_DELAY = S_OPEN_LOOP + 1         # delay lines: N_DSIG x N_DELAY_BUF
 N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
 
 _U32 = 4294967296  # 2^32
@@ -384,6 +390,8 @@ def step(inputs, state, params, out):
         stance = state[S_STANCE + leg]
         if stance > 0.0:
             state[S_LEAN_TO + leg] = theta_d - p[P_THETA_REF]
+        if state[S_OPEN_LOOP] != 0.0:
+            continue
         dphik = knee_overextension(delay_read(state, S_DELAY, b + D_PHIK, k, nM),
                                    delay_read(state, S_DELAY, b + D_DPHIK, k, nM),
                                    p[P_PHI_KNEE_OFF])
@@ -476,6 +484,22 @@ def step(inputs, state, params, out):
                 tau = -lim
         out[j] = tau
     state[S_K] = k + 1
+
+
+@_jit
+def set_open_loop(state, stim):
+    """Skip the reflex rules from the next period on and apply the raw stimulations
+    ``stim`` (N_MUSCLES, index leg*7 + muscle; noise and the [0.01, 1] clip still
+    apply). See S_OPEN_LOOP."""
+    state[S_OPEN_LOOP] = 1.0
+    for i in range(N_MUSCLES):
+        state[S_STIM_RAW + i] = stim[i]
+
+
+@_jit
+def set_reflexes(state):
+    """Stimulations from the reflex rules again from the next period on."""
+    state[S_OPEN_LOOP] = 0.0
 
 
 @_jit

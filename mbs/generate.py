@@ -15,14 +15,16 @@ from .manifest import MANIFEST
 from .model import Model, ModelError, check_model_name
 from .symbolic import generate
 
+GENERATED_EXTENSIONS = ("py", "json", "ll")  # files of a generated model folder
+
 
 def _diff(files: dict, folder: Path) -> list[str]:
     """Names of files that differ from (or are missing in, or extra in) folder."""
     bad = [n for n, text in files.items()
            if not (folder / n).exists() or (folder / n).read_text() != text]
     if folder.exists():
-        bad += [p.name for p in folder.glob("*.py") if p.name not in files]
-        bad += [p.name for p in folder.glob("*.json") if p.name not in files]
+        bad += [p.name for ext in GENERATED_EXTENSIONS for p in folder.glob(f"*.{ext}")
+                if p.name not in files]
     return sorted(set(bad))
 
 
@@ -38,9 +40,10 @@ def _write_package(folder: Path, files: dict) -> None:
         if not folder.is_dir() or not _is_generated_folder(folder):
             raise ModelError(f"{folder} exists and is not a generated model folder: choose "
                              "another --name or --out (nothing was deleted)")
-        for old in list(folder.glob("*.py")) + list(folder.glob("*.json")):
-            if old.name not in files:
-                old.unlink()
+        for ext in GENERATED_EXTENSIONS:
+            for old in folder.glob(f"*.{ext}"):
+                if old.name not in files:
+                    old.unlink()
     folder.mkdir(parents=True, exist_ok=True)
     for name, text in files.items():
         path = folder / name

@@ -1,6 +1,7 @@
 """Model -> generated Python package of numba functions + metadata.json."""
 from __future__ import annotations
 
+import hashlib
 import json
 import time
 from pathlib import Path
@@ -12,6 +13,7 @@ from ..manifest import MANIFEST, manifest_text
 from .codegen import Function, emit
 from .dynamics import Builder
 from .expressions import ZERO, Recorder, dot, sub
+from .llvm_writer import WRITER_VERSION, kernel_ir
 from .tree import Tree, identifier
 
 FORMAT_VERSION = 1
@@ -31,14 +33,12 @@ def mass_matrix(tree: Tree) -> Function:
     b, rec = _builder(tree)
     fn = Function("mass_matrix", ["q", "params", "M"],
                   "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
-    fn.prelude.append("M[:, :] = 0.0")
+    fn.zero.append("M")
     for (i, j), expr in b.crba().items():
         sym = rec(expr, f"M_{i}_{j}")
         if sym != ZERO:
             fn.store(f"M[{i}, {j}]", sym)
-    fn.postlude += ["for i in range(M.shape[0]):",
-                    "    for j in range(i):",
-                    "        M[j, i] = M[i, j]"]
+    fn.mirror = "M"
     return fn
 
 
@@ -76,7 +76,7 @@ def sensors(tree: Tree, jacobian=True) -> Function:
                       "    P, V, OM: (npt, 3) position, velocity, angular velocity; R: (npt, 3, 3) body axes\n"
                       "    (x_inertial = R x_body, the transpose of Robotran's R); J: (npt, 6, nq) with\n"
                       "    (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).", rec)
-        fn.prelude += ["J[:, :, :] = 0.0"]
+        fn.zero.append("J")
     else:
         fn = Function("point_kinematics", ["q", "qd", "params", "P", "R", "V", "OM"],
                       "Position, orientation, velocity and angular velocity of every named point\n"
@@ -114,7 +114,7 @@ def link_kinematics(tree: Tree) -> Function:
     b, rec = _builder(tree)
     fn = Function("link_kinematics", ["q", "qd", "params", "Z", "Zd", "JZ"],
                   "Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2).", rec)
-    fn.prelude.append("JZ[:, :] = 0.0")
+    fn.zero.append("JZ")
     links = tree.model.links
     pts = _point_pairs(b, tree, [n for l in links for n in (l.point1, l.point2)])
     for k, link in enumerate(links):
@@ -142,7 +142,7 @@ def constraints(tree: Tree) -> Function:
                   "    distance: h = (|P2 - P1|^2 - length^2) / 2; fixed: h = P1 - position.", rec)
     # coupling: h = q_joint - ratio q_master - offset (mbs.model.Constraint); not in the
     # docstring, so that models without couplings keep their generated text
-    fn.prelude.append("Jh[:, :] = 0.0")
+    fn.zero.append("Jh")
     cons = tree.model.constraints
     pts = iter(_point_pairs(b, tree, [n for c in cons for n in c.points]))
     column = {node.name: node.index for node in tree.nodes}
@@ -191,7 +191,32 @@ FUNCTIONS = {
 }
 
 
-def metadata(model: Model, tree: Tree, ops: dict) -> dict:
+def array_shapes(tree: Tree) -> dict:
+    """Shape of every argument array of the generated functions, by argument name."""
+    nq, nb, npt = tree.nq, len(tree.bodies), len(tree.points)
+    nl = len(tree.model.links)
+    nh = sum(c.n_equations for c in tree.model.constraints)
+    vec = (nq,)
+    return {"q": vec, "qd": vec, "qdd": vec, "params": (len(tree.params.names),),
+            "frc": (nb, 3), "trq": (nb, 3), "M": (nq, nq), "c": vec, "Q": vec,
+            "P": (npt, 3), "R": (npt, 3, 3), "V": (npt, 3), "OM": (npt, 3),
+            "J": (npt, 6, nq), "JdQd": (npt, 6), "Z": (nl,), "Zd": (nl,), "JZ": (nl, nq),
+            "h": (nh,), "Jh": (nh, nq), "jdqd": (nh,)}
+
+
+_PLACEHOLDER = "mbs.kernel.symbol"
+
+
+def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
+    """(symbol, IR text) of fn's LLVM kernel; the symbol ends with a digest of the IR, so
+    that two different kernels never share a name in one process."""
+    text = kernel_ir(fn, _PLACEHOLDER)
+    digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+    symbol = f"mbs_{identifier(model.name)}_{fn.name}_{digest}"
+    return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
+
+
+def metadata(model: Model, tree: Tree, ops: dict, kernels: dict) -> dict:
     coords = [model.joint(n.name) for n in tree.nodes]
     pindex = {n: i for i, n in enumerate(tree.params.names)}
     meta = {
@@ -220,6 +245,7 @@ def metadata(model: Model, tree: Tree, ops: dict) -> dict:
         "param_values": tree.params.values,
         "structural_zeros": tree.params.structural_zeros,
         "operations": ops,
+        "kernels": kernels,
     }
     if model.constraints and all(c.kind == "coupling" for c in model.constraints):
         # the coupled joints (URDF mimic joints) are the natural dependent coordinates
@@ -240,11 +266,40 @@ from numba import njit
 '''
 
 
+KERNELS_HEADER = '''"""LLVM kernels of '{name}': the functions of this package compiled from the .ll files
+beside this one (one straight-line function each, written by mbs.symbolic.llvm_writer,
+version {writer}), bit-identical to the Python source of the same name.
+
+Generated by `python -m mbs.generate` (mbs.symbolic, format {fmt}) from model '{name}',
+description sha256 {hash}. Do not edit: regenerate instead.
+"""
+from numba import njit
+
+from mbs.kernels import declare
+
+'''
+
+
+def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
+    """Text of kernels.py: one njit wrapper per kernel (callable from Python and njit code;
+    numba caches it with the kernel's machine code inside)."""
+    text = KERNELS_HEADER.format(name=model.name, writer=WRITER_VERSION, fmt=FORMAT_VERSION,
+                                 hash=model.description_hash())
+    for name, k in kernels.items():
+        text += f"_{name} = declare(__file__, {name!r}, {k['symbol']!r})\n"
+    for name, k in kernels.items():
+        args = ", ".join(k["args"])
+        text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
+                 f"    _{name}(({args},))\n")
+    return text
+
+
 def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
     """Write the package for `model` into out_dir; return {file name: text}."""
     t0 = time.perf_counter()
     tree = Tree(model)
-    files, ops, timings = {}, {}, {}
+    shapes = array_shapes(tree)
+    files, ops, timings, kernels, docs = {}, {}, {}, {}, {}
     for name, build in FUNCTIONS.items():
         if name == "link_kinematics" and not model.links:
             continue
@@ -252,11 +307,16 @@ def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
             continue
         t = time.perf_counter()
         fn = build(tree)
+        fn.shapes = {a: shapes[a] for a in fn.args}
         text = emit(fn)
         ops[name] = fn.ops
         header = HEADER.format(title=f"{name} of '{model.name}'", fmt=FORMAT_VERSION,
                                name=model.name, hash=model.description_hash())
         files[f"{name}.py"] = header + "\n" + text
+        symbol, files[f"{name}.ll"] = llvm_kernel(model, fn)
+        kernels[name] = {"symbol": symbol, "args": fn.args,
+                         "shapes": [list(fn.shapes[a]) for a in fn.args]}
+        docs[name] = fn.doc
         timings[name] = time.perf_counter() - t
     names = sorted(ops)
     init = HEADER.format(title=f"Generated equations of '{model.name}'", fmt=FORMAT_VERSION,
@@ -264,7 +324,8 @@ def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
     init += "".join(f"from .{n} import {n}  # noqa: F401\n" for n in names)
     init += f"\nDESCRIPTION_HASH = {model.description_hash()!r}\nFUNCTIONS = {tuple(names)!r}\n"
     files["__init__.py"] = init
-    files["metadata.json"] = json.dumps(metadata(model, tree, ops), indent=1) + "\n"
+    files["kernels.py"] = kernels_module(model, kernels, docs)
+    files["metadata.json"] = json.dumps(metadata(model, tree, ops, kernels), indent=1) + "\n"
     files["model.json"] = json.dumps(model.to_dict(), indent=1) + "\n"
     files[MANIFEST] = manifest_text(files)  # checked at load (mbs.manifest)
     if out_dir is not None:
