@@ -294,9 +294,9 @@ def run_walk(data, hooks, meta, t_end, dt=5e-4, out=None, record_dt=0.002):
     """Simulate a walk set up by :func:`walk` (or :func:`coman_model.human.walk_human`)
     and summarise it: returns (run, summary). With ``out``, writes the run folder and
     ``summary.json``. A diverging simulation keeps its record (the summary says so)."""
-    import json
     from pathlib import Path
     from mbs.dirdyn import SimulationError, simulate
+    from mbs.results import write_json
     save_every = max(1, int(round(record_dt / dt)))
     diverged = None
     try:
@@ -307,8 +307,7 @@ def run_walk(data, hooks, meta, t_end, dt=5e-4, out=None, record_dt=0.002):
         run = exc.result
         if run is None or len(run.t) == 0:
             raise
-        if out is not None:
-            run.save(out)
+        # simulate has written the run folder up to the failure
     s = summarize(run)
     m = run.meta
     stopped = m["stop_reason"] == "stop condition"
@@ -326,6 +325,5 @@ def run_walk(data, hooks, meta, t_end, dt=5e-4, out=None, record_dt=0.002):
              diverged=diverged,
              t_stop=m["t_stop"], stop_reason=m["stop_reason"], wall_time=m["wall_time"])
     if out is not None:
-        (Path(out) / "summary.json").write_text(json.dumps(
-            {k: v for k, v in s.items() if k != "strike_times"}, indent=2) + "\n")
+        write_json(Path(out) / "summary.json", {k: v for k, v in s.items() if k != "strike_times"})
     return run, s

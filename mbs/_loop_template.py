@@ -152,7 +152,13 @@ def _solve_accelerations(w):
 
 @njit(cache=True, inline="always", _nrt=False)
 def _evaluate(t, y, ydot, w):
-    """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok)."""
+    """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok).
+
+    The NaN guard checks the accelerations (and the reactions at imposed coordinates)
+    where they are computed, in every RK4 stage: a non-finite hook output (driven
+    motion, point, link or joint forces) always reaches them, and stays in w for
+    mbs.dirdyn.fault_detail to name the hook and the entry. One sum per array: see
+    mbs.dirdyn._nonfinite_index."""
     _load_state(w, y)
     hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
     _set_driven(w)
@@ -170,7 +176,11 @@ def _evaluate(t, y, ydot, w):
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
     if not _solve_accelerations(w):
         return 3
+    if _check_dynamics(w, t):
+        return FAULT_QDD
     hook_derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
+    if _check_output(w, FAULT_UXD, w.uxd, t):
+        return FAULT_UXD
     _store_derivative(w, ydot)
     return 0
 
@@ -221,7 +231,7 @@ def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage,
             status = _evaluate(tj, stage, K[j], w)
             if j == 0:
                 if status == 0:
-                    status = _first_nonfinite(w, y)
+                    status = _first_nonfinite(w, y, t)
                 if status != 0:
                     return status, s
                 if step % save_every == 0:

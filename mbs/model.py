@@ -39,6 +39,16 @@ class ModelError(ValueError):
     """An invalid model description. The message names the offending item."""
 
 
+def check_model_name(name) -> str:
+    """A model name is a Python identifier: it names the generated package and its
+    folder, so it may not be a path ('..', 'a/b') or hold spaces or dots."""
+    if not isinstance(name, str) or not name.isidentifier() or name.startswith("__"):
+        raise ModelError(f"model name {name!r} must be a Python identifier (letters, digits, "
+                         "underscores; not starting with a digit or '__'): it names the "
+                         "generated package and folder")
+    return name
+
+
 def _vec(value, n, what):
     arr = np.array(value, dtype=float).reshape(-1)
     if arr.size != n:
@@ -464,7 +474,10 @@ class Model:
         return out
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Model":
+    def from_dict(cls, d: dict, source="model description") -> "Model":
+        """A Model from its to_dict() form. ModelError names the first field of the wrong
+        type (JSON types: numbers, strings, true/false, lists), e.g. bodies[2].mass."""
+        check_description_types(d, source)
         try:
             return cls(
                 name=d["name"], gravity=d.get("gravity", [0, 0, -9.81]),
@@ -483,12 +496,101 @@ class Model:
     @classmethod
     def load(cls, path) -> "Model":
         try:
-            data = json.loads(Path(path).read_text())
+            data = json.loads(Path(path).read_bytes().decode("utf-8"))
+        except OSError as exc:
+            raise ModelError(f"{path}: cannot read the model file ({exc.strerror or exc})") from exc
+        except UnicodeDecodeError as exc:
+            raise ModelError(f"{path}: not a text (UTF-8 JSON) file: {exc.reason} at byte "
+                             f"{exc.start}") from exc
         except json.JSONDecodeError as exc:
             raise ModelError(f"{path}: not valid JSON ({exc})") from exc
-        return cls.from_dict(data)
+        return cls.from_dict(data, source=str(path))
 
     def description_hash(self) -> str:
         """SHA-256 of the canonical JSON description (what the generated code was made from)."""
         text = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
+
+
+# ---- types of a JSON description (Model.from_dict) -----------------------------------
+# The JSON type of each field follows its dataclass annotation ("float" -> a number,
+# not true/false; "str | None" -> a string or null; "np.ndarray" -> 3 numbers, or for
+# an inertia a 3x3 list or 6 numbers); required fields are those without a default.
+_KIND_OF_ANNOTATION = {"float": "number", "bool": "bool", "str": "name", "str | None": "name?",
+                       "list": "list", "np.ndarray": "vector3"}
+
+
+def _schema(cls) -> dict:
+    from dataclasses import MISSING, fields
+    out = {}
+    for f in fields(cls):
+        kind = "tensor3" if f.name == "inertia" else _KIND_OF_ANNOTATION.get(str(f.type), "any")
+        out[f.name] = (kind, f.default is MISSING and f.default_factory is MISSING)
+    return out
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _type_ok(kind, v) -> bool:
+    if kind == "any":
+        return True
+    if kind == "number":
+        return _is_number(v)
+    if kind == "bool":
+        return isinstance(v, bool)
+    if kind == "name":
+        return isinstance(v, str)
+    if kind == "name?":
+        return v is None or isinstance(v, str)
+    if kind == "list":
+        return isinstance(v, list)
+    if kind == "vector3":
+        return isinstance(v, list) and len(v) == 3 and all(map(_is_number, v))
+    if kind == "tensor3":
+        flat = [x for row in v for x in (row if isinstance(row, list) else [row])] \
+            if isinstance(v, list) else None
+        return flat is not None and len(flat) in (6, 9) and all(map(_is_number, flat)) and (
+            len(flat) == 6 or (len(v) == 3 and all(isinstance(r, list) and len(r) == 3 for r in v)))
+    raise AssertionError(kind)
+
+
+_EXPECTED = {"number": "a number", "bool": "true or false", "name": "a string",
+             "name?": "a string or null", "list": "a list", "vector3": "a list of 3 numbers",
+             "tensor3": "a 3x3 list of numbers or 6 numbers"}
+
+
+def _check_fields(obj, fields, where, source):
+    if not isinstance(obj, dict):
+        raise ModelError(f"{source}: malformed model description: {where} must be an object, got {type(obj).__name__}")
+    unknown = sorted(set(obj) - set(fields))
+    if unknown:
+        raise ModelError(f"{source}: malformed model description: {where} has unknown field(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(fields)})")
+    for key, (kind, required) in fields.items():
+        if key not in obj:
+            if required:
+                raise ModelError(f"{source}: malformed model description: {where} has no '{key}'")
+            continue
+        if not _type_ok(kind, obj[key]):
+            raise ModelError(f"{source}: malformed model description: {where}.{key} must be {_EXPECTED[kind]}, got {obj[key]!r}")
+
+
+def check_description_types(d, source="model description"):
+    """Raise ModelError naming the first field of `d` (a Model.to_dict() form, e.g. read
+    from JSON) whose JSON type is wrong: "bodies[2] ('thigh').mass must be a number"."""
+    groups = {"bodies": Body, "points": Point, "links": Link, "constraints": Constraint}
+    _check_fields(d, _schema(Model), "model", source)
+    for group, cls in groups.items():
+        for i, item in enumerate(d.get(group, [])):
+            label = f"{group}[{i}]" + _quoted_name(item)
+            _check_fields(item, _schema(cls), label, source)
+            for k, joint in enumerate(item.get("joints", []) if group == "bodies" else []):
+                _check_fields(joint, _schema(Joint), f"{label}.joints[{k}]" + _quoted_name(joint),
+                              source)
+
+
+def _quoted_name(item) -> str:
+    name = item.get("name") if isinstance(item, dict) else None
+    return f" ('{name}')" if isinstance(name, str) else ""

@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from mbs.results import load_run  # noqa: E402
+from mbs.results import RunFolderError, load_run  # noqa: E402
 
 
 def _label(run):
@@ -151,11 +151,12 @@ def main(argv=None):
                     help="overlay this run (simulation or runtime log) in thin black")
     ap.add_argument("--joints", default=None, help="comma-separated joints to show (default: all, up to 12)")
     args = ap.parse_args(argv)
-    for d in [args.run_dir] + ([args.compare] if args.compare else []):
-        if not (Path(d) / "data.npz").exists():
-            ap.error(f"{d} is not a run folder (no data.npz)")
     joints = args.joints.split(",") if args.joints else None
-    print(plot_run(args.run_dir, args.output, compare=args.compare, joints=joints))
+    try:
+        print(plot_run(args.run_dir, args.output, compare=args.compare, joints=joints))
+    except RunFolderError as exc:  # names the missing, truncated or malformed file
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 

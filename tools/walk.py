@@ -23,7 +23,7 @@ reports "fell at t = ..." and still writes the plots; the exit status is 0 eithe
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -261,6 +261,7 @@ def main(argv=None):
     import controller
     from coman_model.walking import walk, run_walk
     from mbs.dirdyn import SimulationError
+    from mbs.results import RunFolderError
 
     reflex = None
     if args.params:
@@ -269,9 +270,11 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
-    ratio = 1e-3 / args.dt
-    if args.dt <= 0 or abs(ratio - round(ratio)) > 1e-9:
-        ap.error("--dt must divide the 1 ms controller period (e.g. 5e-4, 2.5e-4, 1e-3)")
+    if not (math.isfinite(args.dt) and args.dt > 0) or abs(1e-3 / args.dt - round(1e-3 / args.dt)) > 1e-9:
+        ap.error(f"--dt {args.dt}: must be > 0 and divide the 1 ms controller period "
+                 "(e.g. 5e-4, 2.5e-4, 1e-3)")
+    if not (math.isfinite(args.t_end) and args.t_end >= args.dt):
+        ap.error(f"--t-end {args.t_end}: must be a finite time of at least one step (--dt {args.dt})")
     out = Path(args.out)
     wall = time.perf_counter()
     data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,
@@ -282,7 +285,13 @@ def main(argv=None):
           f"{args.params or 'Table 5.2'} (first run compiles for 1-3 min)", flush=True)
     try:
         run, s = run_walk(data, hooks, meta, args.t_end, dt=args.dt, out=out)
-    except SimulationError as exc:
+    except RunFolderError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt as exc:  # simulate wrote the record before re-raising
+        print(f"interrupted: {' '.join(getattr(exc, '__notes__', []))}", file=sys.stderr)
+        return 130
+    except SimulationError as exc:  # diverged before the first record
         print(f"error: {exc}", file=sys.stderr)
         return 2
     m = run.meta
