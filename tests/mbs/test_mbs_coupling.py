@@ -57,7 +57,9 @@ def test_coupling_rows(case):
         assert_close(h, hr, what="h vs reference")
         assert_close(Jh, Jr, what="Jh vs reference")
         assert_close(jd, jdr, what="jdqd vs reference")
-        J_fd = np.array(fd_columns(lambda x: eq.constraints(x, qd)[0], q, eq.nq)).T
+        # nq columns of length nh; reshape keeps (nh, 0) for a tree without coordinates
+        J_fd = np.array(fd_columns(lambda x: eq.constraints(x, qd)[0], q, eq.nq)).reshape(
+            eq.nq, eq.nh).T
         assert_close(Jh, J_fd, rtol=FD_TOL, atol=fd_atol(h), what="Jh vs FD of h")
         jd_fd = fd_along(lambda x: eq.constraints(x, qd)[1], q, qd) @ qd
         assert_close(jd, jd_fd, rtol=FD_TOL, atol=fd_atol(Jh * np.abs(qd).sum()),
