@@ -15,7 +15,7 @@ Three groups of numbers live here:
 :func:`build_params` turns (1)+(2)+(3) into the flat float64 ``params`` array read
 by the compiled controller; its index layout is given by the ``P_*`` constants.
 
-Sources (keys of ``/work/shared/spec/geyer_reflex.md``): [GM] Geyer's 2006 mechanics
+Sources (keys of the project's Geyer spec notes): [GM] Geyer's 2006 mechanics
 init script, [GC] Geyer's control init, [SLX] the GH2010 Simulink model, [CO] the
 C++ CoMan muscle layer; "report" is the 2013 CoMan report (seed 000).
 """

@@ -188,6 +188,17 @@ def ankle_knee_stance(ds, f_sol, f_gas, ta_len, f_vas, dphik, L_c, p):
 
 
 @_jit
+def hip_swing(f_ham, f_glu, l_hfl, l_ham, lean_to, p):
+    """Swing HAM, GLU, HFL, the same in both rule sets: HAM = S0 + G_HAM F_HAM, GLU = S0
+    + G_GLU F_GLU, HFL = S0 + k_lean (theta - theta_ref)_TO + G_HFL [l_HFL - l_off]+ -
+    G_HAM_HFL [l_HAM - l_off,HAM]+."""
+    return (p[P_S0_HAM] + p[P_G_HAM] * f_ham,
+            p[P_S0_GLU] + p[P_G_GLU] * f_glu,
+            p[P_S0_HFL] + p[P_K_LEAN] * lean_to + p[P_G_HFL] * pos(l_hfl - p[P_L_OFF_HFL])
+            - p[P_G_HAM_HFL] * pos(l_ham - p[P_L_OFF_HAM]))
+
+
+@_jit
 def leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
                     l_hfl, l_ham, grf_ipsi, grf_contra, theta, dtheta, lean_to, p):
     """Unclipped stimulations (SOL, TA, GAS, VAS, HAM, GLU, HFL) of one leg.
@@ -215,11 +226,7 @@ def leg_stimulation(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, f_glu,
         s_ta = p[P_S0_TA] + ta_len
         s_gas = p[P_S0_GAS]
         s_vas = p[P_S0_VAS]
-        s_ham = p[P_S0_HAM] + p[P_G_HAM] * f_ham
-        s_glu = p[P_S0_GLU] + p[P_G_GLU] * f_glu
-        s_hfl = (p[P_S0_HFL] + p[P_K_LEAN] * lean_to
-                 + p[P_G_HFL] * pos(l_hfl - p[P_L_OFF_HFL])
-                 - p[P_G_HAM_HFL] * pos(l_ham - p[P_L_OFF_HAM]))
+        s_ham, s_glu, s_hfl = hip_swing(f_ham, f_glu, l_hfl, l_ham, lean_to, p)
     return s_sol, s_ta, s_gas, s_vas, s_ham, s_glu, s_hfl
 
 
@@ -264,11 +271,7 @@ def leg_stimulation_gh2010(stance, ds, f_sol, f_gas, l_ta, f_vas, dphik, f_ham, 
         s_ta = p[P_S0_TA] + ta_len
         s_gas = p[P_S0_GAS]
         s_vas = 0.0
-        s_ham = p[P_S0_HAM] + p[P_G_HAM] * f_ham
-        s_glu = p[P_S0_GLU] + p[P_G_GLU] * f_glu
-        s_hfl = (p[P_S0_HFL] + p[P_K_LEAN] * lean_to
-                 + p[P_G_HFL] * pos(l_hfl - p[P_L_OFF_HFL])
-                 - p[P_G_HAM_HFL] * pos(l_ham - p[P_L_OFF_HAM]))
+        s_ham, s_glu, s_hfl = hip_swing(f_ham, f_glu, l_hfl, l_ham, lean_to, p)
     return s_sol, s_ta, s_gas, s_vas, s_ham, s_glu, s_hfl
 
 
