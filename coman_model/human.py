@@ -7,7 +7,7 @@ Why it lives here: it is built from exactly the pieces of the CoMan runs (an
 hooks, the controller interface of :mod:`coman_model.interface`), so a walk of the human
 and a walk of the CoMan differ only in the model and its numbers. That is what makes it a
 validation of the engine and the controller, and what the bridge study (human -> CoMan,
-:func:`bridge_model`) needs. ``mbs`` stays robot-agnostic and ``controller`` stays free of
+:func:`bridge_walk`) needs. ``mbs`` stays robot-agnostic and ``controller`` stays free of
 mechanics; the model is registered as ``human_walker`` in ``pyproject.toml``.
 
 The model (planar, 7 segments, 9 coordinates, all lengths and masses [GM]):
@@ -336,7 +336,7 @@ def coman_segments():
     joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
                    foot=origin["RFootmot"][2])
 
-    def composite(names, pivot_z):
+    def composite(names):
         ms = np.array([bodies[n].mass for n in names])
         cs = np.array([origin[n] + rot[n] @ bodies[n].com for n in names])
         mass = ms.sum()
@@ -348,15 +348,15 @@ def coman_segments():
     thigh_len = joint_z["thigh"] - joint_z["shank"]
     shank_len = joint_z["shank"] - joint_z["foot"]
     for key, length in (("thigh", thigh_len), ("shank", shank_len)):
-        mass, com, iyy = composite(groups[key], joint_z[key])
+        mass, com, iyy = composite(groups[key])
         lower = joint_z[key] - length
         out[key] = dict(length=length, mass=mass, com_from_lower=com[2] - lower, inertia=iyy)
-    mass, com, iyy = composite(groups["foot"], joint_z["foot"])
+    mass, com, iyy = composite(groups["foot"])
     s = (thigh_len + shank_len)  # the CoMan's leg length, Geyer's foot scaled by it
     out["foot"] = dict(length=FOOT["length"] * s, ball_to_com=FOOT["ball_to_com"] * s,
                        ball_to_ankle=FOOT["ball_to_ankle"] * s, mass=mass, inertia=iyy)
     upper = [b.name for b in m.bodies if b.name not in leg_bodies]
-    mass, com, iyy = composite(upper, 0.0)
+    mass, com, iyy = composite(upper)
     # the HAT's CoM height above the hip axis (its 1.6 cm horizontal offset, the report's
     # 3.77 deg virtual-trunk correction, belongs to the CoMan step of the bridge)
     out["hat"] = dict(length=HAT["length"] * s, mass=mass,
