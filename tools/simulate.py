@@ -33,12 +33,11 @@ def human_walk(args):
     from coman_model import human
     from coman_model.walking import run_walk
     from mbs.dirdyn import SimulationError
-    from walk import write_walk_plots  # tools/
+    from walk import walk_time_error, write_walk_plots  # tools/
     dt = human.DT if args.dt is None else args.dt
-    ratio = 1e-3 / dt
-    if not dt > 0 or abs(ratio - round(ratio)) > 1e-9:
-        print("error: --dt must divide the 1 ms controller period (e.g. 2.5e-4, 1e-4, 5e-4)",
-              file=sys.stderr)
+    problem = walk_time_error(dt, args.t_end)
+    if problem:
+        print(f"error: {problem}", file=sys.stderr)
         return 2
     reflex = None
     if args.params:

@@ -217,6 +217,17 @@ def _knee(eq, q, side, hip):
     return hip + THIGH * np.array([-np.sin(a), -np.cos(a)])
 
 
+def walk_time_error(dt, t_end):
+    """The message for a bad --dt / --t-end of a walk, or None: dt must be finite, > 0 and
+    divide the 1 ms controller period; t_end finite and at least one step."""
+    if not (math.isfinite(dt) and dt > 0) or abs(1e-3 / dt - round(1e-3 / dt)) > 1e-9:
+        return (f"--dt {dt}: must be > 0 and divide the 1 ms controller period "
+                "(e.g. 5e-4, 2.5e-4, 1e-4)")
+    if not (math.isfinite(t_end) and t_end >= dt):
+        return f"--t-end {t_end}: must be a finite time of at least one step (--dt {dt})"
+    return None
+
+
 def write_walk_plots(run, out, summary, eq=None):
     """The walk plots of a run into folder `out`: overview, torques, muscles, stick
     figures and the generic run plot (tools/plot_run.py). Returns their paths."""
@@ -270,11 +281,9 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
-    if not (math.isfinite(args.dt) and args.dt > 0) or abs(1e-3 / args.dt - round(1e-3 / args.dt)) > 1e-9:
-        ap.error(f"--dt {args.dt}: must be > 0 and divide the 1 ms controller period "
-                 "(e.g. 5e-4, 2.5e-4, 1e-3)")
-    if not (math.isfinite(args.t_end) and args.t_end >= args.dt):
-        ap.error(f"--t-end {args.t_end}: must be a finite time of at least one step (--dt {args.dt})")
+    problem = walk_time_error(args.dt, args.t_end)
+    if problem:
+        ap.error(problem)
     out = Path(args.out)
     wall = time.perf_counter()
     data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,

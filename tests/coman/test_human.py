@@ -181,6 +181,11 @@ def test_human_walk_cli(tmp_path):
                         "--params", str(bad), "--out", str(tmp_path / "x")],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "missing parameters" in r.stderr
+    for opt, val in (("--dt", "inf"), ("--dt", "3e-4"), ("--t-end", "nan")):
+        r = subprocess.run([sys.executable, str(ROOT / "tools" / "simulate.py"), "human-walk",
+                            opt, val, "--out", str(tmp_path / "y")],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2 and opt in r.stderr, (opt, val, r.stderr)
 
 
 @pytest.mark.slow
