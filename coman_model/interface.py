@@ -104,6 +104,7 @@ _S_ACT = _hg.S_ACT
 _S_F_MTU = _hg.S_F_MTU
 _S_STANCE = _hg.S_STANCE
 _S_DS = _hg.S_DS
+_S_L_CE = _hg.S_L_CE
 
 
 def channels(n_act, n_cont):
@@ -111,10 +112,17 @@ def channels(n_act, n_cont):
     ``tau_ref_robot`` (6, robot convention, RHip..LAnk), ``stim``, ``act``, ``f_mtu``
     (14 each, index leg*7 + muscle, muscles controller.params.MUSCLE_NAMES, leg 0
     right), ``stance`` (2), ``ds`` (2, finishing stance in double support),
-    ``ctrl_in`` (N_IN, controller.io layout), ``ctrl_out`` (6, paper convention)."""
+    ``ctrl_in`` (N_IN, controller.io layout), ``ctrl_out`` (6, paper convention); then
+    the muscle channels under their full names: ``stimulation``, ``activation`` (the
+    same values as ``stim``, ``act``, kept under both names: the optimizer and older
+    records use the short ones), ``l_ce`` [m], ``muscle_force`` [N] (14 each, the MTU
+    force F_se, same values as ``f_mtu``), and ``trunk_angle`` (1, trunk pitch
+    q[FB_R2] (+ q[WaistSag]) [rad], forward +, the controller's sensor)."""
     ch = dict(plant.channels(n_act, n_cont))
     ch.update(tau_ref_robot=6, stim=N_MUSCLES, act=N_MUSCLES, f_mtu=N_MUSCLES, stance=2, ds=2,
               ctrl_in=N_IN, ctrl_out=N_OUT)
+    ch.update(stimulation=N_MUSCLES, activation=N_MUSCLES, l_ce=N_MUSCLES,
+              muscle_force=N_MUSCLES, trunk_angle=1)
     return ch
 
 
@@ -147,6 +155,23 @@ def setup_user(user, eq, params, seed=0, hold_t=-1.0):
 
 
 @njit(cache=True)
+def trunk_pitch(q, qd, user):
+    """(pitch [rad], rate [rad/s]) of the trunk: q[FB_R2] (+ q[WaistSag] in 3D), the
+    simulated IMU (see the module docstring for the sign)."""
+    theta = 0.0
+    dtheta = 0.0
+    ip = int(user[C_IPITCH])
+    if ip >= 0:
+        theta += q[ip]
+        dtheta += qd[ip]
+    iw = int(user[C_IWAIST])
+    if iw >= 0:
+        theta += q[iw]
+        dtheta += qd[iw]
+    return theta, dtheta
+
+
+@njit(cache=True)
 def read_sensors(q, qd, ux, user, sensors):
     """The robot's sensors (controller.io SEN_* layout) from the plant state: sagittal
     joint angles and rates (q indices user[C_IQ + j]), SEA spring torques, the foot
@@ -158,16 +183,7 @@ def read_sensors(q, qd, ux, user, sensors):
         sensors[SEN_QD + j] = qd[i]
         sensors[SEN_TAU + j] = sea.measured_torque(user, ACT0 + int(user[C_IACT + j]) * ACT_W,
                                                    q, ux)
-    theta = 0.0
-    dtheta = 0.0
-    ip = int(user[C_IPITCH])
-    if ip >= 0:
-        theta += q[ip]
-        dtheta += qd[ip]
-    iw = int(user[C_IWAIST])
-    if iw >= 0:
-        theta += q[iw]
-        dtheta += qd[iw]
+    theta, dtheta = trunk_pitch(q, qd, user)
     sensors[SEN_GRF] = user[U_GRF]
     sensors[SEN_GRF + 1] = user[U_GRF + 1]
     sensors[SEN_PITCH] = theta
@@ -237,6 +253,14 @@ def record_walk(t, q, qd, ux, user, row):
     b += N_IN
     for i in range(N_OUT):
         row[b + i] = user[O0 + i]
+    b += N_OUT
+    for i in range(N_MUSCLES):
+        row[b + i] = user[S0 + _S_STIM + i]
+        row[b + N_MUSCLES + i] = user[S0 + _S_ACT + i]
+        row[b + 2 * N_MUSCLES + i] = user[S0 + _S_L_CE + i]
+        row[b + 3 * N_MUSCLES + i] = user[S0 + _S_F_MTU + i]
+    b += 4 * N_MUSCLES
+    row[b] = trunk_pitch(q, qd, user)[0]
 
 
 @njit(cache=True)

@@ -54,7 +54,7 @@ from numba import njit
 
 
 #: the coman_model modules with numba-compiled (cached) functions
-COMPILED_MODULES = ("ground", "plant", "sea", "interface", "perturb")
+COMPILED_MODULES = ("ground", "plant", "sea", "interface", "perturb", "experiments")
 
 
 def _drop_stale_numba_cache() -> None:
