@@ -10,6 +10,12 @@ stimulations scripted instead of computed by the reflex rules.
 * :func:`hfl_push` (s.7.1.3): HFL held at its maximum (``hold`` = 25 s) while
   horizontal pushes (:func:`push`: start, duration, force, point) act on the left leg.
 
+The robot hangs in the air (report s.7.1): by default the ground is switched off (no
+contact points), because the model's sole clearance when hung (2 cm,
+``variants.SKY_CLEARANCE`` [EST]) is less than the toe drop of the relaxed ankles: with
+every stimulation at 0.01 the ankles settle about 8 deg plantar-flexed and the toes brush
+the ground (measured: up to 16 N per foot in hfl-ramp). ``ground=True`` keeps it.
+
 Each returns ``(data, hooks, meta)`` for :func:`mbs.dirdyn.simulate`. The set-up is the
 walk's (:func:`coman_model.walking.walk` with ``start="hang"`` on ``coman_skywalker``):
 the same SEA torque loops, the same controller call through
@@ -301,9 +307,11 @@ def hold_joints(user, eq, joints):
 
 
 def skywalker_muscles(name, trapezoids, pushes=(), seed=0, noise=False, controller_dt=1e-3,
-                      muscle_dt=5e-5, reflex=None, config=None, t_end=None, held=()):
+                      muscle_dt=5e-5, reflex=None, config=None, t_end=None, held=(),
+                      ground=False):
     """(data, hooks, meta) of a scripted-stimulation run on the hung SkyWalker (see the
-    module docstring). held: sagittal joints held at home (:func:`hold_joints`).
+    module docstring). held: sagittal joints held at home (:func:`hold_joints`);
+    ground: keep the ground contacts (default off: hung in the air).
     meta['experiment'] records the profile, the pushes, the rates, the held joints and
     the suggested t_end (the last trapezoid's end plus the report's 5 s at rest)."""
     from .walking import walk
@@ -317,8 +325,13 @@ def skywalker_muscles(name, trapezoids, pushes=(), seed=0, noise=False, controll
     user = np.concatenate([hooks.user, np.zeros(EXP_W)])
     fill_block(user, data.eq, times, stim, list(pushes))
     hold_joints(user, data.eq, held)
+    channels = hooks.channels
+    if not ground:  # no contact points: the record has no contact_slide columns either
+        user[plant.U_NCONT] = 0
+        channels = {k: w for k, w in interface.channels(int(user[plant.U_NACT]), 0).items()
+                    if w > 0}
     hooks = replace(hooks, user=user, controller=scripted_controller,
-                    ext_forces=pushes_ext_forces)
+                    ext_forces=pushes_ext_forces, channels=channels)
     end = max([p.t_stop for p in trapezoids] + [p["t_start"] + p["duration"] for p in pushes]
               + [0.0])
     meta.update(scenario=name, experiment=dict(
@@ -326,6 +339,7 @@ def skywalker_muscles(name, trapezoids, pushes=(), seed=0, noise=False, controll
         profile_times=times.tolist(), profile_stimulation=stim.tolist(),
         pushes=list(pushes), controller_dt=cfg.dt, muscle_dt=cfg.dt / cfg.n_lower,
         n_lower=cfg.n_lower, noise=bool(noise), seed=int(seed), held_joints=list(held),
+        ground=bool(ground),
         t_end=float(t_end) if t_end is not None else end + GAP))
     return data, hooks, meta
 

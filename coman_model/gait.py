@@ -74,6 +74,12 @@ def _resample(y, a, b, n=101):
     return np.interp(np.linspace(0.0, 1.0, n), x, seg)
 
 
+def resample_cycles(y, cyc, n=101):
+    """(len(cyc), n) array: y (one value per record) over each cycle (i_strike,
+    i_next_strike, ...) of `cyc` resampled to n points of 0..100 % of the cycle."""
+    return np.array([_resample(y, c[0], c[1], n) for c in cyc]).reshape(len(cyc), n)
+
+
 def grf_humps(run, leg=0, t_from=2.0, skip=0.1, **kw):
     """Per stance of `leg` after t_from: (first hump, trough, second hump) of the vertical
     force [N]: the maxima over (skip, 50 %] and [50 %, 100 - skip) of the stance, and the
@@ -168,7 +174,7 @@ def mean_cycle(run, cyc, leg=0):
         series[f"act_{name}"] = act[:, 7 * leg + m]
     out = {}
     for k, y in series.items():
-        rs = np.array([_resample(y, a, b) for a, b, _ in cyc])
+        rs = resample_cycles(y, cyc)
         out[k] = rs.mean(axis=0)
         out[f"{k}_sd"] = rs.std(axis=0)
     out["stance_percent"] = float(np.mean([100 * (s.i_off - a) / (b - a) for a, b, s in cyc]))

@@ -1,13 +1,31 @@
-"""Plot a CoMan run folder: waist height (or trunk pitch), vertical GRF per foot, joint
-angles, SEA torques and their references.
+"""Plot a CoMan run folder: an overview, or the report's kinds of figure.
 
     python tools/plot_run.py RUN_DIR [-o PNG] [--compare OTHER_RUN_DIR] [--joints J1,J2,..]
+    python tools/plot_run.py RUN_DIR --figure lce muscle-force torques [--leg left]
+                             [--compare OTHER_RUN_DIR] [--out DIR]
+    python tools/plot_run.py RUN_DIR --figure all --out DIR
+
+Without --figure: one overview (waist height or trunk pitch, vertical GRF per foot, joint
+angles, SEA torques and their references) into RUN_DIR/plot.png (or -o). With --figure,
+one PNG per figure, DIR/<name>.png (DIR default RUN_DIR):
+
+  lce            CE lengths l_CE of the 7 muscles of each leg (report fig. 3.7)
+  muscle-force   MTU forces of the 7 muscles of each leg (fig. 3.8-3.10)
+  waist          waist height and the fall threshold (fig. 5.4)
+  torques        sagittal joint torques (SEA spring) beside the controller's references
+                 (black dashed) (fig. 5.5, 7.9, 7.21, 7.22)
+  joint-angles   sagittal joint angles (fig. 7.7)
+  foot-forces    vertical force under each foot, stance shaded (fig. 7.20)
+  gait-phases    stance / swing / double support of each leg over time
+  gait-cycle     walks: mean +- sd over strides of the joint angles and torques,
+                 normalised to the gait cycle (strike to strike, from the foot forces)
 
 Reads simulation runs (tools/simulate.py, tools/walk.py) and robot runtime logs
 (python -m controller.runtime --log DIR) alike: both are mbs.results run folders.
-``--compare`` overlays a second run (thin black lines, matched by joint name), as the
-report compares simulation and robot (figures 7.8, 7.10, 7.20-7.25). Never re-simulates.
-Default output: RUN_DIR/plot.png.
+``--compare`` overlays a second run (thin black or grey lines, matched by joint name), as
+the report compares simulation and robot (figures 7.8, 7.10, 7.20-7.25); it refuses two
+simulations of different models (a robot log compares with any CoMan model). Never
+re-simulates.
 """
 from __future__ import annotations
 
@@ -26,7 +44,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from mbs.results import RunFolderError, load_run  # noqa: E402
 
 
-def _label(run):
+def run_label(run):
     m = run.meta
     if m.get("scenario") == "runtime":
         return f"robot runtime ({m.get('robot_address', ['?'])[0]})"
@@ -62,19 +80,46 @@ def series(run):
     return out
 
 
+class CompareError(ValueError):
+    """--compare of two runs that cannot be compared (different models)."""
+
+
+def check_comparable(run, other, run_dir="RUN", other_dir="RUN2"):
+    """CompareError unless `run` and `other` are of the same model (name and description
+    hash); a robot runtime log (model 'robot') compares with any CoMan model."""
+    ma, mb = run.meta.get("model"), other.meta.get("model")
+    if "robot" in (ma, mb):
+        sim = mb if ma == "robot" else ma
+        if sim == "robot" or str(sim).startswith("coman"):
+            return
+        raise CompareError(f"--compare: {run_dir} is model {ma!r} and {other_dir} is model "
+                           f"{mb!r}: a robot log compares only with a CoMan model")
+    if ma != mb:
+        raise CompareError(f"--compare: {run_dir} is a run of model {ma!r} and {other_dir} of "
+                           f"model {mb!r}; runs of different models are not compared "
+                           "(their joints, channels and scales differ)")
+    ha, hb = run.meta.get("description_hash"), other.meta.get("description_hash")
+    if ha and hb and ha != hb:
+        raise CompareError(f"--compare: {run_dir} and {other_dir} are both model {ma!r} but "
+                           f"of different descriptions (hash {ha[:12]} vs {hb[:12]}); "
+                           "regenerate and re-run one of them")
+
+
 def plot_run(run_dir, png=None, max_joints=12, compare=None, joints=None):
     run = load_run(run_dir)
     meta = run.meta
     other = load_run(compare) if compare else None
+    if other is not None:
+        check_comparable(run, other, run_dir, compare)
     a, b = series(run), (series(other) if other is not None else None)
     png = Path(png) if png else Path(run_dir) / "plot.png"
     fig, axes = plt.subplots(4, 1, figsize=(10, 11), sharex=True)
-    title = _label(run)
+    title = run_label(run)
     if "total_mass" in meta:
         title += f", {meta['total_mass']:.2f} kg"
     title += f" - {meta.get('stop_reason', '')}"
     if other is not None:
-        title += f"\nthin black: {_label(other)}"
+        title += f"\nthin black: {run_label(other)}"
     fig.suptitle(title)
     t = a["t"]
 
@@ -144,17 +189,40 @@ def plot_run(run_dir, png=None, max_joints=12, compare=None, joints=None):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    import run_figures  # tools/
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                 epilog="\n\n".join(__doc__.split("\n\n")[1:3]),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
-    ap.add_argument("-o", "--output", default=None, help="PNG file (default RUN_DIR/plot.png)")
+    ap.add_argument("-o", "--output", default=None, help="overview PNG file (default RUN_DIR/plot.png)")
     ap.add_argument("--compare", default=None, metavar="RUN_DIR",
-                    help="overlay this run (simulation or runtime log) in thin black")
-    ap.add_argument("--joints", default=None, help="comma-separated joints to show (default: all, up to 12)")
+                    help="overlay this run (simulation or runtime log) in thin black / grey")
+    ap.add_argument("--joints", default=None, help="overview: comma-separated joints to show (default: all, up to 12)")
+    ap.add_argument("--figure", nargs="+", default=None, metavar="NAME",
+                    choices=list(run_figures.FIGURES) + ["all"],
+                    help=f"report figures to write ({', '.join(run_figures.FIGURES)}, or all)")
+    ap.add_argument("--leg", choices=["right", "left", "both"], default="both",
+                    help="--figure: the leg(s) to show (default both)")
+    ap.add_argument("--out", default=None, metavar="DIR",
+                    help="--figure: folder of the PNGs (default RUN_DIR)")
     args = ap.parse_args(argv)
     joints = args.joints.split(",") if args.joints else None
     try:
-        print(plot_run(args.run_dir, args.output, compare=args.compare, joints=joints))
-    except RunFolderError as exc:  # names the missing, truncated or malformed file
+        if args.figure:
+            every = "all" in args.figure
+            names = list(run_figures.FIGURES) if every else args.figure
+            legs = ("right", "left") if args.leg == "both" else (args.leg,)
+            skipped = [] if every else None  # 'all': the figures this run can give
+            for png in run_figures.write_figures(args.run_dir, names, args.out or args.run_dir,
+                                                 compare=args.compare, legs=legs,
+                                                 skipped=skipped):
+                print(png)
+            for name, why in skipped or ():
+                print(f"skipped {name}: {why}", file=sys.stderr)
+        else:
+            print(plot_run(args.run_dir, args.output, compare=args.compare, joints=joints))
+    except (RunFolderError, CompareError, run_figures.FigureError) as exc:
+        # names the missing, truncated or malformed file, the channel, or both models
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0

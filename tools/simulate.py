@@ -67,7 +67,7 @@ def experiment(args):
             return 2
     kw = dict(rest=args.rest_time, ramp=args.ramp_time, seed=args.seed, noise=args.noise,
               controller_dt=args.controller_dt, muscle_dt=args.muscle_dt, config=cfg,
-              held=[j for j in (args.held_joints or "").split(",") if j])
+              held=[j for j in (args.held_joints or "").split(",") if j], ground=args.with_ground)
     if args.plateau_time is not None:
         kw["hold"] = args.plateau_time
     if args.scenario == "muscle-sweep":
@@ -207,6 +207,9 @@ def main(argv=None):
     exp.add_argument("--held-joints", default=None, metavar="J1,J2",
                      help="sagittal joints held at home by their motor position loop, e.g. "
                           "LAnkSag,RAnkSag (the real robot's ankles held by friction, report 7.1.1)")
+    exp.add_argument("--with-ground", action="store_true",
+                     help="keep the ground under the hung robot (default: hung in the air; the "
+                          "relaxed toes would brush the ground, see coman_model.experiments)")
     exp.add_argument("--noise", action="store_true",
                      help="the report's 5 %% stimulation noise (default off: scripted stimulations)")
     human.add_argument("--no-noise", action="store_true",
