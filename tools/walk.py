@@ -146,22 +146,14 @@ def plot_muscles(run, png):
     plt.close(fig)
 
 
-_STICK = (("hip_centre", "trunk_com"), ("r_hip", "r_knee"), ("r_knee", "r_ankle"),
-          ("r_ankle", "r_heel"), ("r_heel", "r_ball"), ("r_ball", "r_ankle"),
-          ("l_hip", "l_knee"), ("l_knee", "l_ankle"), ("l_ankle", "l_heel"),
-          ("l_heel", "l_ball"), ("l_ball", "l_ankle"))
-
-
 def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
     """Snapshot strip: n_frames postures evenly spaced in time, each drawn in its own
     slot (shifted so its waist sits at slot centre; label: t and the real waist x), and
-    a second panel with every posture at its true x."""
+    a second panel with every posture at its true x (coman_model.stick_figure bones)."""
     import mbs
+    from coman_model.stick_figure import GROUP_COLORS, figure_points, segments
     eq = eq or mbs.load(run.meta["model"])
-    knee_points = all(f"{s}_knee" in eq.points for s in "rl")  # the human has them
-    names = {p for seg in _STICK for p in seg}
-    if not knee_points:
-        names -= {"r_knee", "l_knee"}
+    bones = [b for b in segments(eq) if b[2] != "rope"]
     t = run.t
     if len(t) == 0:
         return
@@ -172,20 +164,13 @@ def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
     fig, (ax, axt) = plt.subplots(2, 1, figsize=(15, 6.5),
                                   gridspec_kw=dict(height_ratios=(1.0, 1.0)))
     for n, i in enumerate(idx):
-        q = run.q[i]
-        S = eq.all_sensors(q, np.zeros(eq.nq))
-        P = {p: S["P"][eq.point_index(p)][[0, 2]] for p in names}
-        for side in "rl":  # the CoMan's knee is not a model point
-            if not knee_points:
-                P[f"{side}_knee"] = _knee(eq, q, side, P[f"{side}_hip"])
+        P = {k: v[[0, 2]] for k, v in figure_points(eq, run.q[i]).items()}
         x_w = P["hip_centre"][0]
         frac = n / max(1, len(idx) - 1)
         for axis, dx, alpha in ((ax, n * spacing - x_w, 1.0), (axt, 0.0, 0.3 + 0.7 * frac)):
-            for a, b in _STICK:
-                leg = 0 if a.startswith("r") else (1 if a.startswith("l") else None)
-                col = "k" if leg is None else LEG_COLORS[leg]
-                axis.plot([P[a][0] + dx, P[b][0] + dx], [P[a][1], P[b][1]], color=col,
-                          lw=1.5, alpha=alpha)
+            for a, b, group in bones:
+                axis.plot([P[a][0] + dx, P[b][0] + dx], [P[a][1], P[b][1]],
+                          color=GROUP_COLORS[group], lw=1.5, alpha=alpha)
         ax.plot([n * spacing - 0.2, n * spacing + 0.2], [0, 0], color="k", lw=0.8)
         ax.text(n * spacing, top - 0.12 * top, f"t={t[i]:.2f}\nx={x_w:.2f}", ha="center",
                 fontsize=7)
@@ -204,17 +189,6 @@ def plot_sticks(run, png, n_frames=14, eq=None, spacing=0.45):
     fig.tight_layout()
     fig.savefig(png, dpi=85)
     plt.close(fig)
-
-
-#: hip pitch axis -> knee axis [m] (coman_model.description: 0.1024 + 0.1234)
-THIGH = 0.1024 + 0.1234
-
-
-def _knee(eq, q, side, hip):
-    """Knee centre (x, z): the hip point moved down the thigh, whose pitch from the
-    vertical is FB_R2 + HipSag (all pitch axes along +y; + = thigh backward)."""
-    a = q[eq.joint_index("FB_R2")] + q[eq.joint_index(f"{side.upper()}HipSag")]
-    return hip + THIGH * np.array([-np.sin(a), -np.cos(a)])
 
 
 def walk_time_error(dt, t_end):
