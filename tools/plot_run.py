@@ -42,13 +42,8 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from mbs.results import RunFolderError, load_run  # noqa: E402
-
-
-def run_label(run):
-    m = run.meta
-    if m.get("scenario") == "runtime":
-        return f"robot runtime ({m.get('robot_address', ['?'])[0]})"
-    return f"{m.get('scenario') or 'run'}: {m.get('model', '?')}"
+import run_figures  # noqa: E402  (tools/, the script's folder)
+from run_figures import CompareError, check_comparable, run_label  # noqa: E402
 
 
 def _joints(run):
@@ -78,31 +73,6 @@ def series(run):
                 if "torque_ref" in run.channels and m.get("control") == "torque":
                     out["ref"][j] = run["torque_ref"][:, k]
     return out
-
-
-class CompareError(ValueError):
-    """--compare of two runs that cannot be compared (different models)."""
-
-
-def check_comparable(run, other, run_dir="RUN", other_dir="RUN2"):
-    """CompareError unless `run` and `other` are of the same model (name and description
-    hash); a robot runtime log (model 'robot') compares with any CoMan model."""
-    ma, mb = run.meta.get("model"), other.meta.get("model")
-    if "robot" in (ma, mb):
-        sim = mb if ma == "robot" else ma
-        if sim == "robot" or str(sim).startswith("coman"):
-            return
-        raise CompareError(f"--compare: {run_dir} is model {ma!r} and {other_dir} is model "
-                           f"{mb!r}: a robot log compares only with a CoMan model")
-    if ma != mb:
-        raise CompareError(f"--compare: {run_dir} is a run of model {ma!r} and {other_dir} of "
-                           f"model {mb!r}; runs of different models are not compared "
-                           "(their joints, channels and scales differ)")
-    ha, hb = run.meta.get("description_hash"), other.meta.get("description_hash")
-    if ha and hb and ha != hb:
-        raise CompareError(f"--compare: {run_dir} and {other_dir} are both model {ma!r} but "
-                           f"of different descriptions (hash {ha[:12]} vs {hb[:12]}); "
-                           "regenerate and re-run one of them")
 
 
 def plot_run(run_dir, png=None, max_joints=12, compare=None, joints=None):
@@ -189,7 +159,6 @@ def plot_run(run_dir, png=None, max_joints=12, compare=None, joints=None):
 
 
 def main(argv=None):
-    import run_figures  # tools/
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
                                  epilog="\n\n".join(__doc__.split("\n\n")[1:3]),
                                  formatter_class=argparse.RawDescriptionHelpFormatter)

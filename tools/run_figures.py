@@ -20,7 +20,6 @@ import numpy as np  # noqa: E402
 
 from controller.params import MUSCLE_NAMES  # noqa: E402
 from mbs.results import load_run  # noqa: E402
-from plot_run import check_comparable, run_label  # noqa: E402  (tools/)
 
 LEGS = ("right", "left")
 SAGITTAL = ("Hip", "Knee", "Ank")
@@ -33,6 +32,39 @@ MUSCLE_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple",
 ALIASES = {"stimulation": "stim", "activation": "act", "muscle_force": "f_mtu"}
 #: the fall threshold of the design (report Table 5.1 waist height) when a run has none
 FALL_Z = 0.35
+
+
+def run_label(run):
+    """Short name of a run for titles: scenario and model, or the robot runtime."""
+    m = run.meta
+    if m.get("scenario") == "runtime":
+        return f"robot runtime ({m.get('robot_address', ['?'])[0]})"
+    return f"{m.get('scenario') or 'run'}: {m.get('model', '?')}"
+
+
+class CompareError(ValueError):
+    """--compare of two runs that cannot be compared (different models)."""
+
+
+def check_comparable(run, other, run_dir="RUN", other_dir="RUN2"):
+    """CompareError unless `run` and `other` are of the same model (name and description
+    hash); a robot runtime log (model 'robot') compares with any CoMan model."""
+    ma, mb = run.meta.get("model"), other.meta.get("model")
+    if "robot" in (ma, mb):
+        sim = mb if ma == "robot" else ma
+        if sim == "robot" or str(sim).startswith("coman"):
+            return
+        raise CompareError(f"--compare: {run_dir} is model {ma!r} and {other_dir} is model "
+                           f"{mb!r}: a robot log compares only with a CoMan model")
+    if ma != mb:
+        raise CompareError(f"--compare: {run_dir} is a run of model {ma!r} and {other_dir} of "
+                           f"model {mb!r}; runs of different models are not compared "
+                           "(their joints, channels and scales differ)")
+    ha, hb = run.meta.get("description_hash"), other.meta.get("description_hash")
+    if ha and hb and ha != hb:
+        raise CompareError(f"--compare: {run_dir} and {other_dir} are both model {ma!r} but "
+                           f"of different descriptions (hash {ha[:12]} vs {hb[:12]}); "
+                           "regenerate and re-run one of them")
 
 
 class FigureError(ValueError):
