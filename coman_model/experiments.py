@@ -177,10 +177,14 @@ def push(t_start, force, duration=1.0, point="l_ankle", lateral=0.0):
 def default_pushes(t_hold):
     """Report s.7.1.3 (figures 7.13-7.15: a hand pushes the raised left leg back, lets
     go, pushes again) as three pushes on the left ankle from t_hold [s], the start of
-    the HFL plateau [EST: the report gives no forces or times]: 15 N for 2 s after 5 s,
-    25 N for 1 s after 10 s, 10 N for 3 s after 15 s, all backwards."""
-    return [push(t_hold + 5.0, -15.0, 2.0), push(t_hold + 10.0, -25.0, 1.0),
-            push(t_hold + 15.0, -10.0, 3.0)]
+    the HFL plateau [EST: the report gives no forces or times]: 3 N for 1.5 s after 5 s,
+    5 N for 0.5 s after 10 s, 2 N for 2 s after 15 s, all backwards (along -x of the
+    world). A push on one leg also turns the hung robot about the vertical, the ropes'
+    softest and undamped mode (the rope constraints carry no friction): 6 N for 1.5 s
+    already swings it +-50 deg in yaw, and 15 N for 2 s yaws it past 60 deg, where the
+    rope constraints' Newton-Raphson fails (measured)."""
+    return [push(t_hold + 5.0, -3.0, 1.5), push(t_hold + 10.0, -5.0, 0.5),
+            push(t_hold + 15.0, -2.0, 2.0)]
 
 
 # ---- compiled hooks ------------------------------------------------------------------
