@@ -7,7 +7,8 @@
 
 Reads the recorded configurations q of a run (tools/simulate.py, tools/walk.py; never
 re-simulates) and draws the legs (red: right, blue: left), the trunk, the feet, the
-ground line and, for the SkyWalker, its two ropes (report s.7.1, fig. 7.1). A run with a
+ground line (dashed grey when the run had no ground contact) and, for the SkyWalker, its
+two ropes (report s.7.1, fig. 7.1). A run with a
 3D floating base (SkyWalker, 3D CoMan) is drawn from the side (x-z) and from the front
 (y-z); the GroundWalker from the side. Every frame shows the simulated time, the
 playback speed and the waist's forward speed.
@@ -59,6 +60,13 @@ def _writer_module(suffix):
     return mod
 
 
+def ground_style(run):
+    """Line style of the ground: solid, or dashed grey when the run had no ground contact
+    (the hung SkyWalker experiments, coman_model.experiments)."""
+    on = run.meta.get("experiment", {}).get("ground", True)
+    return dict(color="k", lw=1.0) if on else dict(color="0.6", lw=0.8, ls="--")
+
+
 class StickView:
     """The figure of one run: axes (side, and front for 3D), bone lines, text; draw(k)
     moves them to record row k."""
@@ -81,7 +89,7 @@ class StickView:
         self.half = 0.5 * max(0.9, self.top + 0.1)
         self.lines = []
         for ax, (axis, label) in zip(self.axes, self.views):
-            ax.axhline(0.0, color="k", lw=1.0)
+            ax.axhline(0.0, **ground_style(run))
             ax.set_aspect("equal")
             ax.set_xlabel(label, fontsize=9)
             ax.set_ylabel("z [m]", fontsize=9)
@@ -194,7 +202,7 @@ def write_snapshots(run_dir, out, n, t_from=None, t_to=None):
         for p, q_, g in bones:
             ax.plot([P[p][0], P[q_][0]], [P[p][2], P[q_][2]], color=GROUP_COLORS[g],
                     lw=1.8 if g != "rope" else 0.9)
-        ax.axhline(0.0, color="k", lw=0.8)
+        ax.axhline(0.0, **ground_style(run))
         ax.set_xlim(c - 0.35, c + 0.35)
         ax.set_aspect("equal")
         ax.set_xticks([])
