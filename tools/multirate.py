@@ -22,7 +22,6 @@ Markdown table. The run folders of the cases go to DIR/<case> with --keep-runs.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 

@@ -50,9 +50,8 @@ def experiment(args):
     """The SkyWalker muscle experiments (coman_model.experiments)."""
     import controller
     from coman_model import experiments
-    from mbs.dirdyn import SimulationError, check_time_arguments, simulate
+    from mbs.dirdyn import check_time_arguments, simulate
     from mbs.model import ModelError
-    from mbs.results import RunFolderError
     cfg = None
     if args.params:  # the muscle model's settings: a ControllerConfig object
         import json
@@ -94,19 +93,30 @@ def experiment(args):
     print(f"{args.scenario}: {experiments.MODEL}, t_end {t_end:g} s, physics dt {dt:g} s, "
           f"controller {e['controller_dt']:g} s, muscles {e['muscle_dt']:g} s "
           f"(the first run compiles for about a minute)", flush=True)
+    return run_and_report(args, lambda: simulate(data, hooks, t_end=t_end, dt=dt,
+                                                 save_every=save_every, out=args.out, meta=meta))
+
+
+def run_and_report(args, run_fn):
+    """Call run_fn() (it simulates and writes args.out, returns the Run), print the
+    outcome and, with --plot, the overview plot; returns the exit status (2: the
+    simulation failed, its record is in --out; 130: interrupted)."""
+    from mbs.dirdyn import SimulationError
+    from mbs.model import ModelError
+    from mbs.results import RunFolderError
     wall = time.perf_counter()
     try:
-        run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=save_every, out=args.out,
-                       meta=meta)
-    except (SimulationError, ModelError, RunFolderError) as exc:
+        run = run_fn()
+    except (SimulationError, ModelError, RunFolderError) as exc:  # the record is in --out
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt as exc:
         print(f"interrupted: {' '.join(getattr(exc, '__notes__', []))}", file=sys.stderr)
         return 130
     m = run.meta
-    print(f"{args.scenario}: t = {m['t_stop']:.3f} s, {m['stop_reason']}; loop "
-          f"{m['wall_time']:.2f} s, total {time.perf_counter() - wall:.2f} s -> {args.out}")
+    print(f"{args.scenario}: {m['model']} ({m['total_mass']:.3f} kg), t = {m['t_stop']:.3f} s, "
+          f"{m['stop_reason']}; loop {m['wall_time']:.2f} s, total {time.perf_counter() - wall:.2f} s "
+          f"-> {args.out}")
     if args.plot:
         from plot_run import plot_run  # noqa: E402  (tools/ is on sys.path as the script folder)
         print(f"plot: {plot_run(args.out)}")
@@ -249,27 +259,9 @@ def main(argv=None):
         if args.model is not None:
             ap.error("hang runs the SkyWalker; --model is for stand and drop")
         opts.update(ropes=args.ropes, hold=args.hold)
-    wall = time.perf_counter()
-    from mbs.dirdyn import SimulationError
-    from mbs.results import RunFolderError
-    try:
-        run = scenarios.run(args.scenario, args.t_end, out=args.out, dt=args.dt,
-                            save_every=args.save_every, **opts)
-    except (SimulationError, ModelError, RunFolderError) as exc:  # the record is in --out
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt as exc:
-        print(f"interrupted: {' '.join(getattr(exc, '__notes__', []))}", file=sys.stderr)
-        return 130
-    m = run.meta
-    print(f"{args.scenario}: {m['model']} ({m['total_mass']:.3f} kg), t = {m['t_stop']:.3f} s, "
-          f"{m['stop_reason']}; loop {m['wall_time']:.2f} s, total {time.perf_counter() - wall:.2f} s "
-          f"-> {args.out}")
-    if args.plot:
-        from plot_run import plot_run  # noqa: E402  (tools/ is on sys.path as the script folder)
-        png = plot_run(args.out)
-        print(f"plot: {png}")
-    return 0
+    return run_and_report(args, lambda: scenarios.run(args.scenario, args.t_end, out=args.out,
+                                                      dt=args.dt, save_every=args.save_every,
+                                                      **opts))
 
 
 if __name__ == "__main__":
