@@ -245,17 +245,20 @@ def fig_foot_forces(run, other, legs):
 def fig_gait_phases(run, other, legs):
     """Stance (controller flag, and foot force above 1 % of the weight), double support."""
     from coman_model import gait
-    st = channel(run, "stance", "gait-phases")
+    st = channel(run, "stance", "gait-phases", required=False)
     ds = channel(run, "ds", "gait-phases", required=False)
+    if st is None:
+        channel(run, "grf", "gait-phases")  # neither stance flags nor foot forces: error
     fig, ax = plt.subplots(figsize=(10, 1.2 + 0.9 * len(legs)))
     ticks, labels = [], []
     row = 0
     contact = gait.stances(run) if "grf" in run.channels else []
     for leg in legs:
         i = LEGS.index(leg)
-        rows = [("controller stance", _spans(run.t, st[:, i] > 0.5), LEG_COLORS[i]),
-                ("foot contact", [(s.t_on, s.t_off - s.t_on) for s in contact if s.leg == i],
+        rows = [("foot contact", [(s.t_on, s.t_off - s.t_on) for s in contact if s.leg == i],
                  "tab:gray")]
+        if st is not None:
+            rows.insert(0, ("controller stance", _spans(run.t, st[:, i] > 0.5), LEG_COLORS[i]))
         if ds is not None:
             rows.append(("double support", _spans(run.t, ds[:, i] > 0.5), "k"))
         for name, spans, col in rows:
@@ -277,7 +280,8 @@ def _cycle_stats(run, leg, figure):
     cyc = gait.cycles(run, i)
     if not cyc:
         raise FigureError(f"--figure {figure}: run {run_label(run)} has no complete gait "
-                          f"cycle of the {leg} leg (needs three foot strikes of one leg: a walk)")
+                          f"cycle of the {leg} leg (needs two strikes of that foot after the "
+                          "start: a walk)")
     tau, _ = _torque_columns(run, figure)
     out = {}
     for k in range(3):
@@ -293,9 +297,15 @@ def fig_gait_cycle(run, other, legs):
     normalised to the gait cycle (strike to next strike of the same foot)."""
     x = np.linspace(0.0, 100.0, 101)
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
+    drawn, missing = 0, []
     for leg in legs:
         i = LEGS.index(leg)
-        stats, n = _cycle_stats(run, leg, "gait-cycle")
+        try:
+            stats, n = _cycle_stats(run, leg, "gait-cycle")
+        except FigureError as exc:
+            missing.append(str(exc))
+            continue
+        drawn += 1
         other_stats = None
         if other is not None:
             try:
@@ -311,6 +321,9 @@ def fig_gait_cycle(run, other, legs):
                 if other_stats is not None:
                     ax.plot(x, other_stats[k][2 * r], color="k", lw=0.8, ls="--",
                             label=f"{leg} (compare)")
+    if not drawn:
+        plt.close(fig)
+        raise FigureError("; ".join(missing))
     for k in range(3):
         axes[0, k].set_title(SAGITTAL[k].replace("Ank", "Ankle"), fontsize=9)
         axes[1, k].set_xlabel("gait cycle [%] (strike to strike)")

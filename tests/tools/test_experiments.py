@@ -209,6 +209,42 @@ def test_figures_are_written(ramp_run, tmp_path):
     assert (tmp_path / "o.png").stat().st_size > 10000
 
 
+def test_gait_cycle_mean_of_a_periodic_walk(tmp_path):
+    """gait-cycle on a synthetic walk of 1 s strides (right foot on ground for 60 % from
+    each strike at t = 0.5 + k): the mean over strides of a joint angle 10 sin(2 pi
+    phase) deg is that very curve, with no spread; the figure is written."""
+    from mbs.results import Run
+    sys.path.insert(0, str(TOOLS))
+    try:
+        import run_figures
+    finally:
+        sys.path.remove(str(TOOLS))
+    t = np.arange(0.0, 5.2, 1e-3)
+    phase = np.mod(t - 0.5, 1.0)
+    joints = ["FB_T1", "FB_T3", "FB_R2", "RHipSag", "RKneeSag", "RAnkSag", "LHipSag",
+              "LKneeSag", "LAnkSag"]
+    q = np.zeros((t.size, 9))
+    q[:, 3] = np.radians(10.0) * np.sin(2 * np.pi * phase)
+    tau = np.zeros((t.size, 6))
+    tau[:, 1] = 3.0 * np.cos(2 * np.pi * phase)
+    grf = np.c_[np.where((t >= 0.5) & (phase < 0.6), 200.0, 0.0),
+                np.where((t >= 1.0) & (np.mod(t, 1.0) < 0.6), 200.0, 0.0)]
+    z = np.zeros_like(q)
+    Run(t=t, q=q, qd=z, qdd=z, Qq=z, Qc=z, ux=np.zeros((t.size, 0)),
+        channels=dict(grf=grf, joint_torque=tau, tau_ref_robot=tau, waist_pos=np.zeros((t.size, 3))),
+        meta=dict(model="coman_groundwalker", scenario="walk", joints=joints, total_mass=28.9,
+                  actuated_joints=joints[3:], stop_reason="t_end reached")).save(tmp_path / "w")
+    run = load_run(tmp_path / "w")
+    stats, n = run_figures._cycle_stats(run, "right", "gait-cycle")
+    assert n == 4   # strikes at 0.5 1.5 2.5 3.5 4.5
+    x = np.linspace(0.0, 1.0, 101)
+    np.testing.assert_allclose(stats[0][0], 10.0 * np.sin(2 * np.pi * x), atol=0.02)
+    np.testing.assert_allclose(stats[1][2], 3.0 * np.cos(2 * np.pi * x), atol=0.01)
+    assert stats[0][1].max() < 0.02 and stats[1][3].max() < 0.01
+    paths = run_figures.write_figures(tmp_path / "w", ["gait-cycle", "gait-phases"], tmp_path)
+    assert all(p.stat().st_size > 10000 for p in paths)
+
+
 def test_compare_refuses_another_model(ramp_run, tmp_path):
     other = tmp_path / "other"
     shutil.copytree(ramp_run, other)
