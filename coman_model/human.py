@@ -449,6 +449,51 @@ def coman_gh2010_config(scale_time=True, **changes):
 SEGMENTS = ("foot", "shank", "thigh", "hat")
 
 
+def blend_segments(toward_coman):
+    """Segments between the scaled human (B1) and the CoMan's (B2): each value of segment
+    k is (1 - a_k) x scaled human + a_k x CoMan, with a_k = toward_coman[k] in [0, 1]
+    (missing keys: 0). The homotopy the gait continuation walks along (issue 12: the
+    scaled human walks, the CoMan's mass distribution does not, so the controller is
+    re-tuned in small steps between the two)."""
+    bad = {k: a for k, a in toward_coman.items() if k not in SEGMENTS or not 0.0 <= a <= 1.0}
+    if bad:
+        raise ValueError(f"blend fractions must be in [0, 1] for segments {SEGMENTS}: {bad}")
+    human, coman = scaled_segments(), coman_segments()
+    out = {}
+    for k in SEGMENTS:
+        a = float(toward_coman.get(k, 0.0))
+        out[k] = {n: (1.0 - a) * v + a * float(coman[k][n]) for n, v in human[k].items()}
+    return out
+
+
+#: the scaled walkers' RK4 step [s]: their time runs sqrt(0.427) = 0.65 x faster than the
+#: human's, so half the human's step
+SCALED_DT = 1.25e-4
+
+
+def scaled_walk(toward_coman=None, reflex=None, seed=0, noise=False, scale_time=True,
+                config_changes=None):
+    """(data, hooks, meta, dt) of the dynamically scaled human walker (bridge step B1)
+    with its segments blended toward the CoMan's (:func:`blend_segments`; None: B1 itself),
+    gh2010 rules, Froude-scaled ground, GH2010's mid-stride start at the scaled speed.
+    reflex: gh2010 parameters (default the shipped walking set); scale_time: the
+    controller's time constants scaled by sqrt(0.427) (B1b) or not (B1a);
+    config_changes: ControllerConfig fields to change."""
+    import mbs
+    reflex = walk_params() if reflex is None else reflex
+    seg = blend_segments(toward_coman or {})
+    cfg = bridge_config(scale_time, segments=seg, **(config_changes or {}))
+    eq = mbs.load("human_walker")
+    data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
+                                   speed=INITIAL_SPEED * math.sqrt(LAMBDA_L),
+                                   ground_overrides=froude_ground(), model=eq,
+                                   fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
+                                   dt=SCALED_DT, foot=seg["foot"])
+    meta["bridge"] = dict(segments=seg, toward_coman=dict(toward_coman or {}),
+                          scale_time=scale_time)
+    return data, hooks, meta, SCALED_DT
+
+
 def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_parts=SEGMENTS):
     """(data, hooks, meta, dt) of one bridge step (BRIDGE_STEPS). reflex: gh2010
     parameters (default the shipped walking set); scale_time: for B2-B4, whether the
@@ -462,25 +507,15 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     reflex = walk_params() if reflex is None else reflex
     if step == "B0":
         return (*walk_human(reflex=reflex, seed=seed, noise=noise, dt=DT), DT)
-    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
     scale_time = {"B1a": False, "B1b": True}.get(step, scale_time)
-    seg = scaled_segments()
-    if step != "B1a" and step != "B1b":
-        coman = coman_segments()
-        for k in (coman_parts if step == "B2" else SEGMENTS):
-            seg[k] = coman[k]
-    cfg = bridge_config(scale_time, segments=seg)
-    gnd = froude_ground()
     if step in ("B1a", "B1b", "B2"):
-        dt = 1.25e-4   # the scaled walker's time runs sqrt(0.427) = 0.65 x faster
-        eq = mbs.load("human_walker")
-        data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
-                                       speed=speed, ground_overrides=gnd, model=eq,
-                                       fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
-                                       dt=dt, foot=seg["foot"])
-        meta["bridge"] = dict(step=step, segments=seg, scale_time=scale_time,
-                              coman_parts=list(coman_parts) if step == "B2" else [])
+        parts = coman_parts if step == "B2" else ()
+        data, hooks, meta, dt = scaled_walk({k: 1.0 for k in parts}, reflex, seed, noise,
+                                            scale_time)
+        meta["bridge"].update(step=step, coman_parts=list(parts))
         return data, hooks, meta, dt
+    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
+    gnd = froude_ground()
     dt = 2.5e-4
     eq = mbs.load("coman_groundwalker")
     gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))

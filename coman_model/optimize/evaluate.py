@@ -22,6 +22,10 @@ from . import fitness as fit
 from .space import get_space, DEFAULT_SPACE
 
 
+#: the walkers an optimisation can tune (WalkSettings.walker)
+WALKERS = ("coman", "scaled-human")
+
+
 @dataclass
 class WalkSettings:
     """Everything fixed during an optimisation (picklable; sent with every task).
@@ -49,8 +53,12 @@ class WalkSettings:
     record_dt: float = 2e-3
     noise: bool = True
     push: dict | None = None
+    walker: str = "coman"
+    bridge: dict = field(default_factory=dict)
 
     def __post_init__(self):
+        if self.walker not in WALKERS:
+            raise ValueError(f"unknown walker {self.walker!r}; known: {WALKERS}")
         fit.get_fitness(self.fitness)
         get_space(self.space)
         self.controller_config()
@@ -103,14 +111,20 @@ def simulate_walk(x, settings: WalkSettings, seed):
     from coman_model.walking import walk
     space = get_space(settings.space)
     reflex = space.to_dict(x)
-    data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
-                             noise=settings.noise, start=settings.start,
-                             initial_speed=settings.initial_speed, hold=settings.hold,
-                             config=settings.controller_config(),
-                             step_angle=settings.step_angle, push=settings.push)
-    save_every = max(1, int(round(settings.record_dt / settings.dt)))
+    dt = settings.dt
+    if settings.walker == "scaled-human":
+        from coman_model.human import scaled_walk
+        data, hooks, meta, dt = scaled_walk(reflex=reflex, seed=int(seed), noise=settings.noise,
+                                            **settings.bridge)
+    else:
+        data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
+                                 noise=settings.noise, start=settings.start,
+                                 initial_speed=settings.initial_speed, hold=settings.hold,
+                                 config=settings.controller_config(),
+                                 step_angle=settings.step_angle, push=settings.push)
+    save_every = max(1, int(round(settings.record_dt / dt)))
     try:
-        run = simulate(data, hooks, t_end=settings.t_end, dt=settings.dt,
+        run = simulate(data, hooks, t_end=settings.t_end, dt=dt,
                        save_every=save_every, meta=meta, progress=False)
         return run, False, ""
     except SimulationError as exc:

@@ -231,13 +231,14 @@ class Optimization:
         atomic_write(self.out / BEST, (json.dumps(doc, indent=2, default=_jsonable) + "\n").encode())
 
     # ---- loop -------------------------------------------------------------------------
-    def run(self, iterations, executor, progress=True):
-        """Iterate until `iterations` iterations are done in total (resumed ones count)."""
+    def run(self, iterations, executor, progress=True, target=None):
+        """Iterate until `iterations` iterations are done in total (resumed ones count),
+        or until the best fitness reaches `target` (None: no early stop)."""
         from tqdm import tqdm
         bar = tqdm(total=iterations, initial=min(self.iteration, iterations), unit="it",
                    disable=not progress, desc=f"{self.optimizer.method}", dynamic_ncols=True)
         try:
-            while self.iteration < iterations:
+            while self.iteration < iterations and not self.reached(target):
                 row = self.step(executor)
                 bar.update(1)
                 bar.set_postfix(best=f"{row['best_so_far']:.1f}", stage=self.best["stage"],
@@ -245,6 +246,10 @@ class Optimization:
         finally:
             bar.close()
         return self
+
+    def reached(self, target):
+        """Whether the best fitness so far is at least `target` (None: never)."""
+        return target is not None and self.best is not None and self.best["fitness"] >= target
 
 
 def _jsonable(v):

@@ -1,0 +1,184 @@
+"""Gait continuation: carry a walking parameter set along a chain of walkers.
+
+Why: the dynamically scaled human walker walks with Geyer's parameters, the CoMan does
+not, and optimisations started on the CoMan itself find no gait (issue 12; the bridge
+study of docs/validation.md). Between the two lies a homotopy (the segments blended from
+the scaled human's to the CoMan's, :func:`coman_model.human.blend_segments`; then the
+CoMan's foot, actuators, start and speed). Walking is followed along it as a
+predictor-corrector continuation follows a solution branch: at each stage the current
+parameters are tried (predictor); if they do not walk, a short CMA-ES warm-started at
+them, with a small step size, re-tunes them until they do (corrector); if the corrector
+fails, the stage is split in two (halving the homotopy step) and the better of the old
+and the failed stage's best parameters seeds the half step.
+
+:func:`run_continuation` writes one folder per stage under ``out`` (an ordinary
+optimisation folder of :mod:`coman_model.optimize.run`: history, every evaluation,
+best_params.json, checkpoint) and ``continuation.json``: the stages done, with the
+parameters that walk at each, and the schedule still to go. It resumes from there, and
+the stage in progress resumes from its own checkpoint.
+"""
+from __future__ import annotations
+
+import json
+import zlib
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .evaluate import WalkSettings, run_task
+from .run import Optimization, atomic_write, make_optimizer
+from .space import get_space
+
+STATE = "continuation.json"
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One walker on the homotopy: a name (folder name, unique) and the WalkSettings
+    fields that define it (merged into the continuation's base settings)."""
+    name: str
+    settings: dict = field(default_factory=dict)
+
+
+def midpoint(a: Stage, b: Stage) -> Stage:
+    """The stage half way between a and b: numeric fields (and numeric entries of dict
+    fields) averaged; others taken from b. Used to halve a homotopy step."""
+    def mid(x, y):
+        if isinstance(x, dict) and isinstance(y, dict):
+            return {k: mid(x.get(k, 0.0 if isinstance(y[k], (int, float)) else y[k]), y[k])
+                    for k in y}
+        if isinstance(x, (int, float)) and isinstance(y, (int, float)) and not isinstance(y, bool):
+            return 0.5 * (x + y)
+        return y
+    return Stage(f"{b.name}_h", mid(a.settings, b.settings))
+
+
+def _settings(base: WalkSettings, stage: Stage) -> WalkSettings:
+    return replace(base, **stage.settings)
+
+
+def score(x, settings, seeds, executor):
+    """Worst-of-seeds fitness of parameter vector x and its per-seed results."""
+    results = executor.map(run_task, [(settings, np.asarray(x, float), int(s)) for s in seeds])
+    return min(r["fitness"] for r in results), results
+
+
+def _load(out: Path):
+    p = out / STATE
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def _save(out: Path, state):
+    atomic_write(out / STATE, (json.dumps(state, indent=2) + "\n").encode())
+
+
+def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3,
+                     population=16, sigma=0.08, max_iterations=60, target=100.0, seed=0,
+                     max_splits=3, progress=True, log=print):
+    """Follow walking along `schedule` (list of Stage) from parameters x0 (the space's
+    units) that walk at the first stage. evals: noise seeds per candidate (worst
+    counts); population, sigma (unit cube), max_iterations: the corrector CMA-ES of each
+    stage; target: fitness that counts as walking (paced fitness: 100 = on pace for the
+    whole run in every seed); max_splits: how often one step may be halved. Returns the
+    state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the last
+    stage reached; state["failed"] names the stage that could not be reached, if any."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    space = get_space(base.space)
+    state = _load(out)
+    if state is None:
+        state = dict(base=base.to_dict(), todo=[[s.name, s.settings, 0] for s in schedule],
+                     done=[], failed=None, evaluations=0)
+        x = np.asarray(x0, dtype=float)
+    else:
+        x = np.asarray(state["done"][-1]["x"] if state["done"] else x0, dtype=float)
+        if state["failed"]:
+            return state
+    def seeds_of(name):   # noise seeds of a stage: fixed by (seed, stage name), so a
+        # resumed continuation sees the same seeds
+        g = np.random.Generator(np.random.PCG64([int(seed), 7, zlib.crc32(name.encode())]))
+        return [int(s) for s in g.integers(0, 2**31 - 1, evals)]
+
+    prev = Stage(state["done"][-1]["name"], state["done"][-1]["settings"]) if state["done"] else None
+    while state["todo"]:
+        name, fields, splits = state["todo"][0]
+        stage = Stage(name, fields)
+        settings = _settings(base, stage)
+        seeds = seeds_of(name)
+        folder = out / (name if not splits else f"{name}_retry{splits}")
+        worst, _ = score(x, settings, seeds, executor)
+        state["evaluations"] += evals
+        how = "predictor"
+        best_x, best_f = x, worst
+        if worst < target:
+            how = "corrector"
+            if (folder / "checkpoint.pkl").exists():
+                opt = Optimization.resume(folder)
+            else:
+                opt = Optimization(folder, settings, space,
+                                   make_optimizer("cmaes", space.dim, population, seed,
+                                                  space.to_unit(x), sigma),
+                                   evals, seed, dict(stage=name, stage_settings=fields)).start()
+            opt.run(max_iterations, executor, progress=progress, target=target)
+            state["evaluations"] += opt.n_evaluations
+            if opt.best is not None and opt.best["fitness"] > best_f:
+                best_x, best_f = np.asarray(opt.best["x"]), opt.best["fitness"]
+        log(f"stage {name}: {how}, worst-of-{evals} fitness {best_f:.1f}")
+        if best_f >= target:
+            x = np.asarray(best_x)
+            state["done"].append(dict(name=name, settings=fields, x=x.tolist(),
+                                      fitness=float(best_f), how=how,
+                                      params=dict(zip(space.names, map(float, x)))))
+            state["todo"].pop(0)
+            prev = stage
+        elif prev is not None and splits < max_splits:
+            half = midpoint(prev, stage)
+            log(f"stage {name} not reached: halving the step ({half.name})")
+            # seed the half step with whichever of the old and the new parameters scores
+            # better there
+            hs = _settings(base, half)
+            hseeds = seeds_of(half.name)
+            f_old, _ = score(x, hs, hseeds, executor)
+            f_new, _ = score(best_x, hs, hseeds, executor)
+            state["evaluations"] += 2 * evals
+            if f_new > f_old:
+                x = np.asarray(best_x)
+            state["todo"][0][2] = splits + 1
+            state["todo"].insert(0, [half.name, half.settings, splits + 1])
+        else:
+            state["failed"] = dict(name=name, fitness=float(best_f), x=list(map(float, best_x)))
+            _save(out, state)
+            return state
+        _save(out, state)
+    return state
+
+
+# ---- the homotopies ------------------------------------------------------------------------
+def scaled_human_schedule(steps=10, parts=("foot", "shank", "thigh", "hat")):
+    """Stages from the scaled human (B1b, alpha = 0: the start, where the initial
+    parameters must walk) to the scaled human with the CoMan's segments `parts` (B2,
+    alpha = 1), in `steps` equal steps of the blend fraction alpha
+    (coman_model.human.blend_segments)."""
+    out = []
+    for i in range(0, steps + 1):
+        a = i / steps
+        out.append(Stage(f"a{a:.3f}", dict(bridge=dict(toward_coman={k: a for k in parts},
+                                                       scale_time=True))))
+    return out
+
+
+#: paced-fitness constants of the scaled-human stages: its gait runs at 0.55-0.9 m/s
+#: (docs/validation.md), so on pace means 0.3 m/s after 2 s and any speed within
+#: 0.6 +- 0.3 m/s enters the speed term; the rest as FitnessSettings
+SCALED_HUMAN_FITNESS = dict(v_pace=0.3, v_ref=0.6, v_margin=0.3)
+
+
+def scaled_human_base(t_end=10.0):
+    """The WalkSettings every scaled-human stage starts from (5 % noise, gh2010 space)."""
+    return WalkSettings(t_end=t_end, fitness="paced", fitness_settings=dict(SCALED_HUMAN_FITNESS),
+                        space="gh2010", walker="scaled-human", noise=True,
+                        bridge=dict(scale_time=True))
+
+
+SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base)}

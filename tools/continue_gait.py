@@ -1,0 +1,97 @@
+"""Carry a walking gait from the dynamically scaled human walker toward the CoMan, stage
+by stage (coman_model.optimize.continuation: predictor, CMA-ES corrector, step halving).
+
+    python tools/continue_gait.py --out runs/continuation            # B1b -> B2, 10 steps
+    python tools/continue_gait.py --out runs/continuation            # resumes where it was
+
+Each stage folder is an ordinary optimisation folder (history.csv, evaluations.csv,
+best_params.json, checkpoint.pkl); ``continuation.json`` lists the stages reached and
+the parameters that walk at each. ``--resume`` is implicit: the same --out continues.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+
+def build_parser():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--homotopy", choices=("scaled-human",), default="scaled-human",
+                    help="scaled-human: the scaled human's segments blended into the "
+                         "CoMan's (bridge B1b -> B2)")
+    ap.add_argument("--steps", type=int, default=10, help="equal homotopy steps (default 10)")
+    ap.add_argument("--init", default=None, metavar="FILE",
+                    help="gh2010 parameters that walk at the start (default the shipped "
+                         "human set coman_model/params/human_walk.json)")
+    ap.add_argument("--t-end", type=float, default=10.0, help="walk duration [s] (default 10)")
+    ap.add_argument("--evals", type=int, default=3, help="noise seeds per candidate, worst counts (default 3)")
+    ap.add_argument("--population", type=int, default=16, help="CMA-ES population (default 16)")
+    ap.add_argument("--sigma", type=float, default=0.08,
+                    help="corrector CMA-ES step size in the unit cube (default 0.08)")
+    ap.add_argument("--max-iterations", type=int, default=60,
+                    help="corrector iterations per stage before the step is halved (default 60)")
+    ap.add_argument("--max-splits", type=int, default=3, help="halvings per step (default 3)")
+    ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
+    ap.add_argument("--scheduler", default=None, metavar="ADDR", help="Dask scheduler address")
+    ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
+    ap.add_argument("--out", required=True, help="output folder (an existing one resumes)")
+    ap.add_argument("--no-progress", action="store_true", help="no tqdm bars")
+    return ap
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    from coman_model.optimize.continuation import SCHEDULES, run_continuation
+    from coman_model.optimize.executors import make_executor
+    from coman_model.optimize.space import get_space
+    from controller import ParameterError
+    make_schedule, make_base = SCHEDULES[args.homotopy]
+    base = make_base(args.t_end)
+    space = get_space(base.space)
+    try:
+        if args.init:
+            x0 = space.load(args.init)
+        else:
+            from coman_model.human import walk_params
+            x0 = space.vector(walk_params())
+    except (ParameterError, OSError, ValueError) as exc:
+        print(f"error: --init {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = out / "command.txt"
+    with open(cmd, "a") as f:
+        f.write("python tools/continue_gait.py " + " ".join(
+            shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv)) + "\n")
+    executor = make_executor(args.workers, args.scheduler)
+    try:
+        state = run_continuation(out, base, make_schedule(args.steps), x0, executor,
+                                 evals=args.evals, population=args.population,
+                                 sigma=args.sigma, max_iterations=args.max_iterations,
+                                 seed=args.seed, max_splits=args.max_splits,
+                                 progress=not args.no_progress)
+    finally:
+        executor.close()
+    done = [d["name"] for d in state["done"]]
+    print(f"reached {len(done)} stages: {done}; {state['evaluations']} evaluations")
+    if state["failed"]:
+        print(f"stopped: stage {state['failed']['name']} not reached "
+              f"(best {state['failed']['fitness']:.1f})")
+        return 1
+    last = state["done"][-1]
+    (out / "final_params.json").write_text(json.dumps(
+        dict(params=last["params"], stage=last["name"], settings=last["settings"],
+             rules="gh2010", provenance=dict(command=cmd.read_text().splitlines()[-1],
+                                             evaluations=state["evaluations"])), indent=2) + "\n")
+    print(f"-> {out / 'final_params.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
