@@ -417,13 +417,14 @@ def bridge_config(scale_time, lambda_L=LAMBDA_L, lambda_M=LAMBDA_M, segments=Non
                         f_stance=base.f_stance * lambda_M, **changes)
 
 
-def coman_foot_segment(eq):
+def coman_foot_segment(eq, params=None):
     """The CoMan GroundWalker's foot as a FOOT-like dict for :func:`ground_damping_cap`:
-    its pitch inertia about the ankle and the ankle-ball distance (zero pose)."""
-    S = eq.all_sensors(eq.q0, np.zeros(eq.nq))
+    its pitch inertia about the ankle and the ankle-ball distance (zero pose); params:
+    the model parameters (default the model's)."""
+    p = eq.params if params is None else params
+    S = eq.all_sensors(eq.q0, np.zeros(eq.nq), p)
     ankle, ball = (S["P"][eq.point_index(n)] for n in ("r_ankle", "r_ball"))
     r = float(np.hypot(*(ball - ankle)[[0, 2]]))
-    p = eq.params
     i_ankle = 0.0
     for b in ("RFootmot", "RFoot"):
         m = p[eq.param_index(f"m_{b}")]
@@ -530,4 +531,95 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     from . import plant
     plant.set_soft_limits(hooks.user, eq, limits)
     meta["bridge"] = dict(step=step, scale_time=scale_time)
+    return data, hooks, meta, dt
+
+
+# ---- the CoMan GroundWalker morphed from the bridge's B2 walker (the continuation's 2nd leg) ----
+#: what :func:`coman_morph_params` morphs, each a fraction in [0, 1] (1: the real CoMan)
+MORPHS = ("foot", "trunk")
+#: the report's virtual-trunk offset for the CoMan's trunk CoM behind the hip (s.6.2) [rad]
+COMAN_THETA_OFFSET = 3.77 * _D
+
+
+def coman_morph_params(eq, morph):
+    """Parameter array of the CoMan GroundWalker `eq` with its foot and trunk morphed
+    toward B2's (Geyer's foot shape scaled by the CoMan's leg length, the upper body's
+    CoM on the hip vertical). morph: {name: fraction} for MORPHS (missing: 1, the CoMan).
+
+    * foot: the heel and ball contact points (and the sole's height) move between
+      Geyer's scaled foot (ankle at ground level, heel 1.7 cm behind and ball 6.8 cm in
+      front of it) and the CoMan's sole (9 cm below the ankle, heel 6 cm behind, ball
+      13 cm in front);
+    * trunk: the torso's CoM is moved forward so the upper body's CoM lies (1 - a) of
+      the way onto the hip vertical (a = 1: the CoMan's 1.6 cm behind it).
+    """
+    bad = {k: a for k, a in morph.items() if k not in MORPHS or not 0.0 <= a <= 1.0}
+    if bad:
+        raise ValueError(f"morph fractions must be in [0, 1] for {MORPHS}: {bad}")
+    p = eq.params.copy()
+    ix = eq.param_index
+    a = float(morph.get("foot", 1.0))
+    s = coman_segments()["foot"]
+    geyer = dict(heel_x=-(s["length"] - s["ball_to_ankle"]), ball_x=s["ball_to_ankle"], z=0.0)
+    for side in "rl":
+        for pt, gx in (("heel", geyer["heel_x"]), ("ball", geyer["ball_x"])):
+            for axis, g in (("x", gx), ("z", geyer["z"])):
+                i = ix(f"dpt_{side}_{pt}_{axis}")
+                p[i] = (1.0 - a) * g + a * p[i]
+        i = ix(f"dpt_{side}_sole_z")
+        p[i] = (1.0 - a) * geyer["z"] + a * p[i]
+    a = float(morph.get("trunk", 1.0))
+    mass, dx = upper_body_com_offset()
+    i = ix("l_DWYTorso_x")
+    p[i] -= (1.0 - a) * dx * mass / p[ix("m_DWYTorso")]
+    return p
+
+
+def upper_body_com_offset():
+    """(mass [kg], horizontal offset [m] of the CoM from the hip axis, + forward) of the
+    CoMan GroundWalker above its hips (zero pose, description values)."""
+    from .variants import coman_groundwalker
+    from .description import zero_pose_frames
+    m = coman_groundwalker()
+    origin, rot = zero_pose_frames(m)
+    leg = ("HipMot", "ThighUpLeg", "ThighLowLeg", "LowLeg", "Footmot", "Foot")
+    upper = [b for b in m.bodies if b.name[1:] not in leg]
+    mass = sum(b.mass for b in upper)
+    com = sum(b.mass * (origin[b.name] + rot[b.name] @ b.com) for b in upper) / mass
+    return mass, float(com[0] - origin["RHipMot"][0])
+
+
+def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
+               start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4):
+    """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
+    its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
+    virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
+    step B3: ideal torque sources, GH2010's soft limits in the mechanics) or "sea" (B4:
+    the SEA torque loops, 50 N m, soft limits in the controller with the report's 50 ms
+    filter); start, initial_speed: :func:`coman_model.walking.walk` (default GH2010's
+    mid-stride start at 0.85 m/s); config_changes: ControllerConfig fields to change;
+    dt: the RK4 step [s] (sets the ground damping cap)."""
+    import mbs
+    from . import plant, walking
+    morph = dict(morph or {})
+    reflex = walk_params() if reflex is None else reflex
+    eq = mbs.load("coman_groundwalker")
+    p = coman_morph_params(eq, morph)
+    gnd = froude_ground()
+    gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq, p))
+    changes = dict(theta_offset=float(morph.get("trunk", 1.0)) * COMAN_THETA_OFFSET,
+                   noise_amp=0.05 if noise else 0.0, **(config_changes or {}))
+    cfg = coman_gh2010_config(True, **changes)
+    limits = []
+    if actuation == "ideal":   # GH2010's limits in the mechanics, like B0-B3
+        limits = plant_soft_limits(cfg)
+        cfg = without_controller_limits(cfg)
+    if start == "gh2010" and initial_speed is None:
+        initial_speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
+    data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
+                                     start=start, initial_speed=initial_speed, config=cfg,
+                                     ground_kind="geyer80", ground_overrides=gnd,
+                                     actuation=actuation, model_params=p)
+    plant.set_soft_limits(hooks.user, eq, limits)
+    meta["bridge"] = dict(morph=morph, actuation=actuation)
     return data, hooks, meta, dt

@@ -80,9 +80,9 @@ def _actuators(eq, q0, hold, actuation="sea"):
     return out
 
 
-def _lowest_contact(eq, q, contacts):
+def _lowest_contact(eq, q, contacts, params=None):
     qd = np.zeros(eq.nq)
-    S = eq.all_sensors(q, qd)
+    S = eq.all_sensors(q, qd, params)
     return min(S["P"][eq.point_index(c[0])][2] for c in contacts)
 
 
@@ -168,7 +168,7 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
-         push=None):
+         push=None, model_params=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -181,7 +181,10 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     (default 1.3 sqrt(0.427) = 0.85 m/s, Geyer's 1.3 m/s dynamically scaled);
     actuation: 'sea' (the robot's torque loops) or 'ideal' (ACTUATIONS);
     ground_overrides: dict of coman_model.ground parameter changes; push: a horizontal
-    push on the trunk (:func:`assemble`).
+    push on the trunk (:func:`assemble`); model_params: the model's parameter array
+    (None: its own), e.g. a morphed CoMan of :func:`coman_model.human.coman_walk`; the
+    initial state and the total mass follow it ('home' then puts the lowest contact
+    point at the ground instead of using the home hip height).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -201,11 +204,14 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
     contacts = ground.contact_points(eq)
     n_pts = len(contacts)
-    mass = plant.total_mass(eq)
+    mass = plant.total_mass(eq, model_params)
     sink = mass * GRAVITY / (n_pts * gp["k_gz"])
     if start == "home":
         q0 = eq.q0.copy()
-        q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        if model_params is None:
+            q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        else:
+            q0[eq.joint_index("FB_T3")] -= _lowest_contact(eq, q0, contacts, model_params) + sink
         qd0 = np.zeros(eq.nq)
         v0 = 0.0 if initial_speed is None else float(initial_speed)
         qd0[eq.joint_index("FB_T1")] = v0
@@ -220,10 +226,12 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         from . import human
         v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
               else float(initial_speed))
-        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink)
+        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink, params=model_params)
     acts = _actuators(eq, q0, hold > 0.0, actuation)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push)
+    if model_params is not None:
+        data.params[:] = model_params
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts],

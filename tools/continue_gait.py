@@ -22,9 +22,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 def build_parser():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--homotopy", choices=("scaled-human",), default="scaled-human",
-                    help="scaled-human: the scaled human's segments blended into the "
-                         "CoMan's (bridge B1b -> B2)")
+    ap.add_argument("--homotopy", choices=("scaled-human", "coman-morph"), default="scaled-human",
+                    help="scaled-human (default): the scaled human's segments blended into "
+                         "the CoMan's (bridge B1b -> B2); coman-morph: the CoMan "
+                         "GroundWalker's foot and trunk from B2's to its own (-> B3)")
     ap.add_argument("--steps", type=int, default=10, help="equal homotopy steps (default 10)")
     ap.add_argument("--init", default=None, metavar="FILE",
                     help="gh2010 parameters that walk at the start (default the shipped "

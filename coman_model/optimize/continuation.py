@@ -181,4 +181,23 @@ def scaled_human_base(t_end=10.0):
                         bridge=dict(scale_time=True))
 
 
-SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base)}
+def coman_morph_schedule(steps=10, parts=("foot", "trunk")):
+    """Stages from the CoMan GroundWalker dressed as B2 (Geyer's scaled foot shape, the
+    upper body's CoM on the hip vertical, no virtual-trunk offset: morph 0, the start) to
+    the real CoMan GroundWalker (morph 1: bridge step B3, ideal torque sources), in `steps`
+    equal steps (coman_model.human.coman_morph_params)."""
+    return [Stage(f"m{i / steps:.3f}", dict(bridge=dict(morph={k: i / steps for k in parts},
+                                                        actuation="ideal")))
+            for i in range(0, steps + 1)]
+
+
+def coman_morph_base(t_end=10.0):
+    """The WalkSettings of the CoMan morph stages (5 % noise, gh2010 space, paced fitness
+    with the scaled human's constants: the gait still runs at its natural 0.5-0.9 m/s)."""
+    return WalkSettings(t_end=t_end, fitness="paced", fitness_settings=dict(SCALED_HUMAN_FITNESS),
+                        space="gh2010", walker="coman-morph", noise=True,
+                        bridge=dict(actuation="ideal"))
+
+
+SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base),
+             "coman-morph": (coman_morph_schedule, coman_morph_base)}

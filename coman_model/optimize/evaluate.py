@@ -22,8 +22,11 @@ from . import fitness as fit
 from .space import get_space, DEFAULT_SPACE
 
 
-#: the walkers an optimisation can tune (WalkSettings.walker)
-WALKERS = ("coman", "scaled-human")
+#: the walkers an optimisation can tune (WalkSettings.walker): "coman" is
+#: coman_model.walking.walk with the fields of WalkSettings; the others are functions of
+#: coman_model.human (reflex, seed, noise, **WalkSettings.bridge) -> (data, hooks, meta, dt)
+WALKERS = ("coman", "scaled-human", "coman-morph")
+_BRIDGE_WALKERS = {"scaled-human": "scaled_walk", "coman-morph": "coman_walk"}
 
 
 @dataclass
@@ -112,10 +115,11 @@ def simulate_walk(x, settings: WalkSettings, seed):
     space = get_space(settings.space)
     reflex = space.to_dict(x)
     dt = settings.dt
-    if settings.walker == "scaled-human":
-        from coman_model.human import scaled_walk
-        data, hooks, meta, dt = scaled_walk(reflex=reflex, seed=int(seed), noise=settings.noise,
-                                            **settings.bridge)
+    if settings.walker in _BRIDGE_WALKERS:
+        from coman_model import human
+        make = getattr(human, _BRIDGE_WALKERS[settings.walker])
+        data, hooks, meta, dt = make(reflex=reflex, seed=int(seed), noise=settings.noise,
+                                     **settings.bridge)
     else:
         data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
                                  noise=settings.noise, start=settings.start,
