@@ -319,7 +319,9 @@ def scaled_segments(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
 
 def coman_segments():
     """The CoMan GroundWalker's segments on the human's topology: thigh (HipMot,
-    ThighUpLeg, ThighLowLeg), shank (LowLeg), foot (Footmot, Foot) composites about their
+    ThighUpLeg, ThighLowLeg), shank (LowLeg, Footmot: the ankle's lateral motor housing,
+    held to the shank by the GroundWalker's locked AnkLat joint), foot (Foot: the only
+    body turned by AnkSag) composites about their
     joints in the zero pose, and the HAT = everything above the hips (a point on the
     hip axis; its CoM from the model). Lengths are the CoMan's joint spacings (thigh
     0.2258 m, shank 0.201 m); the foot keeps Geyer's proportions scaled by the CoMan's
@@ -329,12 +331,12 @@ def coman_segments():
     m = coman_groundwalker()
     origin, rot = zero_pose_frames(m)
     bodies = {b.name: b for b in m.bodies}
-    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"), shank=("RLowLeg",),
-                  foot=("RFootmot", "RFoot"))
+    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"),
+                  shank=("RLowLeg", "RFootmot"), foot=("RFoot",))
     leg_bodies = {n for g in groups.values() for n in g} | {
         n.replace("R", "L", 1) for g in groups.values() for n in g}
     joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
-                   foot=origin["RFootmot"][2])
+                   foot=origin["RFoot"][2])
 
     def composite(names):
         ms = np.array([bodies[n].mass for n in names])
@@ -426,7 +428,7 @@ def coman_foot_segment(eq, params=None):
     ankle, ball = (S["P"][eq.point_index(n)] for n in ("r_ankle", "r_ball"))
     r = float(np.hypot(*(ball - ankle)[[0, 2]]))
     i_ankle = 0.0
-    for b in ("RFootmot", "RFoot"):
+    for b in ("RFoot",):   # RFootmot turns with the shank (locked AnkLat)
         m = p[eq.param_index(f"m_{b}")]
         c = np.array([p[eq.param_index(f"l_{b}_{k}")] for k in "xz"])
         i_ankle += p[eq.param_index(f"In_{b}_yy")] + m * float(c @ c)
@@ -549,7 +551,9 @@ def coman_morph_params(eq, morph):
     * foot: the heel and ball contact points (and the sole's height) move between
       Geyer's scaled foot (ankle at ground level, heel 1.7 cm behind and ball 6.8 cm in
       front of it) and the CoMan's sole (9 cm below the ankle, heel 6 cm behind, ball
-      13 cm in front);
+      13 cm in front); the foot's CoM moves with them from Geyer's place (on the sole
+      line, 0.85 cm in front of the ankle) to the CoMan's (its inertia about its CoM
+      is the CoMan's throughout);
     * trunk: the torso's CoM is moved forward so the upper body's CoM lies (1 - a) of
       the way onto the hip vertical (a = 1: the CoMan's 1.6 cm behind it).
     """
@@ -568,6 +572,11 @@ def coman_morph_params(eq, morph):
                 p[i] = (1.0 - a) * g + a * p[i]
         i = ix(f"dpt_{side}_sole_z")
         p[i] = (1.0 - a) * geyer["z"] + a * p[i]
+    geyer_com = (s["ball_to_ankle"] - s["ball_to_com"], 0.0)
+    for S in "RL":   # RFoot is the only body AnkSag turns; its frame is the ankle's
+        for k, axis in enumerate("xz"):
+            i = ix(f"l_{S}Foot_{axis}")
+            p[i] = (1.0 - a) * geyer_com[k] + a * p[i]
     a = float(morph.get("trunk", 1.0))
     mass, dx = upper_body_com_offset()
     i = ix("l_DWYTorso_x")
@@ -590,7 +599,8 @@ def upper_body_com_offset():
 
 
 def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
-               start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4):
+               start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
+               tau_max=math.inf):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -598,7 +608,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     the SEA torque loops, 50 N m, soft limits in the controller with the report's 50 ms
     filter); start, initial_speed: :func:`coman_model.walking.walk` (default GH2010's
     mid-stride start at 0.85 m/s); config_changes: ControllerConfig fields to change;
-    dt: the RK4 step [s] (sets the ground damping cap)."""
+    dt: the RK4 step [s] (sets the ground damping cap); tau_max: the ideal sources' torque
+    limit [N m] (the SEAs have their own 50 N m)."""
     import mbs
     from . import plant, walking
     morph = dict(morph or {})
@@ -619,7 +630,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
                                      start=start, initial_speed=initial_speed, config=cfg,
                                      ground_kind="geyer80", ground_overrides=gnd,
-                                     actuation=actuation, model_params=p)
+                                     actuation=actuation, model_params=p,
+                                     ideal_tau_max=tau_max)
     plant.set_soft_limits(hooks.user, eq, limits)
     meta["bridge"] = dict(morph=morph, actuation=actuation)
     return data, hooks, meta, dt

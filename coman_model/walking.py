@@ -63,12 +63,12 @@ STARTS = ("home", "step", "gh2010", "hang")
 ACTUATIONS = ("sea", "ideal")
 
 
-def _actuators(eq, q0, hold, actuation="sea"):
+def _actuators(eq, q0, hold, actuation="sea", tau_max=np.inf):
     out = []
     sag = set(ROBOT_JOINTS)
     for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
         if actuation == "ideal" and joint in sag:
-            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=np.inf)))
+            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=tau_max)))
             continue
         q_ref = float(q0[eq.joint_index(joint)])
         kp, dp = sea.position_loop_gains(K, Ds=D)
@@ -168,7 +168,7 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
-         push=None, model_params=None):
+         push=None, model_params=None, ideal_tau_max=np.inf):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -184,7 +184,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     push on the trunk (:func:`assemble`); model_params: the model's parameter array
     (None: its own), e.g. a morphed CoMan of :func:`coman_model.human.coman_walk`; the
     initial state and the total mass follow it ('home' then puts the lowest contact
-    point at the ground instead of using the home hip height).
+    point at the ground instead of using the home hip height); ideal_tau_max: torque
+    limit of the ideal sources [N m] (actuation 'ideal'; default none).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -227,7 +228,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
               else float(initial_speed))
         q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink, params=model_params)
-    acts = _actuators(eq, q0, hold > 0.0, actuation)
+    acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push)
     if model_params is not None:

@@ -3,6 +3,9 @@ by stage (coman_model.optimize.continuation: predictor, CMA-ES corrector, step h
 
     python tools/continue_gait.py --out runs/continuation            # B1b -> B2, 10 steps
     python tools/continue_gait.py --out runs/continuation            # resumes where it was
+    python tools/continue_gait.py --homotopy coman-morph --init runs/continuation/final_params.json --out runs/morph
+    python tools/continue_gait.py --from runs/morph --set fitness_settings.v_margin=0.05 \
+        --ramp fitness_settings.v_ref=0.8,0.7,0.6,0.5,0.4 --target 180 --out runs/speed
 
 Each stage folder is an ordinary optimisation folder (history.csv, evaluations.csv,
 best_params.json, checkpoint.pkl); ``continuation.json`` lists the stages reached and
@@ -27,6 +30,19 @@ def build_parser():
                          "the CoMan's (bridge B1b -> B2); coman-morph: the CoMan "
                          "GroundWalker's foot and trunk from B2's to its own (-> B3)")
     ap.add_argument("--steps", type=int, default=10, help="equal homotopy steps (default 10)")
+    ap.add_argument("--from", dest="from_", default=None, metavar="DIR",
+                    help="continue from the last stage of an earlier continuation folder "
+                         "(its settings and parameters; with --ramp)")
+    ap.add_argument("--ramp", default=None, metavar="PATH=V1,V2,...",
+                    help="stages that set one WalkSettings field (dotted path, e.g. "
+                         "fitness_settings.v_ref or bridge.tau_max) to each value in turn; "
+                         "the first value should walk already")
+    ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
+                    help="fixed WalkSettings changes for every stage of a --ramp (JSON values)")
+    ap.add_argument("--target", type=float, default=100.0,
+                    help="worst-of-seeds fitness that counts as walking (default 100: on pace "
+                         "for the whole run; 180 with the paced fitness also means within "
+                         "0.05 m/s of v_ref)")
     ap.add_argument("--init", default=None, metavar="FILE",
                     help="gh2010 parameters that walk at the start (default the shipped "
                          "human set coman_model/params/human_walk.json)")
@@ -52,11 +68,42 @@ def main(argv=None):
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.space import get_space
     from controller import ParameterError
-    make_schedule, make_base = SCHEDULES[args.homotopy]
-    base = make_base(args.t_end)
+    from dataclasses import replace
+    from coman_model.optimize.continuation import STATE, ramp_schedule
+    from coman_model.optimize.evaluate import WalkSettings
+    x0 = None
+    if args.from_:
+        try:
+            prev = json.loads((Path(args.from_) / STATE).read_text())
+            last = prev["done"][-1]
+        except (OSError, ValueError, KeyError, IndexError) as exc:
+            print(f"error: --from {args.from_}: no finished stage ({exc})", file=sys.stderr)
+            return 2
+        base = replace(WalkSettings(**prev["base"]), **last["settings"])
+        x0 = last["x"]
+    else:
+        make_schedule, make_base = SCHEDULES[args.homotopy]
+        base = make_base(args.t_end)
+    if args.ramp:
+        try:
+            path, vals = args.ramp.split("=", 1)
+            values = [json.loads(v) for v in vals.split(",")]
+            fixed = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
+            schedule = ramp_schedule(base, path, values, fixed)
+            replace(base, **schedule[0].settings)   # checks the fields
+        except (ValueError, TypeError) as exc:
+            print(f"error: --ramp/--set: {exc}", file=sys.stderr)
+            return 2
+    elif args.from_:
+        print("error: --from needs --ramp", file=sys.stderr)
+        return 2
+    else:
+        schedule = make_schedule(args.steps)
     space = get_space(base.space)
     try:
-        if args.init:
+        if x0 is not None:
+            x0 = space.vector(dict(zip(space.names, x0)))
+        elif args.init:
             x0 = space.load(args.init)
         else:
             from coman_model.human import walk_params
@@ -72,7 +119,7 @@ def main(argv=None):
             shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv)) + "\n")
     executor = make_executor(args.workers, args.scheduler)
     try:
-        state = run_continuation(out, base, make_schedule(args.steps), x0, executor,
+        state = run_continuation(out, base, schedule, x0, executor, target=args.target,
                                  evals=args.evals, population=args.population,
                                  sigma=args.sigma, max_iterations=args.max_iterations,
                                  seed=args.seed, max_splits=args.max_splits,

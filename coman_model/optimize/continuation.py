@@ -199,5 +199,35 @@ def coman_morph_base(t_end=10.0):
                         bridge=dict(actuation="ideal"))
 
 
+def set_path(settings: dict, path: str, value) -> dict:
+    """Copy of a WalkSettings field dict with the dotted `path` set to value, e.g.
+    ``fitness_settings.v_ref`` or ``bridge.morph.foot`` (missing dicts are created)."""
+    import copy
+    out = copy.deepcopy(settings)
+    keys = path.split(".")
+    d = out
+    for k in keys[:-1]:
+        d = d.setdefault(k, {})
+        if not isinstance(d, dict):
+            raise ValueError(f"{path}: {k} is not a dict field")
+    d[keys[-1]] = value
+    return out
+
+
+def ramp_schedule(base: WalkSettings, path: str, values, fixed=None):
+    """Stages that set the dotted WalkSettings `path` to each of `values` in turn (on top
+    of `base` and of the `fixed` {path: value} changes), e.g. the target speed
+    ``fitness_settings.v_ref`` from the gait's own speed down to the report's 0.4 m/s.
+    The first value should be one where the starting parameters walk."""
+    fields = {k: v for k, v in base.to_dict().items()}
+    for k, v in (fixed or {}).items():
+        fields = set_path(fields, k, v)
+    leaf = path.split(".")[-1]
+    return [Stage(f"{leaf}={v:g}" if isinstance(v, (int, float)) else f"{leaf}={v}",
+                  {k: w for k, w in set_path(fields, path, v).items()
+                   if k in {path.split('.')[0], *[f.split('.')[0] for f in (fixed or {})]}})
+            for v in values]
+
+
 SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base),
              "coman-morph": (coman_morph_schedule, coman_morph_base)}
