@@ -57,7 +57,7 @@ from controller.io import ROBOT_JOINTS
 GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
-STARTS = ("home", "step", "gh2010", "hang")
+STARTS = ("home", "step", "gh2010", "hang", "blend")
 #: sagittal actuation: the SEA torque loops of the robot, or ideal unlimited torque
 #: sources (the controller's torques applied exactly, as in Geyer's model)
 ACTUATIONS = ("sea", "ideal")
@@ -168,7 +168,7 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
-         push=None, model_params=None, ideal_tau_max=np.inf):
+         push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -185,7 +185,12 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     (None: its own), e.g. a morphed CoMan of :func:`coman_model.human.coman_walk`; the
     initial state and the total mass follow it ('home' then puts the lowest contact
     point at the ground instead of using the home hip height); ideal_tau_max: torque
-    limit of the ideal sources [N m] (actuation 'ideal'; default none).
+    limit of the ideal sources [N m] (actuation 'ideal'; default none); start 'blend':
+    the state (1 - start_blend) x the 'gh2010' start (at its default speed) +
+    start_blend x the 'home' start (with initial_speed, default 0), lowered so its
+    lowest contact point presses into the ground as much as the blend of the two
+    starts' sinks (one foot carrying the body -> two feet): the homotopy of the gait
+    continuation from a mid-stride start to standing (coman_model.optimize.continuation).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -223,11 +228,25 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     elif start == "step":
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
-    else:
+    elif start == "gh2010":
         from . import human
         v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
               else float(initial_speed))
         q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink, params=model_params)
+    else:
+        from . import human
+        c = float(start_blend)
+        if not 0.0 <= c <= 1.0:
+            raise ValueError(f"start_blend must be in [0, 1], got {start_blend}")
+        qg, qdg = human.initial_state(eq, speed=human.INITIAL_SPEED * human.LAMBDA_L ** 0.5,
+                                      params=model_params)
+        qh = eq.q0.copy()
+        qdh = np.zeros(eq.nq)
+        qdh[eq.joint_index("FB_T1")] = 0.0 if initial_speed is None else float(initial_speed)
+        q0, qd0 = (1.0 - c) * qg + c * qh, (1.0 - c) * qdg + c * qdh
+        z = eq.joint_index("FB_T3")
+        q0[z] -= _lowest_contact(eq, q0, contacts, model_params) + (2.0 - c) * sink
+        v0 = float(qd0[eq.joint_index("FB_T1")])
     acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push)
@@ -242,6 +261,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                           actuation=actuation,
                           push=None if push is None else perturb.push_spec(**push),
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
+                          start_blend=float(start_blend) if start == "blend" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),
                 muscles=list(ctrl.params.MUSCLE_NAMES), robot_joints=list(ROBOT_JOINTS))

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluate import WalkSettings, run_task
-from .run import Optimization, atomic_write, make_optimizer
+from .run import RUN_SUMMARY, Optimization, atomic_write, make_optimizer
 from .space import get_space
 
 STATE = "continuation.json"
@@ -41,9 +41,10 @@ class Stage:
     settings: dict = field(default_factory=dict)
 
 
-def midpoint(a: Stage, b: Stage) -> Stage:
+def midpoint(a: Stage, b: Stage, name=None) -> Stage:
     """The stage half way between a and b: numeric fields (and numeric entries of dict
-    fields) averaged; others taken from b. Used to halve a homotopy step."""
+    fields) averaged; others taken from b. Used to halve a homotopy step. name: its
+    name (default b's with "_h")."""
     def mid(x, y):
         if isinstance(x, dict) and isinstance(y, dict):
             return {k: mid(x.get(k, 0.0 if isinstance(y[k], (int, float)) else y[k]), y[k])
@@ -51,7 +52,7 @@ def midpoint(a: Stage, b: Stage) -> Stage:
         if isinstance(x, (int, float)) and isinstance(y, (int, float)) and not isinstance(y, bool):
             return 0.5 * (x + y)
         return y
-    return Stage(f"{b.name}_h", mid(a.settings, b.settings))
+    return Stage(name or f"{b.name}_h", mid(a.settings, b.settings))
 
 
 def _settings(base: WalkSettings, stage: Stage) -> WalkSettings:
@@ -85,7 +86,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
     stage reached; state["failed"] names the stage that could not be reached, if any."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    space = get_space(base.space)
+    space = base.space() if callable(base.space) else get_space(base.space)
     state = _load(out)
     if state is None:
         state = dict(base=base.to_dict(), todo=[[s.name, s.settings, 0] for s in schedule],
@@ -107,10 +108,11 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
         settings = _settings(base, stage)
         seeds = seeds_of(name)
         folder = out / (name if not splits else f"{name}_retry{splits}")
-        worst, _ = score(x, settings, seeds, executor)
+        worst, results = score(x, settings, seeds, executor)
         state["evaluations"] += evals
         how = "predictor"
         best_x, best_f = x, worst
+        runs = [{k: r.get(k) for k in RUN_SUMMARY if k in r} for r in results]
         if worst < target:
             how = "corrector"
             if (folder / "checkpoint.pkl").exists():
@@ -124,16 +126,18 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
             state["evaluations"] += opt.n_evaluations
             if opt.best is not None and opt.best["fitness"] > best_f:
                 best_x, best_f = np.asarray(opt.best["x"]), opt.best["fitness"]
+                runs = opt.best["runs"]
         log(f"stage {name}: {how}, worst-of-{evals} fitness {best_f:.1f}")
         if best_f >= target:
             x = np.asarray(best_x)
             state["done"].append(dict(name=name, settings=fields, x=x.tolist(),
-                                      fitness=float(best_f), how=how,
+                                      fitness=float(best_f), how=how, runs=runs,
                                       params=dict(zip(space.names, map(float, x)))))
             state["todo"].pop(0)
             prev = stage
         elif prev is not None and splits < max_splits:
-            half = midpoint(prev, stage)
+            state["halvings"] = state.get("halvings", 0) + 1
+            half = midpoint(prev, stage, f"{name.split('_h')[0]}_h{state['halvings']}")
             log(f"stage {name} not reached: halving the step ({half.name})")
             # seed the half step with whichever of the old and the new parameters scores
             # better there

@@ -186,9 +186,10 @@ SYNTHETIC = {"sphere": sphere, "rastrigin": rastrigin}
 
 @dataclass
 class SyntheticSettings:
-    """A cheap objective in the evaluate interface: fitness = -(f(x) + noise), with
-    noise = noise_amp * N(0, 1) drawn from the seed (so 'worst of K' is exercised).
-    The parameter space is the box [lower, upper]^dim."""
+    """A cheap objective in the evaluate interface: fitness = -(f(x - offset) + noise),
+    with noise = noise_amp * N(0, 1) drawn from the seed (so 'worst of K' is exercised);
+    offset moves the optimum (a homotopy for the continuation's tests). The parameter
+    space is the box [lower, upper]^dim."""
     function: str = "sphere"
     dim: int = 3
     lower: float = -5.12
@@ -196,6 +197,7 @@ class SyntheticSettings:
     noise_amp: float = 0.0
     t_end: float = 0.0
     fitness: str = "synthetic"
+    offset: float = 0.0
 
     def space(self):
         from .space import ParameterSpace
@@ -212,6 +214,6 @@ class SyntheticSettings:
         return ("fitness", "stage", "f", "noise")
 
     def evaluate(self, x, seed):
-        f = SYNTHETIC[self.function](x)
+        f = SYNTHETIC[self.function](np.asarray(x) - self.offset)
         noise = self.noise_amp * float(np.random.default_rng(int(seed)).normal())
         return dict(fitness=-(f + noise), stage=1, f=f, noise=noise)

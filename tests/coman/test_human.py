@@ -199,3 +199,72 @@ def test_twenty_second_walk_at_human_speed():
     g = gait.summary(run, t_from=5.0)
     assert g["grf_two_humps_above_bw"] == 1.0
     assert 95 <= g["cadence"] <= 125 and 55 <= g["stance_percent"] <= 65
+
+
+# ---- the continuation's walkers (issue 12) ---------------------------------------------------
+def test_blend_segments_ends_and_bad_fraction():
+    from coman_model import human
+    assert human.blend_segments({}) == human.scaled_segments()
+    full = human.blend_segments({k: 1.0 for k in human.SEGMENTS})
+    coman = human.coman_segments()
+    for k in human.SEGMENTS:
+        for n, v in coman[k].items():
+            assert full[k][n] == pytest.approx(float(v), rel=1e-12)
+    with pytest.raises(ValueError, match="foot"):
+        human.blend_segments({"foot": 1.5})
+
+
+def test_coman_segments_are_the_bodies_each_joint_turns():
+    """The CoMan's foot is the one body AnkSag turns (RFoot); the ankle's lateral motor
+    housing (RFootmot, behind the locked AnkLat) belongs to the shank: two legs of
+    thigh + shank + foot plus the HAT weigh the whole GroundWalker."""
+    import mbs
+    from coman_model import human, plant
+    eq = mbs.load("coman_groundwalker")
+    seg = human.coman_segments()
+    assert seg["foot"]["mass"] == pytest.approx(eq.params[eq.param_index("m_RFoot")])
+    legs = 2 * sum(seg[k]["mass"] for k in ("thigh", "shank", "foot"))
+    assert legs + seg["hat"]["mass"] == pytest.approx(plant.total_mass(eq), rel=1e-12)
+
+
+def test_morphed_coman_at_zero_is_the_scaled_walker_b2():
+    """The CoMan GroundWalker with morph 0 (Geyer's foot shape and foot CoM, upper body
+    CoM on the hip vertical) has the dynamics of the scaled human walker with the
+    CoMan's segments (B2), up to the CoMan's millimetre CoM offsets off the leg axes:
+    mass matrix and nonlinear terms within 1e-3 (relative) at random states, contact
+    points equal."""
+    import mbs
+    from coman_model import human
+    eh, eg = mbs.load("human_walker"), mbs.load("coman_groundwalker")
+    assert eh.joints == eg.joints
+    ph = human.model_params(eh, human.blend_segments({k: 1.0 for k in human.SEGMENTS}))
+    pg = human.coman_morph_params(eg, dict(foot=0.0, trunk=0.0))
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q, qd = rng.uniform(-0.6, 0.6, eh.nq), rng.uniform(-2, 2, eh.nq)
+        Mh, Mg = eh.mass_matrix(q, params=ph), eg.mass_matrix(q, params=pg)
+        assert np.abs(Mh - Mg).max() <= 1e-3 * np.abs(Mh).max()
+        ch, cg = eh.nonlinear_terms(q, qd, params=ph), eg.nonlinear_terms(q, qd, params=pg)
+        assert np.abs(ch - cg).max() <= 1e-3 * np.abs(ch).max()
+        Ph, Pg = eh.all_sensors(q, qd, ph)["P"], eg.all_sensors(q, qd, pg)["P"]
+        for n in ("r_heel", "r_ball", "l_heel", "l_ball", "r_ankle"):
+            np.testing.assert_allclose(Ph[eh.point_index(n)][[0, 2]],
+                                       Pg[eg.point_index(n)][[0, 2]], atol=1e-12)
+
+
+def test_morph_one_is_the_coman_and_trunk_zero_centres_the_upper_body():
+    """morph 1 leaves the CoMan's parameters; trunk 0 moves the whole body's CoM forward
+    by the upper body's offset (read from the generated mass matrix: M[z, pitch] =
+    -sum m_i x_i about the base, an independent route to the CoM)."""
+    import mbs
+    from coman_model import human, plant
+    eq = mbs.load("coman_groundwalker")
+    np.testing.assert_array_equal(human.coman_morph_params(eq, {}), eq.params)
+    p0 = human.coman_morph_params(eq, dict(trunk=0.0))
+    z, th = eq.joint_index("FB_T3"), eq.joint_index("FB_R2")
+    q = np.zeros(eq.nq)
+    shift = (eq.mass_matrix(q, params=eq.params)[z, th] - eq.mass_matrix(q, params=p0)[z, th])
+    mass, dx = human.upper_body_com_offset()
+    assert abs(shift) == pytest.approx(abs(dx) * mass, rel=1e-9)
+    with pytest.raises(ValueError, match="trunk"):
+        human.coman_morph_params(eq, dict(trunk=-0.1))

@@ -1,0 +1,87 @@
+"""The gait continuation (coman_model.optimize.continuation) on a synthetic homotopy,
+and the two homotopies' walkers (coman_model.human) against independent references."""
+import json
+
+import numpy as np
+import pytest
+
+from coman_model.optimize.continuation import (STATE, Stage, midpoint, ramp_schedule,
+                                               run_continuation, set_path)
+from coman_model.optimize.evaluate import SyntheticSettings, WalkSettings
+from coman_model.optimize.executors import SerialExecutor
+
+
+def _schedule(offsets):
+    return [Stage(f"o{o:g}", dict(offset=o)) for o in offsets]
+
+
+def test_continuation_follows_a_moving_optimum(tmp_path):
+    """The sphere's optimum moves 0 -> 1; the start (x = 0) scores -(dim * o^2) at
+    offset o, so the predictor fails at o = 0.5 (-0.75 < -0.1) and the CMA-ES corrector
+    must move x; at the end x sits within the target of the last optimum."""
+    base = SyntheticSettings(function="sphere", dim=3, lower=-2, upper=2)
+    state = run_continuation(tmp_path, base, _schedule([0.0, 0.5, 1.0]), np.zeros(3),
+                             SerialExecutor(), evals=1, population=8, sigma=0.1,
+                             max_iterations=80, target=-0.1, progress=False, log=lambda m: None)
+    assert state["failed"] is None
+    assert [d["name"] for d in state["done"]] == ["o0", "o0.5", "o1"]
+    assert state["done"][0]["how"] == "predictor"
+    assert state["done"][1]["how"] == "corrector"
+    x = np.array(state["done"][-1]["x"])
+    assert np.sum((x - 1.0) ** 2) <= 0.1
+    assert json.loads((tmp_path / STATE).read_text())["done"][-1]["x"] == state["done"][-1]["x"]
+
+
+def test_continuation_halves_a_step_it_cannot_take(tmp_path):
+    """With a short, small-step corrector a jump 0 -> 2 fails; the step is halved
+    (stages at 1, 0.5, ... are inserted, each with its own name and folder) and the
+    chain moves on in smaller steps; every stage reached is one the returned parameters
+    meet the target at, and the offsets reached increase."""
+    base = SyntheticSettings(function="sphere", dim=2, lower=-3, upper=3)
+    state = run_continuation(tmp_path, base, _schedule([0.0, 2.0]), np.zeros(2),
+                             SerialExecutor(), evals=1, population=6, sigma=0.02,
+                             max_iterations=5, target=-0.05, max_splits=3, progress=False,
+                             log=lambda m: None)
+    names = [d["name"] for d in state["done"]]
+    assert names[0] == "o0" and len(names) >= 3
+    assert all(n.startswith("o2_h") for n in names[1:-1])
+    assert len(set(names)) == len(names)
+    offsets = [d["settings"]["offset"] for d in state["done"]]
+    assert offsets == sorted(offsets) and offsets[1] < 2.0
+    for d in state["done"]:
+        assert -np.sum((np.array(d["x"]) - d["settings"]["offset"]) ** 2) >= -0.05
+
+
+def test_continuation_resumes_to_the_same_result(tmp_path):
+    """Stopped after its first stages and run again on the same folder, the
+    continuation ends where an uninterrupted one ends (noise seeds are fixed by the
+    stage names, the corrector resumes from its checkpoint)."""
+    base = SyntheticSettings(function="sphere", dim=2, lower=-2, upper=2, noise_amp=0.01)
+    kw = dict(evals=2, population=6, sigma=0.1, max_iterations=40, target=-0.1,
+              progress=False, log=lambda m: None)
+    full = run_continuation(tmp_path / "a", base, _schedule([0.0, 0.4, 0.8]), np.zeros(2),
+                            SerialExecutor(), **kw)
+    run_continuation(tmp_path / "b", base, _schedule([0.0, 0.4]), np.zeros(2),
+                     SerialExecutor(), **kw)
+    st = json.loads((tmp_path / "b" / STATE).read_text())
+    st["todo"].append(["o0.8", {"offset": 0.8}, 0])
+    (tmp_path / "b" / STATE).write_text(json.dumps(st))
+    again = run_continuation(tmp_path / "b", base, [], np.zeros(2), SerialExecutor(), **kw)
+    assert again["done"][-1]["x"] == full["done"][-1]["x"]
+
+
+def test_midpoint_and_paths():
+    a = Stage("a", dict(bridge=dict(morph=dict(foot=0.0, trunk=0.2), actuation="ideal")))
+    b = Stage("b", dict(bridge=dict(morph=dict(foot=1.0, trunk=0.4), actuation="ideal")))
+    m = midpoint(a, b)
+    assert m.settings["bridge"]["morph"] == dict(foot=0.5, trunk=pytest.approx(0.3))
+    assert m.settings["bridge"]["actuation"] == "ideal"
+    d = set_path(dict(bridge=dict(actuation="ideal")), "bridge.tau_max", 50.0)
+    assert d == dict(bridge=dict(actuation="ideal", tau_max=50.0))
+    base = WalkSettings(walker="coman-morph", fitness="paced", space="gh2010")
+    st = ramp_schedule(base, "fitness_settings.v_ref", [0.6, 0.4],
+                       {"fitness_settings.v_margin": 0.05})
+    assert [s.settings["fitness_settings"] for s in st] == [
+        dict(v_ref=0.6, v_margin=0.05), dict(v_ref=0.4, v_margin=0.05)]
+    with pytest.raises(ValueError, match="walker"):
+        WalkSettings(walker="robot")
