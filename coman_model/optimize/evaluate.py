@@ -108,24 +108,28 @@ def _model(name):
     return mbs.load(name)
 
 
-def simulate_walk(x, settings: WalkSettings, seed):
-    """(Run or None, crashed, error text) of one walk of parameter vector x."""
-    from mbs.dirdyn import SimulationError, simulate
-    from coman_model.walking import walk
-    space = get_space(settings.space)
-    reflex = space.to_dict(x)
-    dt = settings.dt
+def build_walk(reflex, settings: WalkSettings, seed):
+    """(data, hooks, meta, dt) of one walk of the reflex parameters `reflex` (dict) under
+    `settings` with noise seed `seed`: what an evaluation simulates, and what
+    tools/walk.py runs for a shipped gait."""
     if settings.walker in _BRIDGE_WALKERS:
         from coman_model import human
         make = getattr(human, _BRIDGE_WALKERS[settings.walker])
-        data, hooks, meta, dt = make(reflex=reflex, seed=int(seed), noise=settings.noise,
-                                     **settings.bridge)
-    else:
-        data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
-                                 noise=settings.noise, start=settings.start,
-                                 initial_speed=settings.initial_speed, hold=settings.hold,
-                                 config=settings.controller_config(),
-                                 step_angle=settings.step_angle, push=settings.push)
+        return make(reflex=reflex, seed=int(seed), noise=settings.noise, **settings.bridge)
+    from coman_model.walking import walk
+    data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
+                             noise=settings.noise, start=settings.start,
+                             initial_speed=settings.initial_speed, hold=settings.hold,
+                             config=settings.controller_config(),
+                             step_angle=settings.step_angle, push=settings.push)
+    return data, hooks, meta, settings.dt
+
+
+def simulate_walk(x, settings: WalkSettings, seed):
+    """(Run or None, crashed, error text) of one walk of parameter vector x."""
+    from mbs.dirdyn import SimulationError, simulate
+    reflex = get_space(settings.space).to_dict(x)
+    data, hooks, meta, dt = build_walk(reflex, settings, seed)
     save_every = max(1, int(round(settings.record_dt / dt)))
     try:
         run = simulate(data, hooks, t_end=settings.t_end, dt=dt,
