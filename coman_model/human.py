@@ -600,7 +600,7 @@ def upper_body_com_offset():
 
 def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
-               tau_max=math.inf, start_blend=0.0):
+               tau_max=math.inf, start_blend=0.0, push=None):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -611,7 +611,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     dt: the RK4 step [s] (sets the ground damping cap); tau_max: the ideal sources' torque
     limit [N m] (the SEAs have their own 50 N m); start_blend: with start "blend", the
     fraction of the way from GH2010's mid-stride state to the home posture
-    (:func:`coman_model.walking.walk`)."""
+    (:func:`coman_model.walking.walk`); push: a horizontal push on the trunk (dict of
+    :func:`coman_model.perturb.push_spec` arguments)."""
     import mbs
     from . import plant, walking
     morph = dict(morph or {})
@@ -633,7 +634,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                                      start=start, initial_speed=initial_speed, config=cfg,
                                      ground_kind="geyer80", ground_overrides=gnd,
                                      actuation=actuation, model_params=p,
-                                     ideal_tau_max=tau_max, start_blend=start_blend)
+                                     ideal_tau_max=tau_max, start_blend=start_blend,
+                                     push=push)
     plant.set_soft_limits(hooks.user, eq, limits)
     meta["bridge"] = dict(morph=morph, actuation=actuation)
     return data, hooks, meta, dt

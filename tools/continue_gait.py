@@ -48,6 +48,8 @@ def build_parser():
                          "human set coman_model/params/human_walk.json)")
     ap.add_argument("--t-end", type=float, default=10.0, help="walk duration [s] (default 10)")
     ap.add_argument("--evals", type=int, default=3, help="noise seeds per candidate, worst counts (default 3)")
+    ap.add_argument("--validate", type=int, default=3,
+                    help="further noise seeds a stage's parameters must also pass (default 3)")
     ap.add_argument("--population", type=int, default=16, help="CMA-ES population (default 16)")
     ap.add_argument("--sigma", type=float, default=0.08,
                     help="corrector CMA-ES step size in the unit cube (default 0.08)")
@@ -64,7 +66,8 @@ def build_parser():
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    from coman_model.optimize.continuation import SCHEDULES, run_continuation
+    from coman_model.optimize.continuation import SCHEDULES, final_gait, run_continuation
+    from coman_model.optimize.gaitfile import save_gait
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.space import get_space
     from controller import ParameterError
@@ -120,7 +123,8 @@ def main(argv=None):
     executor = make_executor(args.workers, args.scheduler)
     try:
         state = run_continuation(out, base, schedule, x0, executor, target=args.target,
-                                 evals=args.evals, population=args.population,
+                                 evals=args.evals, validate=args.validate,
+                                 population=args.population,
                                  sigma=args.sigma, max_iterations=args.max_iterations,
                                  seed=args.seed, max_splits=args.max_splits,
                                  progress=not args.no_progress)
@@ -132,12 +136,9 @@ def main(argv=None):
         print(f"stopped: stage {state['failed']['name']} not reached "
               f"(best {state['failed']['fitness']:.1f})")
         return 1
-    last = state["done"][-1]
-    (out / "final_params.json").write_text(json.dumps(
-        dict(params=last["params"], stage=last["name"], settings=last["settings"],
-             rules="gh2010", provenance=dict(command=cmd.read_text().splitlines()[-1],
-                                             evaluations=state["evaluations"])), indent=2) + "\n")
-    print(f"-> {out / 'final_params.json'}")
+    reflex, settings, prov = final_gait(out)
+    path = save_gait(out / "final_params.json", reflex, settings, prov)
+    print(f"-> {path} (a gait file: python tools/walk.py --gait {path} --out runs/x)")
     return 0
 
 

@@ -76,7 +76,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  epilog=__doc__.split("\n\n", 1)[1],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("params", metavar="PARAMS", help="parameter JSON or best_params.json")
+    ap.add_argument("params", metavar="PARAMS",
+                    help="gait file (coman_model/params/walk.json format: parameters with the "
+                         "walk they were tuned for), or a parameter JSON / best_params.json")
     ap.add_argument("--seeds", type=int, default=20, help="fresh noise seeds (default 20)")
     ap.add_argument("--t-end", type=float, default=15.0, help="walk duration [s] (default 15)")
     ap.add_argument("--push-N", type=float, nargs="*", default=[10.0, 20.0, 40.0, 60.0, 80.0],
@@ -112,12 +114,26 @@ def main(argv=None):
     except (OSError, json.JSONDecodeError):
         pass  # space.load reports it
     opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
+    if isinstance(doc, dict) and {"reflex", "settings"} <= set(doc):   # a gait file
+        from dataclasses import replace
+        from coman_model.optimize.gaitfile import load_gait
+        if args.start or args.config is not None:
+            ap.error("--start and --config do not apply to a gait file (it fixes its walk)")
+        try:
+            reflex, gsettings, _ = load_gait(args.params)
+        except ParameterError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        base = replace(gsettings, t_end=args.t_end, push=None, noise=True)
+        x = get_space(base.space).vector(reflex)
+        opt_settings = None
     try:
-        config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
-        base = WalkSettings(t_end=args.t_end, fitness="paced", config=config,
-                            start=args.start or opt_settings.get("start", "home"),
-                            space=opt_settings.get("space", "reflex"))
-        x = get_space(base.space).load(args.params)
+        if opt_settings is not None:   # a parameter file: the walk from its provenance
+            config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
+            base = WalkSettings(t_end=args.t_end, fitness="paced", config=config,
+                                start=args.start or opt_settings.get("start", "home"),
+                                space=opt_settings.get("space", "reflex"))
+            x = get_space(base.space).load(args.params)
     except (ParameterError, ValueError) as exc:
         print(f"error: {args.params}: {exc}", file=sys.stderr)
         return 2

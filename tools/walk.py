@@ -1,13 +1,17 @@
 """Simulate the CoMan walking under the Hill-Geyer reflex controller and write plots.
 
-    python tools/walk.py --t-end 10 --out runs/walk
+    python tools/walk.py --t-end 10 --out runs/walk                   # the shipped gait
     python tools/walk.py --t-end 5 --out runs/walk_s3 --seed 3
+    python tools/walk.py --gait table5.2 --t-end 5 --out runs/walk_t52  # the report's set
     python tools/walk.py --t-end 5 --out runs/walk_nn --no-noise --params my_reflex.json
 
-Runs the 2D GroundWalker (model coman_groundwalker) with the six sagittal SEAs under
-torque control and the reflex parameters of the report's Table 5.2 (or --params), set up
-by coman_model.walking.walk. Writes the run folder (data.npz, meta.json, summary.json)
-and PNG plots:
+By default runs the shipped gait (coman_model/params/walk.json: the 2D GroundWalker with
+its six sagittal SEAs under torque control, Geyer & Herr's reflex rules, the parameters
+and walk settings the gait optimisation found; coman_model.optimize.gaitfile). With
+``--gait table5.2`` or ``--params FILE`` it runs the report's rules with the report's
+Table 5.2 (or the file's) parameters as the report did (coman_model.walking.walk), and
+--model, --start, --initial-speed, --hold and --dt apply. Writes the run folder
+(data.npz, meta.json, summary.json) and PNG plots:
 
   walk_overview.png   waist height / forward position, vertical GRF per foot (stance
                       shading), sagittal joint angles
@@ -245,27 +249,36 @@ def write_walk_plots(run, out, summary, eq=None):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description="Simulate the CoMan walking (GroundWalker, Hill-Geyer "
-                                 "reflex controller, report Table 5.2) and write plots.",
+                                 "reflex controller) and write plots.",
                                  epilog=__doc__.split("\n\n")[1],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--t-end", type=float, default=10.0, help="simulated time [s] (default 10)")
     ap.add_argument("--out", required=True, help="run folder to write (data.npz, meta.json, PNGs)")
     ap.add_argument("--seed", type=int, default=0, help="stimulation-noise seed (default 0)")
     ap.add_argument("--no-noise", action="store_true", help="no stimulation noise")
+    ap.add_argument("--gait", default=None, metavar="FILE|table5.2",
+                    help="gait file (reflex parameters + the walk they were tuned for); default "
+                         "the shipped gait coman_model/params/walk.json; 'table5.2': the "
+                         "report's rules and Table 5.2 parameters")
     ap.add_argument("--params", default=None,
-                    help="reflex parameter JSON (controller.params.save_reflex_params format); "
-                         "default: the report's Table 5.2")
-    ap.add_argument("--dt", type=float, default=5e-4,
-                    help="RK4 step [s] (default 5e-4; must divide the 1 ms controller period)")
-    ap.add_argument("--model", choices=["coman_groundwalker", "coman"], default="coman_groundwalker",
-                    help="robot model (default the 2D GroundWalker; coman: 3D, other joints held at home)")
-    ap.add_argument("--start", choices=["home", "step"], default="home",
-                    help="initial state: home posture at rest (default, what Table 5.2 was optimised "
-                         "for) or 'step' (right leg forward, moving)")
+                    help="reflex parameter JSON (controller.params.save_reflex_params format) "
+                         "for the report's rules (implies --gait table5.2 unless --gait FILE "
+                         "is given: then the file's walk with these parameters)")
+    ap.add_argument("--dt", type=float, default=None,
+                    help="RK4 step [s] (table5.2 only; default 5e-4; must divide the 1 ms "
+                         "controller period; a gait file fixes its own)")
+    ap.add_argument("--model", choices=["coman_groundwalker", "coman"], default=None,
+                    help="table5.2 only: robot model (default the 2D GroundWalker; coman: 3D, "
+                         "other joints held at home)")
+    ap.add_argument("--start", choices=["home", "step"], default=None,
+                    help="table5.2 only: home posture at rest (default, what Table 5.2 was "
+                         "optimised for) or 'step' (right leg forward, moving)")
     ap.add_argument("--initial-speed", type=float, default=None,
-                    help="initial forward speed [m/s] (default 0 for home, 0.4 for step)")
-    ap.add_argument("--hold", type=float, default=0.0,
-                    help="start-up position hold of the sagittal joints [s] (report 3.2.1; default 0)")
+                    help="table5.2 only: initial forward speed [m/s] (default 0 for home, 0.4 "
+                         "for step)")
+    ap.add_argument("--hold", type=float, default=None,
+                    help="table5.2 only: start-up position hold of the sagittal joints [s] "
+                         "(report 3.2.1; default 0)")
     ap.add_argument("--no-plots", action="store_true", help="write the run folder only")
     args = ap.parse_args(argv)
 
@@ -274,6 +287,8 @@ def main(argv=None):
     from mbs.dirdyn import SimulationError
     from mbs.results import RunFolderError
 
+    gait = args.gait or ("table5.2" if args.params else "shipped")
+    table52 = gait == "table5.2"
     reflex = None
     if args.params:
         try:
@@ -281,19 +296,48 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
-    problem = walk_time_error(args.dt, args.t_end)
+    if not table52:
+        only = [f"--{n.replace('_', '-')}" for n in ("model", "start", "initial_speed", "hold", "dt")
+                if getattr(args, n) is not None]
+        if only:
+            ap.error(f"{', '.join(only)} apply to --gait table5.2 only (a gait file fixes its walk)")
+        from dataclasses import replace
+        from coman_model.optimize.evaluate import build_walk
+        from coman_model.optimize.gaitfile import SHIPPED, load_gait
+        path = SHIPPED if gait == "shipped" else Path(gait)
+        try:
+            gait_reflex, settings, _ = load_gait(path)
+            if reflex is not None:
+                reflex = controller.validate_reflex_params(reflex, controller.params.detect_rules(reflex))
+                if controller.params.detect_rules(reflex) != controller.params.detect_rules(gait_reflex):
+                    raise controller.ParameterError(
+                        f"--params {args.params} is for other rules than the gait {path}")
+        except (OSError, controller.ParameterError) as exc:
+            print(f"error: --gait {exc}", file=sys.stderr)
+            return 2
+        reflex = gait_reflex if reflex is None else reflex
+        settings = replace(settings, noise=not args.no_noise)
+    dt_arg = 5e-4 if args.dt is None else args.dt
+    problem = walk_time_error(dt_arg, args.t_end)
     if problem:
         ap.error(problem)
     out = Path(args.out)
     wall = time.perf_counter()
-    data, hooks, meta = walk(model=args.model, reflex=reflex, seed=args.seed,
-                             noise=not args.no_noise, start=args.start,
-                             initial_speed=args.initial_speed, hold=args.hold)
-    print(f"walk: {args.model}, t_end {args.t_end} s, dt {args.dt}, seed {args.seed}, "
-          f"noise {'off' if args.no_noise else 'on'}, params "
-          f"{args.params or 'Table 5.2'} (first run compiles for 1-3 min)", flush=True)
+    if table52:
+        model = args.model or "coman_groundwalker"
+        data, hooks, meta = walk(model=model, reflex=reflex, seed=args.seed,
+                                 noise=not args.no_noise, start=args.start or "home",
+                                 initial_speed=args.initial_speed, hold=args.hold or 0.0)
+        dt = dt_arg
+        what = f"{model}, report rules, params {args.params or 'Table 5.2'}"
+    else:
+        data, hooks, meta, dt = build_walk(reflex, settings, args.seed)
+        meta["gait_file"] = str(path)
+        what = f"gait {path.name if gait == 'shipped' else path}"
+    print(f"walk: {what}, t_end {args.t_end} s, dt {dt}, seed {args.seed}, "
+          f"noise {'off' if args.no_noise else 'on'} (first run compiles for 1-3 min)", flush=True)
     try:
-        run, s = run_walk(data, hooks, meta, args.t_end, dt=args.dt, out=out)
+        run, s = run_walk(data, hooks, meta, args.t_end, dt=dt, out=out)
     except RunFolderError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

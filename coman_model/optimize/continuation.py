@@ -75,15 +75,18 @@ def _save(out: Path, state):
 
 
 def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3,
-                     population=16, sigma=0.08, max_iterations=60, target=100.0, seed=0,
-                     max_splits=3, progress=True, log=print):
+                     validate=3, population=16, sigma=0.08, max_iterations=60, target=100.0,
+                     seed=0, max_splits=3, progress=True, log=print):
     """Follow walking along `schedule` (list of Stage) from parameters x0 (the space's
-    units) that walk at the first stage. evals: noise seeds per candidate (worst
-    counts); population, sigma (unit cube), max_iterations: the corrector CMA-ES of each
-    stage; target: fitness that counts as walking (paced fitness: 100 = on pace for the
-    whole run in every seed); max_splits: how often one step may be halved. Returns the
-    state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the last
-    stage reached; state["failed"] names the stage that could not be reached, if any."""
+    units) that walk at the first stage. evals: noise seeds per candidate in the
+    corrector (worst counts); validate: further noise seeds a stage's parameters must
+    also pass (a corrector's best is re-scored on them, so a candidate that was lucky on
+    its seeds is not taken: its best fitness drops to the validated worst and the search
+    goes on); population, sigma (unit cube), max_iterations: the corrector CMA-ES of
+    each stage; target: fitness that counts as walking (paced fitness: 100 = on pace for
+    the whole run in every seed); max_splits: how often one step may be halved. Returns
+    the state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the
+    last stage reached; state["failed"] names the stage that could not be reached."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     space = base.space() if callable(base.space) else get_space(base.space)
@@ -96,20 +99,22 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
         x = np.asarray(state["done"][-1]["x"] if state["done"] else x0, dtype=float)
         if state["failed"]:
             return state
-    def seeds_of(name):   # noise seeds of a stage: fixed by (seed, stage name), so a
+
+    def seeds_of(name, n):   # noise seeds of a stage: fixed by (seed, stage name), so a
         # resumed continuation sees the same seeds
         g = np.random.Generator(np.random.PCG64([int(seed), 7, zlib.crc32(name.encode())]))
-        return [int(s) for s in g.integers(0, 2**31 - 1, evals)]
+        return [int(s) for s in g.integers(0, 2**31 - 1, n)]
 
     prev = Stage(state["done"][-1]["name"], state["done"][-1]["settings"]) if state["done"] else None
     while state["todo"]:
         name, fields, splits = state["todo"][0]
         stage = Stage(name, fields)
         settings = _settings(base, stage)
-        seeds = seeds_of(name)
+        seeds = seeds_of(name, evals) + seeds_of(name + "/validate", validate)
+        vseeds = seeds[evals:]
         folder = out / (name if not splits else f"{name}_retry{splits}")
         worst, results = score(x, settings, seeds, executor)
-        state["evaluations"] += evals
+        state["evaluations"] += len(seeds)
         how = "predictor"
         best_x, best_f = x, worst
         runs = [{k: r.get(k) for k in RUN_SUMMARY if k in r} for r in results]
@@ -122,12 +127,27 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
                                    make_optimizer("cmaes", space.dim, population, seed,
                                                   space.to_unit(x), sigma),
                                    evals, seed, dict(stage=name, stage_settings=fields)).start()
-            opt.run(max_iterations, executor, progress=progress, target=target)
-            state["evaluations"] += opt.n_evaluations
+            n0 = opt.n_evaluations
+            while opt.iteration < max_iterations:
+                opt.run(max_iterations, executor, progress=progress, target=target)
+                if not opt.reached(target) or not vseeds:
+                    break
+                vf, vres = score(opt.best["x"], settings, vseeds, executor)
+                state["evaluations"] += len(vseeds)
+                opt.best["validated"] = float(vf)
+                opt.best["runs"] = list(opt.best["runs"]) + [
+                    {k: r.get(k) for k in RUN_SUMMARY if k in r} for r in vres]
+                if vf < target:   # lucky on its seeds: search on
+                    opt.best["fitness"] = float(vf)
+                opt.write_best()
+                opt.checkpoint()
+                if vf >= target:
+                    break
+            state["evaluations"] += opt.n_evaluations - n0
             if opt.best is not None and opt.best["fitness"] > best_f:
                 best_x, best_f = np.asarray(opt.best["x"]), opt.best["fitness"]
                 runs = opt.best["runs"]
-        log(f"stage {name}: {how}, worst-of-{evals} fitness {best_f:.1f}")
+        log(f"stage {name}: {how}, worst-of-{len(seeds)} fitness {best_f:.1f}")
         if best_f >= target:
             x = np.asarray(best_x)
             state["done"].append(dict(name=name, settings=fields, x=x.tolist(),
@@ -142,10 +162,10 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
             # seed the half step with whichever of the old and the new parameters scores
             # better there
             hs = _settings(base, half)
-            hseeds = seeds_of(half.name)
+            hseeds = seeds_of(half.name, evals + validate)
             f_old, _ = score(x, hs, hseeds, executor)
             f_new, _ = score(best_x, hs, hseeds, executor)
-            state["evaluations"] += 2 * evals
+            state["evaluations"] += 2 * len(hseeds)
             if f_new > f_old:
                 x = np.asarray(best_x)
             state["todo"][0][2] = splits + 1
@@ -235,3 +255,21 @@ def ramp_schedule(base: WalkSettings, path: str, values, fixed=None):
 
 SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base),
              "coman-morph": (coman_morph_schedule, coman_morph_base)}
+
+
+def final_gait(out):
+    """(reflex dict, WalkSettings, provenance) of the last stage a continuation folder
+    reached: what a gait file holds (coman_model.optimize.gaitfile.save_gait)."""
+    out = Path(out)
+    state = _load(out)
+    if not state or not state["done"]:
+        raise ValueError(f"{out}: no stage reached yet ({STATE} missing or empty)")
+    last = state["done"][-1]
+    settings = replace(WalkSettings(**state["base"]), **last["settings"])
+    space = get_space(settings.space)
+    cmd = out / "command.txt"
+    prov = dict(folder=out.name, stage=last["name"], how=last["how"],
+                fitness=last["fitness"], evaluations=state["evaluations"],
+                stages=[d["name"] for d in state["done"]],
+                command=cmd.read_text().splitlines()[-1] if cmd.exists() else None)
+    return space.to_dict(np.asarray(last["x"])), settings, prov

@@ -115,7 +115,12 @@ def build_walk(reflex, settings: WalkSettings, seed):
     if settings.walker in _BRIDGE_WALKERS:
         from coman_model import human
         make = getattr(human, _BRIDGE_WALKERS[settings.walker])
-        return make(reflex=reflex, seed=int(seed), noise=settings.noise, **settings.bridge)
+        kw = dict(settings.bridge)
+        if settings.push is not None:
+            if settings.walker != "coman-morph":
+                raise ValueError(f"walker {settings.walker!r} takes no push")
+            kw["push"] = settings.push
+        return make(reflex=reflex, seed=int(seed), noise=settings.noise, **kw)
     from coman_model.walking import walk
     data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
                              noise=settings.noise, start=settings.start,

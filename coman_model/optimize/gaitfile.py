@@ -1,0 +1,71 @@
+"""Gait files: reflex parameters together with the walk they were tuned for.
+
+A gait is more than 27 numbers: the same parameters walk or fall depending on the rule
+set, the controller options, the start and the actuators. A gait file (JSON) keeps them
+together, so that ``tools/walk.py --gait FILE`` and ``tools/validate_gait.py FILE`` run
+exactly the walk the optimisation saw::
+
+    {"rules": "gh2010",
+     "reflex": {"S0_SOL": ..., ...},            # the 27 parameters of the rule set
+     "settings": {...},                         # coman_model.optimize.evaluate.WalkSettings
+     "provenance": {...}}                       # how it was found (commands, budget)
+
+``coman_model/params/walk.json`` is the shipped one.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from controller import ParameterError, validate_reflex_params
+
+from .evaluate import WalkSettings
+from .space import get_space
+
+#: the shipped CoMan gait
+SHIPPED = Path(__file__).resolve().parent.parent / "params" / "walk.json"
+
+
+def save_gait(path, reflex: dict, settings: WalkSettings, provenance: dict, **extra) -> Path:
+    """Write a gait file (parameters validated against the settings' space)."""
+    space = get_space(settings.space)
+    clean = space.validate(dict(reflex))
+    doc = dict(rules=rules_of(settings), reflex=clean, settings=settings.to_dict(),
+               provenance=provenance, **extra)
+    path = Path(path)
+    path.write_text(json.dumps(doc, indent=2) + "\n")
+    return path
+
+
+def rules_of(settings: WalkSettings) -> str:
+    """The controller rule set a WalkSettings runs."""
+    if settings.walker != "coman":
+        return "gh2010"            # the bridge walkers run Geyer & Herr's rules
+    return settings.controller_config().rules
+
+
+def load_gait(path) -> tuple[dict, WalkSettings, dict]:
+    """(reflex dict, WalkSettings, whole document) of a gait file. Raises
+    ParameterError naming the file and what is wrong."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except OSError as e:
+        raise ParameterError(f"{path}: cannot read: {e}") from e
+    except json.JSONDecodeError as e:
+        raise ParameterError(f"{path}: invalid JSON: {e}") from e
+    if not isinstance(doc, dict) or not {"reflex", "settings"} <= set(doc):
+        raise ParameterError(f"{path}: not a gait file (needs 'reflex' and 'settings'; a bare "
+                             "parameter file goes to --params)")
+    try:
+        settings = WalkSettings(**doc["settings"])
+    except (TypeError, ValueError) as e:
+        raise ParameterError(f"{path}: bad 'settings': {e}") from e
+    rules = rules_of(settings)
+    if doc.get("rules", rules) != rules:
+        raise ParameterError(f"{path}: rules {doc['rules']!r} but its settings run {rules!r}")
+    try:
+        reflex = validate_reflex_params(doc["reflex"], rules)
+    except ParameterError as e:
+        raise ParameterError(f"{path}: {e}") from None
+    return reflex, settings, doc
