@@ -288,6 +288,12 @@ def main(argv=None):
     from mbs.results import RunFolderError
 
     gait = args.gait or ("table5.2" if args.params else "shipped")
+    if gait == "shipped":
+        from coman_model.optimize.gaitfile import SHIPPED
+        if not SHIPPED.exists():
+            print(f"note: no shipped gait ({SHIPPED.name}) in this checkout: running the "
+                  "report's Table 5.2", flush=True)
+            gait = "table5.2"
     table52 = gait == "table5.2"
     reflex = None
     if args.params:
