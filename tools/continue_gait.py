@@ -59,13 +59,40 @@ def build_parser():
     ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ap.add_argument("--scheduler", default=None, metavar="ADDR", help="Dask scheduler address")
     ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
-    ap.add_argument("--out", required=True, help="output folder (an existing one resumes)")
+    ap.add_argument("--out", default=None, help="output folder (an existing one resumes)")
     ap.add_argument("--no-progress", action="store_true", help="no tqdm bars")
+    ap.add_argument("--ship", default=None, metavar="GAIT.json",
+                    help="do not optimise: write the gait reached by the chain of continuation "
+                         "folders --legs (in order, the last one's parameters) as a gait file "
+                         "with every leg's provenance (e.g. coman_model/params/walk.json)")
+    ap.add_argument("--legs", nargs="*", default=[], metavar="DIR", help="with --ship")
     return ap
+
+
+def ship(args):
+    from coman_model.optimize.continuation import chain_provenance, final_gait
+    from coman_model.optimize.gaitfile import save_gait
+    if not args.legs:
+        print("error: --ship needs --legs DIR [DIR ...]", file=sys.stderr)
+        return 2
+    try:
+        reflex, settings, _ = final_gait(args.legs[-1])
+        prov = chain_provenance(args.legs)
+    except (OSError, ValueError) as exc:
+        print(f"error: --legs: {exc}", file=sys.stderr)
+        return 2
+    path = save_gait(args.ship, reflex, settings, prov)
+    print(f"-> {path}: {len(args.legs)} legs, {prov['evaluations']} evaluations, "
+          f"{prov['wall_time']:.0f} s of corrector wall time")
+    return 0
 
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
+    if args.ship:
+        return ship(args)
+    if not args.out:
+        build_parser().error("--out DIR is required")
     from coman_model.optimize.continuation import SCHEDULES, final_gait, run_continuation
     from coman_model.optimize.gaitfile import save_gait
     from coman_model.optimize.executors import make_executor

@@ -273,3 +273,28 @@ def final_gait(out):
                 stages=[d["name"] for d in state["done"]],
                 command=cmd.read_text().splitlines()[-1] if cmd.exists() else None)
     return space.to_dict(np.asarray(last["x"])), settings, prov
+
+
+def leg_wall_time(out) -> float:
+    """Wall time [s] of the corrector optimisations of a continuation folder (from their
+    history.csv; the predictor checks, a few walks per stage, are not included)."""
+    from .run import HISTORY, read_history
+    total = 0.0
+    for h in Path(out).glob(f"*/{HISTORY}"):
+        wall = read_history(h)["wall_time"]
+        if len(wall):
+            total += float(wall[-1])
+    return total
+
+
+def chain_provenance(legs) -> dict:
+    """Provenance of a gait found by a chain of continuations (folders in order): each
+    leg's command, stages, evaluations and corrector wall time, and the totals."""
+    out = []
+    for leg in legs:
+        _, _, prov = final_gait(leg)
+        out.append(dict(prov, wall_time=round(leg_wall_time(leg), 1)))
+    return dict(method="continuation (coman_model.optimize.continuation): predictor + CMA-ES "
+                       "corrector with validation seeds, step halving",
+                legs=out, evaluations=sum(p["evaluations"] for p in out),
+                wall_time=round(sum(p["wall_time"] for p in out), 1))
