@@ -319,7 +319,9 @@ def scaled_segments(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
 
 def coman_segments():
     """The CoMan GroundWalker's segments on the human's topology: thigh (HipMot,
-    ThighUpLeg, ThighLowLeg), shank (LowLeg), foot (Footmot, Foot) composites about their
+    ThighUpLeg, ThighLowLeg), shank (LowLeg, Footmot: the ankle's lateral motor housing,
+    held to the shank by the GroundWalker's locked AnkLat joint), foot (Foot: the only
+    body turned by AnkSag) composites about their
     joints in the zero pose, and the HAT = everything above the hips (a point on the
     hip axis; its CoM from the model). Lengths are the CoMan's joint spacings (thigh
     0.2258 m, shank 0.201 m); the foot keeps Geyer's proportions scaled by the CoMan's
@@ -329,12 +331,12 @@ def coman_segments():
     m = coman_groundwalker()
     origin, rot = zero_pose_frames(m)
     bodies = {b.name: b for b in m.bodies}
-    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"), shank=("RLowLeg",),
-                  foot=("RFootmot", "RFoot"))
+    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"),
+                  shank=("RLowLeg", "RFootmot"), foot=("RFoot",))
     leg_bodies = {n for g in groups.values() for n in g} | {
         n.replace("R", "L", 1) for g in groups.values() for n in g}
     joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
-                   foot=origin["RFootmot"][2])
+                   foot=origin["RFoot"][2])
 
     def composite(names):
         ms = np.array([bodies[n].mass for n in names])
@@ -417,15 +419,16 @@ def bridge_config(scale_time, lambda_L=LAMBDA_L, lambda_M=LAMBDA_M, segments=Non
                         f_stance=base.f_stance * lambda_M, **changes)
 
 
-def coman_foot_segment(eq):
+def coman_foot_segment(eq, params=None):
     """The CoMan GroundWalker's foot as a FOOT-like dict for :func:`ground_damping_cap`:
-    its pitch inertia about the ankle and the ankle-ball distance (zero pose)."""
-    S = eq.all_sensors(eq.q0, np.zeros(eq.nq))
+    its pitch inertia about the ankle and the ankle-ball distance (zero pose); params:
+    the model parameters (default the model's)."""
+    p = eq.params if params is None else params
+    S = eq.all_sensors(eq.q0, np.zeros(eq.nq), p)
     ankle, ball = (S["P"][eq.point_index(n)] for n in ("r_ankle", "r_ball"))
     r = float(np.hypot(*(ball - ankle)[[0, 2]]))
-    p = eq.params
     i_ankle = 0.0
-    for b in ("RFootmot", "RFoot"):
+    for b in ("RFoot",):   # RFootmot turns with the shank (locked AnkLat)
         m = p[eq.param_index(f"m_{b}")]
         c = np.array([p[eq.param_index(f"l_{b}_{k}")] for k in "xz"])
         i_ankle += p[eq.param_index(f"In_{b}_yy")] + m * float(c @ c)
@@ -449,6 +452,51 @@ def coman_gh2010_config(scale_time=True, **changes):
 SEGMENTS = ("foot", "shank", "thigh", "hat")
 
 
+def blend_segments(toward_coman):
+    """Segments between the scaled human (B1) and the CoMan's (B2): each value of segment
+    k is (1 - a_k) x scaled human + a_k x CoMan, with a_k = toward_coman[k] in [0, 1]
+    (missing keys: 0). The homotopy the gait continuation walks along (issue 12: the
+    scaled human walks, the CoMan's mass distribution does not, so the controller is
+    re-tuned in small steps between the two)."""
+    bad = {k: a for k, a in toward_coman.items() if k not in SEGMENTS or not 0.0 <= a <= 1.0}
+    if bad:
+        raise ValueError(f"blend fractions must be in [0, 1] for segments {SEGMENTS}: {bad}")
+    human, coman = scaled_segments(), coman_segments()
+    out = {}
+    for k in SEGMENTS:
+        a = float(toward_coman.get(k, 0.0))
+        out[k] = {n: (1.0 - a) * v + a * float(coman[k][n]) for n, v in human[k].items()}
+    return out
+
+
+#: the scaled walkers' RK4 step [s]: their time runs sqrt(0.427) = 0.65 x faster than the
+#: human's, so half the human's step
+SCALED_DT = 1.25e-4
+
+
+def scaled_walk(toward_coman=None, reflex=None, seed=0, noise=False, scale_time=True,
+                config_changes=None):
+    """(data, hooks, meta, dt) of the dynamically scaled human walker (bridge step B1)
+    with its segments blended toward the CoMan's (:func:`blend_segments`; None: B1 itself),
+    gh2010 rules, Froude-scaled ground, GH2010's mid-stride start at the scaled speed.
+    reflex: gh2010 parameters (default the shipped walking set); scale_time: the
+    controller's time constants scaled by sqrt(0.427) (B1b) or not (B1a);
+    config_changes: ControllerConfig fields to change."""
+    import mbs
+    reflex = walk_params() if reflex is None else reflex
+    seg = blend_segments(toward_coman or {})
+    cfg = bridge_config(scale_time, segments=seg, **(config_changes or {}))
+    eq = mbs.load("human_walker")
+    data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
+                                   speed=INITIAL_SPEED * math.sqrt(LAMBDA_L),
+                                   ground_overrides=froude_ground(), model=eq,
+                                   fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
+                                   dt=SCALED_DT, foot=seg["foot"])
+    meta["bridge"] = dict(segments=seg, toward_coman=dict(toward_coman or {}),
+                          scale_time=scale_time)
+    return data, hooks, meta, SCALED_DT
+
+
 def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_parts=SEGMENTS):
     """(data, hooks, meta, dt) of one bridge step (BRIDGE_STEPS). reflex: gh2010
     parameters (default the shipped walking set); scale_time: for B2-B4, whether the
@@ -462,25 +510,15 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     reflex = walk_params() if reflex is None else reflex
     if step == "B0":
         return (*walk_human(reflex=reflex, seed=seed, noise=noise, dt=DT), DT)
-    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
     scale_time = {"B1a": False, "B1b": True}.get(step, scale_time)
-    seg = scaled_segments()
-    if step != "B1a" and step != "B1b":
-        coman = coman_segments()
-        for k in (coman_parts if step == "B2" else SEGMENTS):
-            seg[k] = coman[k]
-    cfg = bridge_config(scale_time, segments=seg)
-    gnd = froude_ground()
     if step in ("B1a", "B1b", "B2"):
-        dt = 1.25e-4   # the scaled walker's time runs sqrt(0.427) = 0.65 x faster
-        eq = mbs.load("human_walker")
-        data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
-                                       speed=speed, ground_overrides=gnd, model=eq,
-                                       fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
-                                       dt=dt, foot=seg["foot"])
-        meta["bridge"] = dict(step=step, segments=seg, scale_time=scale_time,
-                              coman_parts=list(coman_parts) if step == "B2" else [])
+        parts = coman_parts if step == "B2" else ()
+        data, hooks, meta, dt = scaled_walk({k: 1.0 for k in parts}, reflex, seed, noise,
+                                            scale_time)
+        meta["bridge"].update(step=step, coman_parts=list(parts))
         return data, hooks, meta, dt
+    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
+    gnd = froude_ground()
     dt = 2.5e-4
     eq = mbs.load("coman_groundwalker")
     gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))
@@ -495,4 +533,109 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     from . import plant
     plant.set_soft_limits(hooks.user, eq, limits)
     meta["bridge"] = dict(step=step, scale_time=scale_time)
+    return data, hooks, meta, dt
+
+
+# ---- the CoMan GroundWalker morphed from the bridge's B2 walker (the continuation's 2nd leg) ----
+#: what :func:`coman_morph_params` morphs, each a fraction in [0, 1] (1: the real CoMan)
+MORPHS = ("foot", "trunk")
+#: the report's virtual-trunk offset for the CoMan's trunk CoM behind the hip (s.6.2) [rad]
+COMAN_THETA_OFFSET = 3.77 * _D
+
+
+def coman_morph_params(eq, morph):
+    """Parameter array of the CoMan GroundWalker `eq` with its foot and trunk morphed
+    toward B2's (Geyer's foot shape scaled by the CoMan's leg length, the upper body's
+    CoM on the hip vertical). morph: {name: fraction} for MORPHS (missing: 1, the CoMan).
+
+    * foot: the heel and ball contact points (and the sole's height) move between
+      Geyer's scaled foot (ankle at ground level, heel 1.7 cm behind and ball 6.8 cm in
+      front of it) and the CoMan's sole (9 cm below the ankle, heel 6 cm behind, ball
+      13 cm in front); the foot's CoM moves with them from Geyer's place (on the sole
+      line, 0.85 cm in front of the ankle) to the CoMan's (its inertia about its CoM
+      is the CoMan's throughout);
+    * trunk: the torso's CoM is moved forward so the upper body's CoM lies (1 - a) of
+      the way onto the hip vertical (a = 1: the CoMan's 1.6 cm behind it).
+    """
+    bad = {k: a for k, a in morph.items() if k not in MORPHS or not 0.0 <= a <= 1.0}
+    if bad:
+        raise ValueError(f"morph fractions must be in [0, 1] for {MORPHS}: {bad}")
+    p = eq.params.copy()
+    ix = eq.param_index
+    a = float(morph.get("foot", 1.0))
+    s = coman_segments()["foot"]
+    geyer = dict(heel_x=-(s["length"] - s["ball_to_ankle"]), ball_x=s["ball_to_ankle"], z=0.0)
+    for side in "rl":
+        for pt, gx in (("heel", geyer["heel_x"]), ("ball", geyer["ball_x"])):
+            for axis, g in (("x", gx), ("z", geyer["z"])):
+                i = ix(f"dpt_{side}_{pt}_{axis}")
+                p[i] = (1.0 - a) * g + a * p[i]
+        i = ix(f"dpt_{side}_sole_z")
+        p[i] = (1.0 - a) * geyer["z"] + a * p[i]
+    geyer_com = (s["ball_to_ankle"] - s["ball_to_com"], 0.0)
+    for S in "RL":   # RFoot is the only body AnkSag turns; its frame is the ankle's
+        for k, axis in enumerate("xz"):
+            i = ix(f"l_{S}Foot_{axis}")
+            p[i] = (1.0 - a) * geyer_com[k] + a * p[i]
+    a = float(morph.get("trunk", 1.0))
+    mass, dx = upper_body_com_offset()
+    i = ix("l_DWYTorso_x")
+    p[i] -= (1.0 - a) * dx * mass / p[ix("m_DWYTorso")]
+    return p
+
+
+def upper_body_com_offset():
+    """(mass [kg], horizontal offset [m] of the CoM from the hip axis, + forward) of the
+    CoMan GroundWalker above its hips (zero pose, description values)."""
+    from .variants import coman_groundwalker
+    from .description import zero_pose_frames
+    m = coman_groundwalker()
+    origin, rot = zero_pose_frames(m)
+    leg = ("HipMot", "ThighUpLeg", "ThighLowLeg", "LowLeg", "Footmot", "Foot")
+    upper = [b for b in m.bodies if b.name[1:] not in leg]
+    mass = sum(b.mass for b in upper)
+    com = sum(b.mass * (origin[b.name] + rot[b.name] @ b.com) for b in upper) / mass
+    return mass, float(com[0] - origin["RHipMot"][0])
+
+
+def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
+               start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
+               tau_max=math.inf, start_blend=0.0, push=None):
+    """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
+    its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
+    virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
+    step B3: ideal torque sources, GH2010's soft limits in the mechanics) or "sea" (B4:
+    the SEA torque loops, 50 N m, soft limits in the controller with the report's 50 ms
+    filter); start, initial_speed: :func:`coman_model.walking.walk` (default GH2010's
+    mid-stride start at 0.85 m/s); config_changes: ControllerConfig fields to change;
+    dt: the RK4 step [s] (sets the ground damping cap); tau_max: the ideal sources' torque
+    limit [N m] (the SEAs have their own 50 N m); start_blend: with start "blend", the
+    fraction of the way from GH2010's mid-stride state to the home posture
+    (:func:`coman_model.walking.walk`); push: a horizontal push on the trunk (dict of
+    :func:`coman_model.perturb.push_spec` arguments)."""
+    import mbs
+    from . import plant, walking
+    morph = dict(morph or {})
+    reflex = walk_params() if reflex is None else reflex
+    eq = mbs.load("coman_groundwalker")
+    p = coman_morph_params(eq, morph)
+    gnd = froude_ground()
+    gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq, p))
+    changes = dict(theta_offset=float(morph.get("trunk", 1.0)) * COMAN_THETA_OFFSET,
+                   noise_amp=0.05 if noise else 0.0, **(config_changes or {}))
+    cfg = coman_gh2010_config(True, **changes)
+    limits = []
+    if actuation == "ideal":   # GH2010's limits in the mechanics, like B0-B3
+        limits = plant_soft_limits(cfg)
+        cfg = without_controller_limits(cfg)
+    if start == "gh2010" and initial_speed is None:
+        initial_speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
+    data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
+                                     start=start, initial_speed=initial_speed, config=cfg,
+                                     ground_kind="geyer80", ground_overrides=gnd,
+                                     actuation=actuation, model_params=p,
+                                     ideal_tau_max=tau_max, start_blend=start_blend,
+                                     push=push)
+    plant.set_soft_limits(hooks.user, eq, limits)
+    meta["bridge"] = dict(morph=morph, actuation=actuation)
     return data, hooks, meta, dt

@@ -57,18 +57,18 @@ from controller.io import ROBOT_JOINTS
 GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
-STARTS = ("home", "step", "gh2010", "hang")
+STARTS = ("home", "step", "gh2010", "hang", "blend")
 #: sagittal actuation: the SEA torque loops of the robot, or ideal unlimited torque
 #: sources (the controller's torques applied exactly, as in Geyer's model)
 ACTUATIONS = ("sea", "ideal")
 
 
-def _actuators(eq, q0, hold, actuation="sea"):
+def _actuators(eq, q0, hold, actuation="sea", tau_max=np.inf):
     out = []
     sag = set(ROBOT_JOINTS)
     for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
         if actuation == "ideal" and joint in sag:
-            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=np.inf)))
+            out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=tau_max)))
             continue
         q_ref = float(q0[eq.joint_index(joint)])
         kp, dp = sea.position_loop_gains(K, Ds=D)
@@ -80,9 +80,9 @@ def _actuators(eq, q0, hold, actuation="sea"):
     return out
 
 
-def _lowest_contact(eq, q, contacts):
+def _lowest_contact(eq, q, contacts, params=None):
     qd = np.zeros(eq.nq)
-    S = eq.all_sensors(q, qd)
+    S = eq.all_sensors(q, qd, params)
     return min(S["P"][eq.point_index(c[0])][2] for c in contacts)
 
 
@@ -168,7 +168,7 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
-         push=None):
+         push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -181,7 +181,16 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     (default 1.3 sqrt(0.427) = 0.85 m/s, Geyer's 1.3 m/s dynamically scaled);
     actuation: 'sea' (the robot's torque loops) or 'ideal' (ACTUATIONS);
     ground_overrides: dict of coman_model.ground parameter changes; push: a horizontal
-    push on the trunk (:func:`assemble`).
+    push on the trunk (:func:`assemble`); model_params: the model's parameter array
+    (None: its own), e.g. a morphed CoMan of :func:`coman_model.human.coman_walk`; the
+    initial state and the total mass follow it ('home' then puts the lowest contact
+    point at the ground instead of using the home hip height); ideal_tau_max: torque
+    limit of the ideal sources [N m] (actuation 'ideal'; default none); start 'blend':
+    the state (1 - start_blend) x the 'gh2010' start (at its default speed) +
+    start_blend x the 'home' start (with initial_speed, default 0), lowered so its
+    lowest contact point presses into the ground as much as the blend of the two
+    starts' sinks (one foot carrying the body -> two feet): the homotopy of the gait
+    continuation from a mid-stride start to standing (coman_model.optimize.continuation).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -201,11 +210,14 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
     contacts = ground.contact_points(eq)
     n_pts = len(contacts)
-    mass = plant.total_mass(eq)
+    mass = plant.total_mass(eq, model_params)
     sink = mass * GRAVITY / (n_pts * gp["k_gz"])
     if start == "home":
         q0 = eq.q0.copy()
-        q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        if model_params is None:
+            q0[eq.joint_index("FB_T3")] = HIP_HEIGHT - sink
+        else:
+            q0[eq.joint_index("FB_T3")] -= _lowest_contact(eq, q0, contacts, model_params) + sink
         qd0 = np.zeros(eq.nq)
         v0 = 0.0 if initial_speed is None else float(initial_speed)
         qd0[eq.joint_index("FB_T1")] = v0
@@ -216,14 +228,30 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     elif start == "step":
         v0 = TARGET_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
-    else:
+    elif start == "gh2010":
         from . import human
         v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
               else float(initial_speed))
-        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink)
-    acts = _actuators(eq, q0, hold > 0.0, actuation)
+        q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink, params=model_params)
+    else:
+        from . import human
+        c = float(start_blend)
+        if not 0.0 <= c <= 1.0:
+            raise ValueError(f"start_blend must be in [0, 1], got {start_blend}")
+        qg, qdg = human.initial_state(eq, speed=human.INITIAL_SPEED * human.LAMBDA_L ** 0.5,
+                                      params=model_params)
+        qh = eq.q0.copy()
+        qdh = np.zeros(eq.nq)
+        qdh[eq.joint_index("FB_T1")] = 0.0 if initial_speed is None else float(initial_speed)
+        q0, qd0 = (1.0 - c) * qg + c * qh, (1.0 - c) * qdg + c * qdh
+        z = eq.joint_index("FB_T3")
+        q0[z] -= _lowest_contact(eq, q0, contacts, model_params) + (2.0 - c) * sink
+        v0 = float(qd0[eq.joint_index("FB_T1")])
+    acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push)
+    if model_params is not None:
+        data.params[:] = model_params
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
                 ground_set=ground_kind, ground_params=gp,
                 actuated_joints=[a[0] for a in acts],
@@ -233,6 +261,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                           actuation=actuation,
                           push=None if push is None else perturb.push_spec(**push),
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
+                          start_blend=float(start_blend) if start == "blend" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),
                 reflex_params=reflex, controller_config=cfg.to_dict(),
                 muscles=list(ctrl.params.MUSCLE_NAMES), robot_joints=list(ROBOT_JOINTS))

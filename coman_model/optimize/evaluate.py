@@ -22,6 +22,13 @@ from . import fitness as fit
 from .space import get_space, DEFAULT_SPACE
 
 
+#: the walkers an optimisation can tune (WalkSettings.walker): "coman" is
+#: coman_model.walking.walk with the fields of WalkSettings; the others are functions of
+#: coman_model.human (reflex, seed, noise, **WalkSettings.bridge) -> (data, hooks, meta, dt)
+WALKERS = ("coman", "scaled-human", "coman-morph")
+_BRIDGE_WALKERS = {"scaled-human": "scaled_walk", "coman-morph": "coman_walk"}
+
+
 @dataclass
 class WalkSettings:
     """Everything fixed during an optimisation (picklable; sent with every task).
@@ -49,8 +56,12 @@ class WalkSettings:
     record_dt: float = 2e-3
     noise: bool = True
     push: dict | None = None
+    walker: str = "coman"
+    bridge: dict = field(default_factory=dict)
 
     def __post_init__(self):
+        if self.walker not in WALKERS:
+            raise ValueError(f"unknown walker {self.walker!r}; known: {WALKERS}")
         fit.get_fitness(self.fitness)
         get_space(self.space)
         self.controller_config()
@@ -97,20 +108,36 @@ def _model(name):
     return mbs.load(name)
 
 
-def simulate_walk(x, settings: WalkSettings, seed):
-    """(Run or None, crashed, error text) of one walk of parameter vector x."""
-    from mbs.dirdyn import SimulationError, simulate
+def build_walk(reflex, settings: WalkSettings, seed):
+    """(data, hooks, meta, dt) of one walk of the reflex parameters `reflex` (dict) under
+    `settings` with noise seed `seed`: what an evaluation simulates, and what
+    tools/walk.py runs for a shipped gait."""
+    if settings.walker in _BRIDGE_WALKERS:
+        from coman_model import human
+        make = getattr(human, _BRIDGE_WALKERS[settings.walker])
+        kw = dict(settings.bridge)
+        if settings.push is not None:
+            if settings.walker != "coman-morph":
+                raise ValueError(f"walker {settings.walker!r} takes no push")
+            kw["push"] = settings.push
+        return make(reflex=reflex, seed=int(seed), noise=settings.noise, **kw)
     from coman_model.walking import walk
-    space = get_space(settings.space)
-    reflex = space.to_dict(x)
     data, hooks, meta = walk(model=_model(settings.model), reflex=reflex, seed=int(seed),
                              noise=settings.noise, start=settings.start,
                              initial_speed=settings.initial_speed, hold=settings.hold,
                              config=settings.controller_config(),
                              step_angle=settings.step_angle, push=settings.push)
-    save_every = max(1, int(round(settings.record_dt / settings.dt)))
+    return data, hooks, meta, settings.dt
+
+
+def simulate_walk(x, settings: WalkSettings, seed):
+    """(Run or None, crashed, error text) of one walk of parameter vector x."""
+    from mbs.dirdyn import SimulationError, simulate
+    reflex = get_space(settings.space).to_dict(x)
+    data, hooks, meta, dt = build_walk(reflex, settings, seed)
+    save_every = max(1, int(round(settings.record_dt / dt)))
     try:
-        run = simulate(data, hooks, t_end=settings.t_end, dt=settings.dt,
+        run = simulate(data, hooks, t_end=settings.t_end, dt=dt,
                        save_every=save_every, meta=meta, progress=False)
         return run, False, ""
     except SimulationError as exc:
@@ -168,9 +195,10 @@ SYNTHETIC = {"sphere": sphere, "rastrigin": rastrigin}
 
 @dataclass
 class SyntheticSettings:
-    """A cheap objective in the evaluate interface: fitness = -(f(x) + noise), with
-    noise = noise_amp * N(0, 1) drawn from the seed (so 'worst of K' is exercised).
-    The parameter space is the box [lower, upper]^dim."""
+    """A cheap objective in the evaluate interface: fitness = -(f(x - offset) + noise),
+    with noise = noise_amp * N(0, 1) drawn from the seed (so 'worst of K' is exercised);
+    offset moves the optimum (a homotopy for the continuation's tests). The parameter
+    space is the box [lower, upper]^dim."""
     function: str = "sphere"
     dim: int = 3
     lower: float = -5.12
@@ -178,6 +206,7 @@ class SyntheticSettings:
     noise_amp: float = 0.0
     t_end: float = 0.0
     fitness: str = "synthetic"
+    offset: float = 0.0
 
     def space(self):
         from .space import ParameterSpace
@@ -194,6 +223,6 @@ class SyntheticSettings:
         return ("fitness", "stage", "f", "noise")
 
     def evaluate(self, x, seed):
-        f = SYNTHETIC[self.function](x)
+        f = SYNTHETIC[self.function](np.asarray(x) - self.offset)
         noise = self.noise_amp * float(np.random.default_rng(int(seed)).normal())
         return dict(fitness=-(f + noise), stage=1, f=f, noise=noise)

@@ -1,0 +1,173 @@
+"""Carry a walking gait from the dynamically scaled human walker toward the CoMan, stage
+by stage (coman_model.optimize.continuation: predictor, CMA-ES corrector, step halving).
+
+    python tools/continue_gait.py --out runs/continuation            # B1b -> B2, 10 steps
+    python tools/continue_gait.py --out runs/continuation            # resumes where it was
+    python tools/continue_gait.py --homotopy coman-morph --init runs/continuation/final_params.json --out runs/morph
+    python tools/continue_gait.py --from runs/morph --set fitness_settings.v_margin=0.05 \
+        --ramp fitness_settings.v_ref=0.8,0.7,0.6,0.5,0.4 --target 180 --out runs/speed
+
+Each stage folder is an ordinary optimisation folder (history.csv, evaluations.csv,
+best_params.json, checkpoint.pkl); ``continuation.json`` lists the stages reached and
+the parameters that walk at each. ``--resume`` is implicit: the same --out continues.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+
+def build_parser():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--homotopy", choices=("scaled-human", "coman-morph"), default="scaled-human",
+                    help="scaled-human (default): the scaled human's segments blended into "
+                         "the CoMan's (bridge B1b -> B2); coman-morph: the CoMan "
+                         "GroundWalker's foot and trunk from B2's to its own (-> B3)")
+    ap.add_argument("--steps", type=int, default=10, help="equal homotopy steps (default 10)")
+    ap.add_argument("--from", dest="from_", default=None, metavar="DIR",
+                    help="continue from the last stage of an earlier continuation folder "
+                         "(its settings and parameters; with --ramp)")
+    ap.add_argument("--ramp", default=None, metavar="PATH=V1,V2,...",
+                    help="stages that set one WalkSettings field (dotted path, e.g. "
+                         "fitness_settings.v_ref or bridge.tau_max) to each value in turn; "
+                         "the first value should walk already")
+    ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
+                    help="fixed WalkSettings changes for every stage of a --ramp (JSON values)")
+    ap.add_argument("--target", type=float, default=100.0,
+                    help="worst-of-seeds fitness that counts as walking (default 100: on pace "
+                         "for the whole run; 180 with the paced fitness also means within "
+                         "0.05 m/s of v_ref)")
+    ap.add_argument("--init", default=None, metavar="FILE",
+                    help="gh2010 parameters that walk at the start (default the shipped "
+                         "human set coman_model/params/human_walk.json)")
+    ap.add_argument("--t-end", type=float, default=10.0, help="walk duration [s] (default 10)")
+    ap.add_argument("--evals", type=int, default=3, help="noise seeds per candidate, worst counts (default 3)")
+    ap.add_argument("--validate", type=int, default=3,
+                    help="further noise seeds a stage's parameters must also pass (default 3)")
+    ap.add_argument("--population", type=int, default=16, help="CMA-ES population (default 16)")
+    ap.add_argument("--sigma", type=float, default=0.08,
+                    help="corrector CMA-ES step size in the unit cube (default 0.08)")
+    ap.add_argument("--max-iterations", type=int, default=60,
+                    help="corrector iterations per stage before the step is halved (default 60)")
+    ap.add_argument("--max-splits", type=int, default=3, help="halvings per step (default 3)")
+    ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
+    ap.add_argument("--scheduler", default=None, metavar="ADDR", help="Dask scheduler address")
+    ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
+    ap.add_argument("--out", default=None, help="output folder (an existing one resumes)")
+    ap.add_argument("--no-progress", action="store_true", help="no tqdm bars")
+    ap.add_argument("--ship", default=None, metavar="GAIT.json",
+                    help="do not optimise: write the gait reached by the chain of continuation "
+                         "folders --legs (in order, the last one's parameters) as a gait file "
+                         "with every leg's provenance (e.g. coman_model/params/walk.json)")
+    ap.add_argument("--legs", nargs="*", default=[], metavar="DIR", help="with --ship")
+    return ap
+
+
+def ship(args):
+    from coman_model.optimize.continuation import chain_provenance, final_gait
+    from coman_model.optimize.gaitfile import save_gait
+    if not args.legs:
+        print("error: --ship needs --legs DIR [DIR ...]", file=sys.stderr)
+        return 2
+    try:
+        reflex, settings, _ = final_gait(args.legs[-1])
+        prov = chain_provenance(args.legs)
+    except (OSError, ValueError) as exc:
+        print(f"error: --legs: {exc}", file=sys.stderr)
+        return 2
+    path = save_gait(args.ship, reflex, settings, prov)
+    print(f"-> {path}: {len(args.legs)} legs, {prov['evaluations']} evaluations, "
+          f"{prov['wall_time']:.0f} s of corrector wall time")
+    return 0
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    if args.ship:
+        return ship(args)
+    if not args.out:
+        build_parser().error("--out DIR is required")
+    from coman_model.optimize.continuation import SCHEDULES, final_gait, run_continuation
+    from coman_model.optimize.gaitfile import save_gait
+    from coman_model.optimize.executors import make_executor
+    from coman_model.optimize.space import get_space
+    from controller import ParameterError
+    from dataclasses import replace
+    from coman_model.optimize.continuation import STATE, ramp_schedule
+    from coman_model.optimize.evaluate import WalkSettings
+    x0 = None
+    if args.from_:
+        try:
+            prev = json.loads((Path(args.from_) / STATE).read_text())
+            last = prev["done"][-1]
+        except (OSError, ValueError, KeyError, IndexError) as exc:
+            print(f"error: --from {args.from_}: no finished stage ({exc})", file=sys.stderr)
+            return 2
+        base = replace(WalkSettings(**prev["base"]), **last["settings"])
+        x0 = last["x"]
+    else:
+        make_schedule, make_base = SCHEDULES[args.homotopy]
+        base = make_base(args.t_end)
+    if args.ramp:
+        try:
+            path, vals = args.ramp.split("=", 1)
+            values = [json.loads(v) for v in vals.split(",")]
+            fixed = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
+            schedule = ramp_schedule(base, path, values, fixed)
+            replace(base, **schedule[0].settings)   # checks the fields
+        except (ValueError, TypeError) as exc:
+            print(f"error: --ramp/--set: {exc}", file=sys.stderr)
+            return 2
+    elif args.from_:
+        print("error: --from needs --ramp", file=sys.stderr)
+        return 2
+    else:
+        schedule = make_schedule(args.steps)
+    space = get_space(base.space)
+    try:
+        if x0 is not None:
+            x0 = space.vector(dict(zip(space.names, x0)))
+        elif args.init:
+            x0 = space.load(args.init)
+        else:
+            from coman_model.human import walk_params
+            x0 = space.vector(walk_params())
+    except (ParameterError, OSError, ValueError) as exc:
+        print(f"error: --init {exc}", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = out / "command.txt"
+    with open(cmd, "a") as f:
+        f.write("python tools/continue_gait.py " + " ".join(
+            shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv)) + "\n")
+    executor = make_executor(args.workers, args.scheduler)
+    try:
+        state = run_continuation(out, base, schedule, x0, executor, target=args.target,
+                                 evals=args.evals, validate=args.validate,
+                                 population=args.population,
+                                 sigma=args.sigma, max_iterations=args.max_iterations,
+                                 seed=args.seed, max_splits=args.max_splits,
+                                 progress=not args.no_progress)
+    finally:
+        executor.close()
+    done = [d["name"] for d in state["done"]]
+    print(f"reached {len(done)} stages: {done}; {state['evaluations']} evaluations")
+    if state["failed"]:
+        print(f"stopped: stage {state['failed']['name']} not reached "
+              f"(best {state['failed']['fitness']:.1f})")
+        return 1
+    reflex, settings, prov = final_gait(out)
+    path = save_gait(out / "final_params.json", reflex, settings, prov)
+    print(f"-> {path} (a gait file: python tools/walk.py --gait {path} --out runs/x)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
