@@ -600,7 +600,8 @@ def upper_body_com_offset():
 
 def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
-               tau_max=math.inf, start_blend=0.0, push=None):
+               tau_max=math.inf, start_blend=0.0, push=None, soft_limits=None,
+               sea_stiffness_scale=1.0, sea_ideal_share=0.0, soft_controller_share=None):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -612,7 +613,15 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     limit [N m] (the SEAs have their own 50 N m); start_blend: with start "blend", the
     fraction of the way from GH2010's mid-stride state to the home posture
     (:func:`coman_model.walking.walk`); push: a horizontal push on the trunk (dict of
-    :func:`coman_model.perturb.push_spec` arguments)."""
+    :func:`coman_model.perturb.push_spec` arguments); soft_limits: "plant" (GH2010's, in
+    the mechanics) or "controller" (filtered, the report's robot choice); None: plant for
+    ideal sources, controller for SEAs; sea_stiffness_scale: the SEAs' spring stiffness
+    (and with it their torque-loop bandwidth) times this factor (1: the robot's);
+    sea_ideal_share: share of the SEAs' joint torque applied as ideal sources of their
+    references (0: the robot's SEAs; walking.walk); soft_controller_share: share w of the
+    soft-limit stiffness in the controller (filtered), the rest (1 - w) in the plant;
+    overrides soft_limits. The last three are homotopies from Geyer's ideal actuators to
+    the robot's."""
     import mbs
     from . import plant, walking
     morph = dict(morph or {})
@@ -624,10 +633,17 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     changes = dict(theta_offset=float(morph.get("trunk", 1.0)) * COMAN_THETA_OFFSET,
                    noise_amp=0.05 if noise else 0.0, **(config_changes or {}))
     cfg = coman_gh2010_config(True, **changes)
-    limits = []
-    if actuation == "ideal":   # GH2010's limits in the mechanics, like B0-B3
-        limits = plant_soft_limits(cfg)
-        cfg = without_controller_limits(cfg)
+    if soft_limits is None:
+        soft_limits = "plant" if actuation == "ideal" else "controller"
+    if soft_limits not in ("plant", "controller"):
+        raise ValueError(f"soft_limits must be 'plant' or 'controller', got {soft_limits!r}")
+    w = float(soft_limits == "controller") if soft_controller_share is None else float(soft_controller_share)
+    if not 0.0 <= w <= 1.0:
+        raise ValueError(f"soft_controller_share must be in [0, 1], got {soft_controller_share}")
+    # GH2010's limits in the mechanics (like B0-B3) with share 1 - w of their stiffness
+    limits = [row[:5] + (row[5] * (1.0 - w),) + row[6:] for row in plant_soft_limits(cfg)]
+    limits = limits if w < 1.0 else []
+    cfg = without_controller_limits(cfg) if w == 0.0 else cfg.replace(soft_c_80kg=cfg.soft_c_80kg * w)
     if start == "gh2010" and initial_speed is None:
         initial_speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
     data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
@@ -635,7 +651,10 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                                      ground_kind="geyer80", ground_overrides=gnd,
                                      actuation=actuation, model_params=p,
                                      ideal_tau_max=tau_max, start_blend=start_blend,
-                                     push=push)
+                                     push=push, sea_stiffness_scale=sea_stiffness_scale,
+                                     sea_ideal_share=sea_ideal_share)
     plant.set_soft_limits(hooks.user, eq, limits)
-    meta["bridge"] = dict(morph=morph, actuation=actuation)
+    meta["bridge"] = dict(morph=morph, actuation=actuation, soft_controller_share=w,
+                          sea_stiffness_scale=sea_stiffness_scale,
+                          sea_ideal_share=sea_ideal_share)
     return data, hooks, meta, dt

@@ -102,6 +102,9 @@ A_DP = 11      # outer damping
 A_QREF = 12    # position reference [rad]
 A_TFF = 13     # feed-forward torque / torque reference [N m] (controller output)
 A_KIND = 14    # 1: SEA, 2: Harmonic-Drive-stiff joint, 3: ideal source (information)
+A_IDEAL = 15   # SEA/HD blocks: share of the joint torque taken from the torque reference
+#               directly (an ideal source) instead of the spring: 0 (the robot) .. 1; a
+#               homotopy from ideal sources to the SEAs (gait continuation, issue 12)
 ACT_W = 16
 
 MODE_TORQUE, MODE_POSITION, MODE_IDEAL = 0, 1, 2
@@ -148,8 +151,11 @@ def actuator_table(joints, stiff="hd"):
 
 
 def fill_block(user, base, q_index, ux_index, kind, K, D, mode="torque", kp=0.0, dp=0.0,
-               q_ref=0.0, tau_ff=0.0, tau_max=TAU_MAX, J=J_MOTOR, Dm=D_MOTOR):
-    """Write one actuator block at user[base:base+ACT_W] (torque-loop gains designed here)."""
+               q_ref=0.0, tau_ff=0.0, tau_max=TAU_MAX, J=J_MOTOR, Dm=D_MOTOR, ideal_share=0.0):
+    """Write one actuator block at user[base:base+ACT_W] (torque-loop gains designed here).
+    ideal_share: A_IDEAL (torque mode of a SEA only; 0: the spring's torque alone)."""
+    if not 0.0 <= ideal_share <= 1.0:
+        raise ValueError(f"ideal_share must be in [0, 1], got {ideal_share}")
     user[base:base + ACT_W] = 0.0
     user[base + A_Q] = q_index
     user[base + A_UX] = ux_index if kind != KIND_IDEAL else -1
@@ -164,6 +170,7 @@ def fill_block(user, base, q_index, ux_index, kind, K, D, mode="torque", kp=0.0,
     user[base + A_KP], user[base + A_DP] = kp, dp
     user[base + A_QREF], user[base + A_TFF] = q_ref, tau_ff
     user[base + A_KIND] = kind
+    user[base + A_IDEAL] = ideal_share if kind != KIND_IDEAL else 0.0
 
 
 # ---- compiled pieces ----------------------------------------------------------------------
@@ -221,7 +228,12 @@ def joint_forces(q, qd, ux, user, base, n, Qq):
             ref, tm = command(user, a, q, qd, 0.0, 0.0)
             Qq[i] += tm
         else:
-            Qq[i] += user[a + A_KS] * (ux[u] - q[i]) + user[a + A_DS] * (ux[u + 1] - qd[i])
+            spring = user[a + A_KS] * (ux[u] - q[i]) + user[a + A_DS] * (ux[u + 1] - qd[i])
+            share = user[a + A_IDEAL]
+            if share > 0.0:   # the homotopy to ideal sources: the reference, clipped
+                ref, tm = command(user, a, q, qd, ux[u], ux[u + 1])
+                spring = (1.0 - share) * spring + share * ref
+            Qq[i] += spring
 
 
 @njit(cache=True)

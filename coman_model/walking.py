@@ -63,17 +63,21 @@ STARTS = ("home", "step", "gh2010", "hang", "blend")
 ACTUATIONS = ("sea", "ideal")
 
 
-def _actuators(eq, q0, hold, actuation="sea", tau_max=np.inf):
+def _actuators(eq, q0, hold, actuation="sea", tau_max=np.inf, sea_stiffness_scale=1.0,
+               ideal_share=0.0):
     out = []
     sag = set(ROBOT_JOINTS)
     for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
+        if kind == sea.KIND_SEA and joint in sag:
+            K *= sea_stiffness_scale
         if actuation == "ideal" and joint in sag:
             out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=tau_max)))
             continue
         q_ref = float(q0[eq.joint_index(joint)])
         kp, dp = sea.position_loop_gains(K, Ds=D)
         if joint in sag and not hold:
-            opts = dict(mode="torque", kp=0.0, dp=0.0, q_ref=q_ref)
+            opts = dict(mode="torque", kp=0.0, dp=0.0, q_ref=q_ref,
+                        ideal_share=ideal_share if kind == sea.KIND_SEA else 0.0)
         else:
             opts = dict(mode="position", kp=kp, dp=dp, q_ref=q_ref)
         out.append((joint, kind, K, D, opts))
@@ -168,7 +172,8 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
 def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="home",
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
-         push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0):
+         push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0,
+         sea_stiffness_scale=1.0, sea_ideal_share=0.0):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -190,7 +195,11 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     start_blend x the 'home' start (with initial_speed, default 0), lowered so its
     lowest contact point presses into the ground as much as the blend of the two
     starts' sinks (one foot carrying the body -> two feet): the homotopy of the gait
-    continuation from a mid-stride start to standing (coman_model.optimize.continuation).
+    continuation from a mid-stride start to standing (coman_model.optimize.continuation);
+    sea_stiffness_scale: the sagittal SEAs' spring stiffness times this factor (their
+    torque loops are designed for the stiffness they get; 1: the robot's);
+    sea_ideal_share: share of each sagittal SEA's joint torque applied as an ideal source
+    of its (clipped) reference instead of by its spring (0: the robot; a homotopy).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -247,7 +256,8 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         z = eq.joint_index("FB_T3")
         q0[z] -= _lowest_contact(eq, q0, contacts, model_params) + (2.0 - c) * sink
         v0 = float(qd0[eq.joint_index("FB_T1")])
-    acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max)
+    acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max, sea_stiffness_scale,
+                      sea_ideal_share)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push)
     if model_params is not None:
