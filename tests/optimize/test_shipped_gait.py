@@ -1,0 +1,44 @@
+"""The shipped CoMan gait (coman_model/params/walk.json): it loads, it runs the walk it
+was tuned for, and it walks (issue 12)."""
+import numpy as np
+import pytest
+
+from coman_model.optimize.evaluate import evaluate
+from coman_model.optimize.gaitfile import SHIPPED, load_gait
+from coman_model.optimize.space import get_space
+from dataclasses import replace
+
+
+def _gait():
+    reflex, settings, doc = load_gait(SHIPPED)
+    return get_space(settings.space).vector(reflex), settings, doc
+
+
+def test_shipped_gait_loads_with_provenance():
+    x, settings, doc = _gait()
+    assert settings.walker == "coman-morph"
+    assert settings.bridge.get("morph", {}) in ({}, {"foot": 1.0, "trunk": 1.0})  # the real CoMan
+    legs = doc["provenance"]["legs"]
+    assert legs and all(leg["command"] for leg in legs)
+    assert doc["provenance"]["evaluations"] == sum(leg["evaluations"] for leg in legs)
+
+
+def test_shipped_gait_stays_upright_and_moves_forward_3s():
+    """One noisy 3 s walk with a seed the optimisation never saw: upright (trunk within
+    40 deg), on the 0.3 m/s pace line, and stepping (at least 4 alternating strikes)."""
+    x, settings, _ = _gait()
+    r = evaluate(x, replace(settings, t_end=3.0), seed=987654)
+    assert not r["fell"] and r["duration"] == pytest.approx(3.0, abs=1e-6)
+    assert r["max_abs_pitch"] < np.radians(40)
+    assert r["distance"] > 0.3 * (3.0 - 2.0)
+    assert r["n_alternating"] >= 4
+
+
+@pytest.mark.slow
+def test_shipped_gait_walks_15s_on_5_fresh_seeds():
+    """python -m pytest -m slow tests/optimize/test_shipped_gait.py"""
+    x, settings, _ = _gait()
+    s = replace(settings, t_end=15.0)
+    for seed in range(424242, 424247):
+        r = evaluate(x, s, seed=seed)
+        assert not r["fell"] and r["t_ok"] == pytest.approx(15.0), (seed, r["fail_reason"])
