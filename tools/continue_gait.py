@@ -56,6 +56,9 @@ def build_parser():
     ap.add_argument("--max-iterations", type=int, default=60,
                     help="corrector iterations per stage before the step is halved (default 60)")
     ap.add_argument("--max-splits", type=int, default=3, help="halvings per step (default 3)")
+    ap.add_argument("--method", choices=("cmaes", "pso"), default="cmaes",
+                    help="corrector: CMA-ES (default) or the report's PSO started in a box of "
+                         "side --sigma around the parameters")
     ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ap.add_argument("--scheduler", default=None, metavar="ADDR", help="Dask scheduler address")
     ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
@@ -153,7 +156,7 @@ def main(argv=None):
                                  evals=args.evals, validate=args.validate,
                                  population=args.population,
                                  sigma=args.sigma, max_iterations=args.max_iterations,
-                                 seed=args.seed, max_splits=args.max_splits,
+                                 seed=args.seed, max_splits=args.max_splits, method=args.method,
                                  progress=not args.no_progress)
     finally:
         executor.close()

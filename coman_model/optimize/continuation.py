@@ -76,7 +76,7 @@ def _save(out: Path, state):
 
 def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3,
                      validate=3, population=16, sigma=0.08, max_iterations=60, target=100.0,
-                     seed=0, max_splits=3, progress=True, log=print):
+                     seed=0, max_splits=3, progress=True, log=print, method="cmaes"):
     """Follow walking along `schedule` (list of Stage) from parameters x0 (the space's
     units) that walk at the first stage. evals: noise seeds per candidate in the
     corrector (worst counts); validate: further noise seeds a stage's parameters must
@@ -86,7 +86,9 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
     each stage; target: fitness that counts as walking (paced fitness: 100 = on pace for
     the whole run in every seed); max_splits: how often one step may be halved. Returns
     the state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the
-    last stage reached; state["failed"] names the stage that could not be reached."""
+    last stage reached; state["failed"] names the stage that could not be reached.
+    method: the corrector, "cmaes" (sigma: its initial step) or "pso" (sigma: the side
+    of the start box around the parameters, in the unit cube)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     space = base.space() if callable(base.space) else get_space(base.space)
@@ -124,7 +126,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
                 opt = Optimization.resume(folder)
             else:
                 opt = Optimization(folder, settings, space,
-                                   make_optimizer("cmaes", space.dim, population, seed,
+                                   make_optimizer(method, space.dim, population, seed,
                                                   space.to_unit(x), sigma),
                                    evals, seed, dict(stage=name, stage_settings=fields)).start()
             n0 = opt.n_evaluations
