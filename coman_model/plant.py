@@ -45,62 +45,13 @@ saturated), ``contact_slide`` (n_cont: 1 while sliding).
 """
 from __future__ import annotations
 
-import hashlib
-import os
-from pathlib import Path
-
 import numpy as np
 from numba import njit
 
+from controller.hg_main import soft_limit_torque
 
-#: the coman_model modules with numba-compiled (cached) functions
-COMPILED_MODULES = ("ground", "plant", "sea", "interface", "perturb")
-
-
-def _drop_stale_numba_cache() -> None:
-    """numba's cache=True keys a function on its own file only: a cached hook inlines the
-    code and freezes the module constants (user-layout offsets) of every module it
-    calls, so it would keep old code after an edit of another compiled coman_model
-    module or of any controller module (the interface inlines controller.step). When
-    any of these sources changed, remove the numba cache files of the compiled
-    coman_model modules and the mbs loop files importing this module (they are rewritten
-    and recompiled on the next run)."""
-    here = Path(__file__).resolve().parent
-    names = COMPILED_MODULES
-    sources = [here / f"{n}.py" for n in names]
-    sources += sorted((here.parent / "controller").glob("*.py"))
-    digest = hashlib.sha256(b"".join(f.name.encode() + f.read_bytes()
-                                     for f in sources if f.exists())).hexdigest()
-    stamp = here / "__pycache__" / "plant_sources.sha256"
-    try:
-        if stamp.read_text().strip() == digest:
-            return
-    except OSError:
-        pass
-    try:
-        stamp.parent.mkdir(exist_ok=True)
-        for n in names:
-            for f in list(stamp.parent.glob(f"{n}.*.nbi")) + list(stamp.parent.glob(f"{n}.*.nbc")):
-                f.unlink(missing_ok=True)
-        loops = Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs")) / "loops"
-        for f in loops.glob("_mbs_loop_*.py"):
-            try:
-                if "coman_model.plant" in f.read_text():
-                    f.unlink(missing_ok=True)
-                    for c in (loops / "__pycache__").glob(f"{f.stem}.*"):
-                        c.unlink(missing_ok=True)
-            except OSError:
-                pass
-        stamp.write_text(digest + "\n")
-    except OSError:  # read-only install
-        pass
-
-
-_drop_stale_numba_cache()
-
-from controller.hg_main import soft_limit_torque  # noqa: E402
-from . import ground, sea  # noqa: E402
-from .sea import A_KS, A_Q, A_UX, ACT_W  # noqa: E402
+from . import ground, sea
+from .sea import A_KS, A_Q, A_UX, ACT_W
 
 MAX_ACT = 32
 MAX_CONT = 8

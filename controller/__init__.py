@@ -21,43 +21,13 @@ Use from compiled code (simulator RK4 loop, robot loop)::
     # both are numba.njit functions: call them from inside other njit code.
     # io.robot_to_inputs / io.outputs_to_robot map CoMan joint angles and torques.
 
-Numba caching: ``cache=True`` keys each cached function on its own source file only,
-so after an edit of, say, muscles.py the cached ``hg_main.step`` (which inlines the
-muscle code) would be stale. ``_drop_stale_numba_cache`` below removes the package's
-numba cache files whenever any controller source changed since they were written.
+Numba caching: ``cache=True`` keys each cached function on its own source file only, so
+after an edit of, say, muscles.py a cached ``hg_main.step`` (which inlines the muscle
+code) would be stale. The simulator keys these caches on the sources they depend on
+(``mbs.cache``, used by ``mbs.dirdyn`` before it compiles a loop); code that calls this
+package's compiled functions directly after editing it can run ``python -m mbs.cache
+clear`` (the test suite keys them in its conftest).
 """
-import hashlib as _hashlib
-from pathlib import Path as _Path
-
-
-def _drop_stale_numba_cache() -> None:
-    here = _Path(__file__).resolve().parent
-    h = _hashlib.sha256()
-    for f in sorted(here.glob("*.py")):
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    digest = h.hexdigest()
-    cache = here / "__pycache__"
-    stamp = cache / "controller_sources.sha256"
-    try:
-        if stamp.read_text().strip() == digest:
-            return
-    except OSError:
-        pass
-    try:
-        cache.mkdir(exist_ok=True)
-        for f in list(cache.glob("*.nbi")) + list(cache.glob("*.nbc")):
-            try:
-                f.unlink()
-            except OSError:
-                pass
-        stamp.write_text(digest + "\n")
-    except OSError:  # read-only install: nothing to invalidate
-        pass
-
-
-_drop_stale_numba_cache()
-
 from .io import ControllerInputs, ControllerOutputs, N_IN, N_OUT
 from .params import (ControllerConfig, build_params, default_reflex_params,
                      load_reflex_params, save_reflex_params, validate_reflex_params,

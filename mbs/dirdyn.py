@@ -1,26 +1,33 @@
-"""Direct dynamics: fixed-step RK4 / Euler loop (compiled with numba hooks), solve_ivp.
+"""Direct dynamics: the fixed-step RK4 / Euler run (compiled with numba hooks), solve_ivp.
 
-One derivative evaluation, in Robotran's order (mbs_dirdyn.c):
-driven joints -> loop closure (Newton-Raphson on h(q) = 0 for the dependent
-coordinates, qd_v from J qd = 0) -> forces (points, links, joints) -> M, c ->
-reduced equations for the independent accelerations -> user derivatives.
-The state integrated is y = [q_u, qd_u, ux]. Discrete states (contact anchors,
-controller outputs) change only between steps, never inside RK4 stages.
+The step loop itself is the module :mod:`mbs.loop` (one evaluation in Robotran's order,
+the NaN guard, the RK4 stages); this module prepares a run (workspace, partition of
+the coordinates, the loop for the model and hooks, the record), drives it in chunks
+and turns how it ended into a Run or a SimulationError.
 """
 from __future__ import annotations
 
+import hashlib
+import importlib.util
 import math
+import sys
 import time
 from collections import namedtuple
 
 import numpy as np
 from numba import njit
+from numba.core.registry import CPUDispatcher
 
+from . import cache as _cache
+from . import loop as _loop
+from . import results as _results
 from .data import MbsData
 from .hooks import Hooks
 from .linalg import reduced_parent
+from .loop import (F_EXT, F_KIN, F_LINK, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
+                   FAULT_QDD, FAULT_QQ, FAULT_STATE, FAULT_UXD, NR_MAX_ITER, Status,
+                   _first_nonfinite, _load_state, _nonfinite_index)
 from .model import ModelError
-from . import results as _results
 
 HookSet = namedtuple("HookSet", "joint_forces ext_forces link_forces derivatives driven_joints "
                                 "controller step_update record stop")
@@ -34,10 +41,6 @@ Work = namedtuple("Work", [
     "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
 ])
 
-# flags
-F_EXT, F_LINK, F_KIN = 0, 1, 2
-NR_MAX_ITER = 20
-
 
 @njit(cache=True)
 def _noop_link(q, qd, params, Z, Zd, JZ):
@@ -47,195 +50,6 @@ def _noop_link(q, qd, params, Z, Zd, JZ):
 @njit(cache=True)
 def _noop_cons(q, qd, params, h, Jh, jdqd):
     pass
-
-
-# ---------------------------------------------------------------------------------------
-# pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
-# ---------------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
-def _set_driven(w):
-    """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
-    for k in range(w.idrv.shape[0]):
-        i = w.idrv[k]
-        w.q[i] = w.qc[k]
-        w.qd[i] = w.qdc[k]
-        w.qdd_c[i] = w.qddc[k]
-
-
-@njit(cache=True, inline="always")
-def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
-    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
-    b = w.point_body[k]
-    if b < 0:
-        return
-    R = w.R[k]
-    f0 = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
-    f1 = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
-    f2 = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-    m0 = R[0, 0] * mx + R[1, 0] * my + R[2, 0] * mz
-    m1 = R[0, 1] * mx + R[1, 1] * my + R[2, 1] * mz
-    m2 = R[0, 2] * mx + R[1, 2] * my + R[2, 2] * mz
-    d0 = w.params[w.point_dpt[k, 0]] - w.params[w.body_com[b, 0]]
-    d1 = w.params[w.point_dpt[k, 1]] - w.params[w.body_com[b, 1]]
-    d2 = w.params[w.point_dpt[k, 2]] - w.params[w.body_com[b, 2]]
-    w.frc[b, 0] += f0
-    w.frc[b, 1] += f1
-    w.frc[b, 2] += f2
-    w.trq[b, 0] += m0 + d1 * f2 - d2 * f1
-    w.trq[b, 1] += m1 + d2 * f0 - d0 * f2
-    w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
-
-
-@njit(cache=True, inline="always")
-def _clear_forces(w):
-    w.Qq[:] = 0.0
-    w.frc[:, :] = 0.0
-    w.trq[:, :] = 0.0
-    w.F[:, :] = 0.0
-    w.Fl[:] = 0.0
-
-
-@njit(cache=True, inline="always")
-def _apply_point_forces(w):
-    for k in range(w.F.shape[0]):
-        F = w.F[k]
-        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0 or F[3] != 0.0 or F[4] != 0.0 or F[5] != 0.0:
-            _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
-
-
-@njit(cache=True, inline="always")
-def _apply_link_forces(w):
-    """Tension Fl pulls point1 toward point2 and point2 toward point1."""
-    for k in range(w.Fl.shape[0]):
-        a, b = w.link_pts[k, 0], w.link_pts[k, 1]
-        inv = 1.0 / w.Z[k]
-        ux = (w.P[b, 0] - w.P[a, 0]) * inv
-        uy = (w.P[b, 1] - w.P[a, 1]) * inv
-        uz = (w.P[b, 2] - w.P[a, 2]) * inv
-        f = w.Fl[k]
-        _add_point_wrench(w, a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0)
-        _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
-
-
-@njit(cache=True, inline="always")
-def _load_state(w, y):
-    nu = w.iu.shape[0]
-    for k in range(nu):
-        w.q[w.iu[k]] = y[k]
-        w.qd[w.iu[k]] = y[nu + k]
-    for k in range(w.ux.shape[0]):
-        w.ux[k] = y[2 * nu + k]
-
-
-@njit(cache=True, inline="always")
-def _store_derivative(w, ydot):
-    nu = w.iu.shape[0]
-    for k in range(nu):
-        ydot[k] = w.qd[w.iu[k]]
-        ydot[nu + k] = w.qdd[w.iu[k]]
-    for k in range(w.ux.shape[0]):
-        ydot[2 * nu + k] = w.uxd[k]
-
-
-@njit(cache=True, inline="always")
-def _stage_input(j, t, dt, y, K, stage):
-    """State and time at which RK4 stage j is evaluated (stage 0: y itself, at t)."""
-    if j == 0:
-        for i in range(y.shape[0]):
-            stage[i] = y[i]
-        return t
-    h = dt if j == 3 else 0.5 * dt
-    for i in range(y.shape[0]):
-        stage[i] = y[i] + h * K[j - 1, i]
-    return t + h
-
-
-@njit(cache=True, inline="always")
-def _combine(method, y, K, dt):
-    """y <- y + dt/6 (k1 + 2 k2 + 2 k3 + k4) (RK4) or y + dt k1 (Euler)."""
-    if method == 1:
-        for i in range(y.shape[0]):
-            y[i] += dt * K[0, i]
-        return
-    h = dt / 6.0
-    for i in range(y.shape[0]):
-        y[i] += h * (K[0, i] + 2.0 * K[1, i] + 2.0 * K[2, i] + K[3, i])
-
-
-# ---------------------------------------------------------------------------------------
-# compiled evaluation and loop
-# ---------------------------------------------------------------------------------------
-# Fault codes of the NaN guard: which hook output (or which computed quantity) was the
-# first non-finite one. w.fault = [code, index, t, value] says where the loop found it
-# (FAULT_STATE: index into y; FAULT_QDD: joint, + nq for Qc; FAULT_UXD: user state);
-# fault_detail then names the hook output it came from (FAULT_QQ ... FAULT_DRIVEN).
-FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
-
-
-@njit(cache=True, inline="always")
-def _fault(w, code, index, t, value):
-    """Note where the first non-finite number was found; return its code."""
-    w.fault[0] = code
-    w.fault[1] = index
-    w.fault[2] = t
-    w.fault[3] = value
-    return code
-
-
-@njit(cache=True, inline="always")
-def _nonfinite_index(a):
-    """-1 if every entry of the 1-D array a is finite, else the first non-finite index.
-    One sum decides the common case (NaN and inf propagate through it); the scan only
-    runs when the sum is not finite."""
-    s = 0.0
-    for i in range(a.shape[0]):
-        s += a[i]
-    if math.isfinite(s):
-        return -1
-    for i in range(a.shape[0]):
-        if not math.isfinite(a[i]):
-            return i
-    return -1  # every entry finite, only the sum overflowed
-
-
-@njit(cache=True, inline="always")
-def _check_dynamics(w, t):
-    """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
-    locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
-    k = _nonfinite_index(w.qdd)
-    if k >= 0:
-        return _fault(w, FAULT_QDD, k, t, w.qdd[k])
-    nc = w.ic.shape[0]
-    if nc == 0:
-        return 0
-    s = 0.0
-    for k in range(nc):
-        s += w.Qc[w.ic[k]]
-    if math.isfinite(s):
-        return 0
-    for k in range(nc):
-        i = w.ic[k]
-        if not math.isfinite(w.Qc[i]):
-            return _fault(w, FAULT_QDD, w.q.shape[0] + i, t, w.Qc[i])
-    return 0
-
-
-@njit(cache=True, inline="always")
-def _check_output(w, code, a, t):
-    """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
-    k = _nonfinite_index(a)
-    if k < 0:
-        return 0
-    return _fault(w, code, k, t, a[k])
-
-
-@njit(cache=True, inline="always")
-def _first_nonfinite(w, y, t):
-    """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
-    k = _nonfinite_index(y)
-    if k < 0:
-        return 0
-    return _fault(w, FAULT_STATE, k, t, y[k])
 
 
 # ---------------------------------------------------------------------------------------
@@ -249,11 +63,8 @@ class SimulationError(RuntimeError):
         self.result = result
 
 
-STATUS = {0: "t_end reached", 1: "stop condition", 2: "loop closure failed (Newton-Raphson)",
-          3: "mass matrix not positive definite", FAULT_STATE: "non-finite state (q, qd or ux)",
-          FAULT_QDD: "non-finite acceleration qdd", FAULT_QQ: "non-finite joint force Qq",
-          FAULT_UXD: "non-finite user derivative uxd", FAULT_F: "non-finite point force F",
-          FAULT_FL: "non-finite link force Fl", FAULT_DRIVEN: "non-finite driven joint motion"}
+#: status -> the text meta.json's stop_reason starts with (see mbs.loop.Status)
+STATUS = {int(s): s.text for s in Status}
 
 
 def _partition(data: MbsData, eq):
@@ -284,101 +95,71 @@ def _partition(data: MbsData, eq):
     return iu, iv, np.sort(np.r_[locked, driven]).astype(np.int64), driven
 
 
-LOOP_HEADER = '''"""Machine-written by mbs.dirdyn: the fixed-step loop specialised for model '{model}'.
-
-Hooks: {hooks}.
-Importing every function by name (instead of passing them as arguments) lets numba
-cache the compiled loop across processes. Do not edit: it is rewritten when needed.
-"""
-from numba import njit
-
-from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
-                        _apply_point_forces, _clear_forces, _combine, _first_nonfinite,
-                        _load_state, _set_driven, _stage_input, _store_derivative,
-                        FAULT_QDD, FAULT_UXD, _check_dynamics, _check_output)
-from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
-'''
+def _hook_name(func, role) -> str:
+    """'module.qualname' of a compiled hook (or model function), which must be a
+    module-level function for the loop to bind it by name and cache it."""
+    module, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", "?")
+    if module is None or "<" in qualname:
+        raise ModelError(f"hook {role} must be a module-level function (got {qualname})")
+    return f"{module}.{qualname}"
 
 
-def _import_line(func, alias):
-    module, name = func.__module__, func.__name__
-    if module is None or "<" in func.__qualname__:
-        raise ModelError(f"hook {alias[5:] if alias.startswith('hook_') else alias} must be a "
-                         f"module-level function (got {func.__qualname__})")
-    return f"from {module} import {name} as {alias}\n"
+def _loop_bindings(eq, hooks: Hooks) -> dict:
+    """{global of mbs.loop: function}: the model's functions and the hooks to bind."""
+    mod = eq.compiled
+    bound = {"mass_matrix": mod.mass_matrix, "nonlinear_terms": mod.nonlinear_terms,
+             "point_kinematics": mod.point_kinematics,
+             "link_kinematics": getattr(mod, "link_kinematics", _noop_link),
+             "constraints": getattr(mod, "constraints", _noop_cons)}
+    bound.update({f"hook_{role}": f for role, f in hooks.resolved().items()})
+    return bound
 
 
-def _own_modules(roots):
-    """The modules the hooks depend on, outside the standard library and site-packages:
-    the roots and, recursively, the modules of the functions and modules they reference."""
-    import sys
-    import sysconfig
-    import types
-    skip = tuple({sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"],
-                  sysconfig.get_paths()["platlib"]})
-    seen, todo = {}, list(roots)
-    while todo:
-        m = todo.pop()
-        path = getattr(m, "__file__", None)
-        if m is None or m.__name__ in seen or not path or path.startswith(skip):
-            continue
-        seen[m.__name__] = m
-        for value in vars(m).values():
-            if isinstance(value, types.ModuleType):
-                todo.append(value)
-            else:
-                name = getattr(getattr(value, "py_func", value), "__module__", None)
-                if isinstance(name, str) and name in sys.modules:
-                    todo.append(sys.modules[name])
-    return list(seen.values())
+def loop_key(eq, hooks: Hooks) -> str:
+    """The key of the compiled loop for this model and these hooks: the functions it
+    binds (by name) and the digest of every source they and the loop depend on
+    (mbs.cache.source_digest), so that an edit of any of them gives a new key."""
+    bound = _loop_bindings(eq, hooks)
+    names = [f"{g}={_hook_name(f, g[5:] if g.startswith('hook_') else g)}"
+             for g, f in bound.items()]
+    roots = [sys.modules[f.__module__] for f in bound.values()] + [_loop, sys.modules[__name__]]
+    text = "\n".join([eq.name] + names + [_cache.source_digest(roots)])
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def _source_stamp(modules) -> str:
-    import hashlib
-    digest = hashlib.sha1()
-    for m in sorted(_own_modules(modules), key=lambda m: m.__name__):
-        digest.update(m.__name__.encode())
-        digest.update(open(m.__file__, "rb").read())
-    return digest.hexdigest()[:16]
+def _load_loop_copy(name: str, bound: dict):
+    """A fresh module object executed from mbs/loop.py's source file, registered in
+    sys.modules as `name`, with the given globals bound."""
+    spec = importlib.util.spec_from_file_location(name, _loop.__file__)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    vars(module).update(bound)
+    sys.modules[name] = module
+    return module
+
+
+def _own_dispatchers(module) -> dict:
+    """The jitted functions defined by this module object (its globals are theirs)."""
+    return {k: v for k, v in vars(module).items()
+            if isinstance(v, CPUDispatcher) and v.py_func.__globals__ is vars(module)}
 
 
 def loop_module(eq, hooks: Hooks):
-    """The loop module for this model and these hooks (written once, then cached)."""
-    import hashlib
-    import importlib.util
-    import os
-    import sys
-    from pathlib import Path
-    mod = eq.compiled
-    lines = [_import_line(getattr(mod, n), n) for n in ("mass_matrix", "nonlinear_terms", "point_kinematics")]
-    lines.append(_import_line(getattr(mod, "link_kinematics", _noop_link), "link_kinematics"))
-    lines.append(_import_line(getattr(mod, "constraints", _noop_cons), "constraints"))
-    resolved = hooks.resolved()
-    lines += [_import_line(f, f"hook_{name}") for name, f in resolved.items()]
-    template = (Path(__file__).parent / "_loop_template.py").read_text()
-    described = ", ".join(f"{k}={getattr(f, '__module__', '?')}.{getattr(f, '__name__', '?')}"
-                          for k, f in resolved.items() if hooks.is_set(k)) or "none"
-    # numba's cache checks only this file's date: name the sources it inlines, so that an
-    # edit of any of them gives a new loop file instead of a stale cached loop
-    stamp = _source_stamp([sys.modules[f.__module__] for f in resolved.values()]
-                          + [sys.modules[__name__], sys.modules["mbs.linalg"], mod])
-    text = (LOOP_HEADER.format(model=eq.name, hooks=described) + f"# sources {stamp}\n"
-            + "".join(lines) + "\n\n" + template)
-    key = hashlib.sha1(text.encode()).hexdigest()[:16]
-    name = f"_mbs_loop_{key}"
+    """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
+    module ``mbs_loop_<key>`` with the model's functions and the hooks bound as its
+    globals (:func:`loop_key`). Its functions' numba cache entries are keyed on that key
+    (mbs.cache.KeyedCache), and the hooks' and the model's own cached functions on
+    their sources (mbs.cache.key_caches), so the cache holds across processes and an
+    edit of any source involved is never served stale. Once per process and key."""
+    key = loop_key(eq, hooks)
+    name = f"mbs_loop_{key}"
     if name in sys.modules:
         return sys.modules[name]
-    folder = Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs")) / "loops"
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{name}.py"
-    if not path.exists() or path.read_text() != text:
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, path)  # atomic: parallel workers may write the same file
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[name] = module
-    spec.loader.exec_module(module)
+    bound = _loop_bindings(eq, hooks)
+    _cache.key_caches([sys.modules[f.__module__] for f in bound.values()])
+    module = _load_loop_copy(name, bound)
+    for d in _own_dispatchers(module).values():
+        d._cache = _cache.KeyedCache(d.py_func, key)
     return module
 
 
@@ -386,19 +167,18 @@ PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
 COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_solve_accelerations")
 
 
-def python_loop(mod, hooks: Hooks):
-    """The loop template run as plain Python with the (Python) hooks: the same code and
-    order as the compiled loop; the hook-free pieces are the compiled ones of `mod`."""
-    import types
-    namespace = {"njit": lambda *a, **k: (lambda f: f)}
-    exec(compile(mod.__loader__.get_source(mod.__name__).replace("from numba import njit\n", ""),
-                 mod.__file__, "exec"), namespace)
-    namespace.update({name: getattr(mod, name) for name in COMPILED_PIECES})
-    # the checks as Python: each compiled call would unbox all of w (tens of arrays)
-    namespace.update({name: globals()[name].py_func for name in PYTHON_CHECKS})
-    namespace.update({f"hook_{k}": f for k, f in hooks.resolved().items()})
-    return types.SimpleNamespace(**{k: namespace[k] for k in ("_run_steps", "_post_step",
-                                                              "_evaluate", "_record")})
+def python_loop(eq, hooks: Hooks):
+    """mbs/loop.py run as plain Python with these (Python) hooks: the same functions, in
+    the same order as the compiled loop (a debugger steps through mbs/loop.py). The
+    hook-free pieces (COMPILED_PIECES: loop closure, kinematics, the dynamics solve)
+    are the compiled ones of the loop with the default hooks; the NaN checks run as
+    Python (a compiled call would unbox all of the workspace, tens of arrays)."""
+    compiled = loop_module(eq, Hooks())
+    module = _load_loop_copy(f"mbs_loop_python_{id(hooks):x}", _loop_bindings(eq, hooks))
+    del sys.modules[module.__name__]  # nothing of it is compiled or cached
+    for name, d in _own_dispatchers(module).items():
+        setattr(module, name, getattr(compiled, name) if name in COMPILED_PIECES else d.py_func)
+    return module
 
 
 def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
@@ -553,8 +333,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     compiled = hooks.compiled if python_hooks is None else not python_hooks
     # Python hooks run in the template executed as Python; the compiled module then only
     # provides the hook-free pieces, so it is built with the default hooks
-    mod = loop_module(eq, hooks if compiled else Hooks())
-    loop = mod if compiled else python_loop(mod, hooks)
+    loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
         t_origin, step0 = data.t_origin, data.step
     else:

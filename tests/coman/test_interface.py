@@ -140,12 +140,3 @@ def test_cli_help_and_bad_params(tmp_path):
                         "--params", str(bad), "--out", str(tmp_path / "x")],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "missing parameters" in r.stderr
-
-
-def test_every_compiled_coman_module_is_covered_by_the_cache_stamp():
-    """plant._drop_stale_numba_cache must know every coman_model module with cached numba
-    functions, or an edit of it leaves stale compiled hooks (constants frozen)."""
-    from coman_model import plant
-    here = Path(plant.__file__).parent
-    compiled = {f.stem for f in here.glob("*.py") if "@njit" in f.read_text()}
-    assert compiled <= set(plant.COMPILED_MODULES), compiled - set(plant.COMPILED_MODULES)

@@ -1,0 +1,223 @@
+"""numba's on-disk cache for this project, kept fresh explicitly (no deletion at import).
+
+    python -m mbs.cache info    # where the cache files are, how many, how large
+    python -m mbs.cache clear   # remove them (numba recompiles on the next run)
+
+**The stale-cache problem.** numba's ``cache=True`` keys a compiled function on its own
+source file (modification time and size) and its bytecode only. A cached function that
+calls jitted functions of other modules links or inlines their code and freezes their
+module constants, so after an edit of one of those modules it would keep running the
+old code: a cached controller hook kept an older ``controller.step``, a cached push hook
+an older user layout.
+
+**The fix** (:func:`key_caches`): every cached function of a module gets a cache whose
+entry key also holds the digest of the sources of the modules it depends on (the module
+and, recursively, the modules whose functions or submodules it references, outside the
+standard library and site-packages: :func:`own_modules`). An edit anywhere in those
+sources selects a new entry: nothing stale is served and nothing is deleted, so parallel
+worker processes never race on removed files. The simulation loop builder
+(:func:`mbs.dirdyn.loop_module`) calls it for the hooks and the model before anything is
+compiled, and keys the loop itself on the hooks it binds (:class:`KeyedCache`). Old
+entries stay on disk until ``python -m mbs.cache clear``.
+
+This subclasses numba's ``FunctionCache`` (numba.core.caching), an internal class of the
+pinned numba release series (mbs.kernels.PINNED).
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import os
+import shutil
+import sys
+import sysconfig
+import types
+from pathlib import Path
+
+from numba.core.caching import FunctionCache, _CacheLocator
+from numba.core.registry import CPUDispatcher
+
+NUMBA_SUFFIXES = (".nbi", ".nbc")
+
+
+class KeyedCache(FunctionCache):
+    """numba's per-function cache with one more part in each entry's key (``key``, a
+    string): entries of the same function under different keys live side by side in
+    its index file."""
+
+    def __init__(self, py_func, key: str):
+        self.key = key
+        super().__init__(py_func)
+
+    def _index_key(self, sig, codegen):
+        return super()._index_key(sig, codegen) + (self.key,)
+
+
+def _skipped_prefixes() -> tuple:
+    paths = sysconfig.get_paths()
+    return tuple({paths["stdlib"], paths["purelib"], paths["platlib"]})
+
+
+def own_modules(roots) -> list:
+    """The modules the roots depend on, outside the standard library and site-packages:
+    the roots and, recursively, the modules of the functions, jitted functions and
+    submodules their globals reference."""
+    skip = _skipped_prefixes()
+    seen, todo = {}, list(roots)
+    while todo:
+        m = todo.pop()
+        path = getattr(m, "__file__", None)
+        if m is None or m.__name__ in seen or not path or path.startswith(skip):
+            continue
+        seen[m.__name__] = m
+        for value in list(vars(m).values()):
+            if isinstance(value, types.ModuleType):
+                todo.append(value)
+            else:
+                name = getattr(getattr(value, "py_func", value), "__module__", None)
+                if isinstance(name, str) and name in sys.modules:
+                    todo.append(sys.modules[name])
+    return sorted(seen.values(), key=lambda m: m.__name__)
+
+
+_file_digests: dict = {}
+
+
+def _file_digest(path: str) -> bytes:
+    st = os.stat(path)
+    memo = _file_digests.get(path)
+    if memo is None or memo[0] != (st.st_mtime_ns, st.st_size):
+        memo = ((st.st_mtime_ns, st.st_size), hashlib.sha256(Path(path).read_bytes()).digest())
+        _file_digests[path] = memo
+    return memo[1]
+
+
+def source_digest(roots) -> str:
+    """sha256 (hex, 16 digits) of the names and sources of :func:`own_modules` (roots)."""
+    digest = hashlib.sha256()
+    for m in own_modules(roots):
+        digest.update(m.__name__.encode() + b"\0" + _file_digest(m.__file__))
+    return digest.hexdigest()[:16]
+
+
+def _cached_dispatchers(module):
+    """The cache=True jitted functions defined in module (not those it imports)."""
+    for value in vars(module).values():
+        if (isinstance(value, CPUDispatcher) and value.py_func.__globals__ is vars(module)
+                and isinstance(value._cache, FunctionCache)):
+            yield value
+
+
+def key_caches(roots) -> int:
+    """Key the numba cache of every cached function in :func:`own_modules` (roots) on the
+    digest of the sources it depends on (its module's own_modules); returns how many
+    were (re)keyed. A function already compiled in this process under another key is
+    cleared, so its next call loads (or compiles) the entry of the current sources."""
+    count = 0
+    for m in own_modules(roots):
+        key = None
+        for d in _cached_dispatchers(m):
+            key = key or source_digest([m])
+            if isinstance(d._cache, KeyedCache) and d._cache.key == key:
+                continue
+            d._cache = KeyedCache(d.py_func, key)
+            if d.overloads:
+                d._clear()
+            count += 1
+    return count
+
+
+# ---------------------------------------------------------------------------------------
+# the command line: where the files are, and removing them
+# ---------------------------------------------------------------------------------------
+def _source_dirs() -> list:
+    """Folders with Python sources whose numba cache files are ours: the project tree
+    (mbs, coman_model, controller, generated/, tools, tests) and mbs's cache folder
+    (models compiled from descriptions)."""
+    from .loader import cache_root, project_root
+    dirs = set()
+    for base in (project_root(), cache_root()):
+        if not base.is_dir():
+            continue
+        for root, sub, files in os.walk(base):
+            sub[:] = [s for s in sub if not s.startswith(".") and s not in ("runs", "node_modules")]
+            if any(f.endswith(".py") for f in files):
+                dirs.add(Path(root))
+    return sorted(dirs)
+
+
+def numba_cache_dirs() -> list:
+    """Where numba keeps the cache files of our sources (numba's own rule: beside the
+    source in __pycache__, or under $NUMBA_CACHE_DIR when that is set)."""
+    from numba.core import config
+    out = []
+    for d in _source_dirs():
+        out.append(d / "__pycache__")
+        if config.CACHE_DIR:
+            out.append(Path(config.CACHE_DIR) / _CacheLocator.get_suitable_cache_subpath(str(d / "x.py")))
+    return [p for p in out if p.is_dir()]
+
+
+def _legacy_dirs() -> list:
+    """The loop modules the former string-assembled loop wrote (~/.cache/mbs/loops)."""
+    from .loader import cache_root
+    return [p for p in (cache_root() / "loops",) if p.is_dir()]
+
+
+def cache_files() -> list:
+    """Every numba cache file (index .nbi, data .nbc) of our sources."""
+    return sorted(f for d in numba_cache_dirs() for f in d.iterdir() if f.suffix in NUMBA_SUFFIXES)
+
+
+def info() -> str:
+    """A few lines: each folder with numba cache files, its file count and size."""
+    lines, total, size = [], 0, 0
+    for d in numba_cache_dirs():
+        files = [f for f in d.iterdir() if f.suffix in NUMBA_SUFFIXES]
+        if files:
+            s = sum(f.stat().st_size for f in files)
+            lines.append(f"{len(files):6d} files {s / 1e6:9.2f} MB  {d}")
+            total, size = total + len(files), size + s
+    for d in _legacy_dirs():
+        lines.append(f"{'':6s} (former loop modules, removed by clear)  {d}")
+    lines.append(f"{total:6d} files {size / 1e6:9.2f} MB  in all")
+    return "\n".join(lines)
+
+
+def clear() -> int:
+    """Remove every numba cache file of our sources and the former loop modules; returns
+    the number of files removed. Compiled code is rebuilt on the next run."""
+    n = 0
+    for f in cache_files():
+        try:
+            f.unlink()
+            n += 1
+        except FileNotFoundError:  # another process removed it first
+            pass
+    for d in _legacy_dirs():
+        n += sum(1 for _ in d.rglob("*") if _.is_file())
+        shutil.rmtree(d, ignore_errors=True)
+    return n
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(
+        prog="python -m mbs.cache",
+        description="numba's on-disk cache of this project's compiled code (mbs, the "
+                    "generated models, coman_model, controller, the simulation loops). "
+                    "Entries are keyed on the sources they were compiled from, so an edit "
+                    "never serves stale code; 'clear' only frees the space of old entries "
+                    "(or forces a full recompile).")
+    ap.add_argument("action", choices=("info", "clear"),
+                    help="info: list the cache folders, file counts and sizes; clear: "
+                         "remove the cache files")
+    args = ap.parse_args(argv)
+    if args.action == "info":
+        print(info())
+    else:
+        print(f"removed {clear()} cache files")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,546 @@
+"""The fixed-step simulation loop: one RK4 / Euler step after another, all compiled.
+
+This is an ordinary module: read it top to bottom, set a breakpoint in it (the Python
+path runs these very functions as Python), import it. One derivative evaluation
+(:func:`_evaluate`) follows Robotran's order (mbs_dirdyn.c, report section 2.3):
+driven joints -> loop closure (Newton-Raphson on h(q) = 0 for the dependent
+coordinates, qd_v from J qd = 0) -> forces (points, links, joints) -> M, c -> reduced
+equations for the independent accelerations -> user derivatives. The state integrated
+is y = [q_u, qd_u, ux]; discrete states (contact anchors, controller outputs) change
+only between steps (:func:`_post_step`), never inside RK4 stages.
+
+**Where the model and the hooks come from.** The loop calls the model's functions
+(``mass_matrix``, ``nonlinear_terms``, ``point_kinematics``, ``link_kinematics``,
+``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
+:mod:`mbs.hooks`) as module globals. :func:`mbs.dirdyn.loop_module` loads one copy of
+this file per model and hook set (module ``mbs.loop.<key>``), binds those globals, and
+gives its compiled functions a numba cache entry keyed on that copy (see
+:mod:`mbs.cache`): numba then inlines the hooks into one compiled loop (no call
+overhead, no reference counting: ``_nrt=False`` makes any allocation a compile error)
+and its on-disk cache holds across processes. Imported plainly, the globals are the
+do-nothing hooks and no model.
+
+Why globals and not arguments (measured with numba 0.68, tools/bench_sim.py):
+a function that takes a jitted function as an argument is specialised on the
+dispatcher object, whose type does not survive pickling, so its cache never hits in a
+new process (it recompiles and adds an index entry each time). Declaring the arguments
+as first-class function types (``numba.types.FunctionType``) does cache, but each call
+from Python unboxes every function (65-235 us per call for two functions, against a
+~2 us call here), calls go through a pointer (4 ns each, 0.6 ns inlined), and through
+the C wrapper an exception raised in a hook is printed and lost.
+"""
+from __future__ import annotations
+
+import math
+from enum import IntEnum
+
+from numba import njit
+
+# absolute imports: mbs.dirdyn.loop_module executes this file as other modules too
+from mbs.hooks import (never_stop, no_controller, no_derivatives, no_driven_joints,
+                       no_ext_forces, no_joint_forces, no_link_forces, no_record, no_step_update)
+from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve
+
+
+class Status(IntEnum):
+    """How a run (or one call of the loop) ended; the loop returns these as ints."""
+    T_END = 0          #: t_end reached (or the steps asked for are done)
+    STOP = 1           #: the stop hook returned True
+    LOOP_CLOSURE = 2   #: Newton-Raphson on h(q) = 0 did not converge
+    SINGULAR_MASS = 3  #: the (reduced) mass matrix is not positive definite
+    # the NaN guard: which quantity (or hook output) was the first non-finite one
+    STATE = 10         #: the integrated state y = [q_u, qd_u, ux]
+    QDD = 11           #: an acceleration qdd (or a reaction Qc) from finite forces
+    QQ = 12            #: the joint_forces hook's Qq
+    UXD = 13           #: the derivatives hook's uxd
+    F = 14             #: the ext_forces hook's point forces F
+    FL = 15            #: the link_forces hook's tensions Fl
+    DRIVEN = 16        #: the driven_joints hook's motion
+
+    @property
+    def text(self) -> str:
+        """What meta.json's stop_reason says (the first words)."""
+        return _STATUS_TEXT[self]
+
+    @property
+    def failed(self) -> bool:
+        """True for the ends that raise SimulationError (all but T_END and STOP)."""
+        return self >= Status.LOOP_CLOSURE
+
+
+_STATUS_TEXT = {
+    Status.T_END: "t_end reached", Status.STOP: "stop condition",
+    Status.LOOP_CLOSURE: "loop closure failed (Newton-Raphson)",
+    Status.SINGULAR_MASS: "mass matrix not positive definite",
+    Status.STATE: "non-finite state (q, qd or ux)", Status.QDD: "non-finite acceleration qdd",
+    Status.QQ: "non-finite joint force Qq", Status.UXD: "non-finite user derivative uxd",
+    Status.F: "non-finite point force F", Status.FL: "non-finite link force Fl",
+    Status.DRIVEN: "non-finite driven joint motion"}
+
+# the same values as plain ints: what the compiled code compares and returns
+T_END, STOP, LOOP_CLOSURE, SINGULAR_MASS = 0, 1, 2, 3
+FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
+
+# workspace flags (w.flags[...])
+F_EXT, F_LINK, F_KIN = 0, 1, 2
+NR_MAX_ITER = 20
+
+# The model's functions and the hooks, rebound in each specialised copy of this module
+# (mbs.dirdyn.loop_module). The model's are None here: this plain module has no model.
+mass_matrix = nonlinear_terms = point_kinematics = link_kinematics = constraints = None
+hook_joint_forces = no_joint_forces
+hook_ext_forces = no_ext_forces
+hook_link_forces = no_link_forces
+hook_derivatives = no_derivatives
+hook_driven_joints = no_driven_joints
+hook_controller = no_controller
+hook_step_update = no_step_update
+hook_record = no_record
+hook_stop = never_stop
+#: the globals a specialised copy binds: model function names, then hook_<role>
+MODEL_FUNCTIONS = ("mass_matrix", "nonlinear_terms", "point_kinematics", "link_kinematics",
+                   "constraints")
+
+
+# ---------------------------------------------------------------------------------------
+# pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
+# ---------------------------------------------------------------------------------------
+@njit(cache=True, inline="always")
+def _set_driven(w):
+    """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
+    for k in range(w.idrv.shape[0]):
+        i = w.idrv[k]
+        w.q[i] = w.qc[k]
+        w.qd[i] = w.qdc[k]
+        w.qdd_c[i] = w.qddc[k]
+
+
+@njit(cache=True, inline="always")
+def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
+    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
+    b = w.point_body[k]
+    if b < 0:
+        return
+    R = w.R[k]
+    f0 = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
+    f1 = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
+    f2 = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
+    m0 = R[0, 0] * mx + R[1, 0] * my + R[2, 0] * mz
+    m1 = R[0, 1] * mx + R[1, 1] * my + R[2, 1] * mz
+    m2 = R[0, 2] * mx + R[1, 2] * my + R[2, 2] * mz
+    d0 = w.params[w.point_dpt[k, 0]] - w.params[w.body_com[b, 0]]
+    d1 = w.params[w.point_dpt[k, 1]] - w.params[w.body_com[b, 1]]
+    d2 = w.params[w.point_dpt[k, 2]] - w.params[w.body_com[b, 2]]
+    w.frc[b, 0] += f0
+    w.frc[b, 1] += f1
+    w.frc[b, 2] += f2
+    w.trq[b, 0] += m0 + d1 * f2 - d2 * f1
+    w.trq[b, 1] += m1 + d2 * f0 - d0 * f2
+    w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
+
+
+@njit(cache=True, inline="always")
+def _clear_forces(w):
+    w.Qq[:] = 0.0
+    w.frc[:, :] = 0.0
+    w.trq[:, :] = 0.0
+    w.F[:, :] = 0.0
+    w.Fl[:] = 0.0
+
+
+@njit(cache=True, inline="always")
+def _apply_point_forces(w):
+    for k in range(w.F.shape[0]):
+        F = w.F[k]
+        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0 or F[3] != 0.0 or F[4] != 0.0 or F[5] != 0.0:
+            _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
+
+
+@njit(cache=True, inline="always")
+def _apply_link_forces(w):
+    """Tension Fl pulls point1 toward point2 and point2 toward point1."""
+    for k in range(w.Fl.shape[0]):
+        a, b = w.link_pts[k, 0], w.link_pts[k, 1]
+        inv = 1.0 / w.Z[k]
+        ux = (w.P[b, 0] - w.P[a, 0]) * inv
+        uy = (w.P[b, 1] - w.P[a, 1]) * inv
+        uz = (w.P[b, 2] - w.P[a, 2]) * inv
+        f = w.Fl[k]
+        _add_point_wrench(w, a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0)
+        _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
+
+
+@njit(cache=True, inline="always")
+def _load_state(w, y):
+    nu = w.iu.shape[0]
+    for k in range(nu):
+        w.q[w.iu[k]] = y[k]
+        w.qd[w.iu[k]] = y[nu + k]
+    for k in range(w.ux.shape[0]):
+        w.ux[k] = y[2 * nu + k]
+
+
+@njit(cache=True, inline="always")
+def _store_derivative(w, ydot):
+    nu = w.iu.shape[0]
+    for k in range(nu):
+        ydot[k] = w.qd[w.iu[k]]
+        ydot[nu + k] = w.qdd[w.iu[k]]
+    for k in range(w.ux.shape[0]):
+        ydot[2 * nu + k] = w.uxd[k]
+
+
+@njit(cache=True, inline="always")
+def _stage_input(j, t, dt, y, K, stage):
+    """State and time at which RK4 stage j is evaluated (stage 0: y itself, at t)."""
+    if j == 0:
+        for i in range(y.shape[0]):
+            stage[i] = y[i]
+        return t
+    h = dt if j == 3 else 0.5 * dt
+    for i in range(y.shape[0]):
+        stage[i] = y[i] + h * K[j - 1, i]
+    return t + h
+
+
+@njit(cache=True, inline="always")
+def _combine(method, y, K, dt):
+    """y <- y + dt/6 (k1 + 2 k2 + 2 k3 + k4) (RK4) or y + dt k1 (Euler)."""
+    if method == 1:
+        for i in range(y.shape[0]):
+            y[i] += dt * K[0, i]
+        return
+    h = dt / 6.0
+    for i in range(y.shape[0]):
+        y[i] += h * (K[0, i] + 2.0 * K[1, i] + 2.0 * K[2, i] + K[3, i])
+
+
+# ---------------------------------------------------------------------------------------
+# the NaN guard
+# ---------------------------------------------------------------------------------------
+# The NaN guard notes where it found the first non-finite number in
+# w.fault = [code, index, t, value] (FAULT_STATE: index into y; FAULT_QDD: joint, + nq
+# for Qc; FAULT_UXD: user state); mbs.dirdyn.fault_detail then names the hook output
+# it came from (FAULT_QQ ... FAULT_DRIVEN).
+
+
+@njit(cache=True, inline="always")
+def _fault(w, code, index, t, value):
+    """Note where the first non-finite number was found; return its code."""
+    w.fault[0] = code
+    w.fault[1] = index
+    w.fault[2] = t
+    w.fault[3] = value
+    return code
+
+
+@njit(cache=True, inline="always")
+def _nonfinite_index(a):
+    """-1 if every entry of the 1-D array a is finite, else the first non-finite index.
+    One sum decides the common case (NaN and inf propagate through it); the scan only
+    runs when the sum is not finite."""
+    s = 0.0
+    for i in range(a.shape[0]):
+        s += a[i]
+    if math.isfinite(s):
+        return -1
+    for i in range(a.shape[0]):
+        if not math.isfinite(a[i]):
+            return i
+    return -1  # every entry finite, only the sum overflowed
+
+
+@njit(cache=True, inline="always")
+def _check_dynamics(w, t):
+    """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
+    locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
+    k = _nonfinite_index(w.qdd)
+    if k >= 0:
+        return _fault(w, FAULT_QDD, k, t, w.qdd[k])
+    nc = w.ic.shape[0]
+    if nc == 0:
+        return 0
+    s = 0.0
+    for k in range(nc):
+        s += w.Qc[w.ic[k]]
+    if math.isfinite(s):
+        return 0
+    for k in range(nc):
+        i = w.ic[k]
+        if not math.isfinite(w.Qc[i]):
+            return _fault(w, FAULT_QDD, w.q.shape[0] + i, t, w.Qc[i])
+    return 0
+
+
+@njit(cache=True, inline="always")
+def _check_output(w, code, a, t):
+    """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
+    k = _nonfinite_index(a)
+    if k < 0:
+        return 0
+    return _fault(w, code, k, t, a[k])
+
+
+@njit(cache=True, inline="always")
+def _first_nonfinite(w, y, t):
+    """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
+    k = _nonfinite_index(y)
+    if k < 0:
+        return 0
+    return _fault(w, FAULT_STATE, k, t, y[k])
+
+
+# ---------------------------------------------------------------------------------------
+# one evaluation, one step, the loop (these call the model's functions and the hooks)
+# ---------------------------------------------------------------------------------------
+@njit(cache=True, inline="always", _nrt=False)
+def _close_loops(w):
+    """Newton-Raphson on h(q) = 0 for q_v, then qd_v from J qd = 0. Returns iterations
+    (negative if it did not converge)."""
+    nv = w.iv.shape[0]
+    if nv == 0:
+        return 0
+    for it in range(NR_MAX_ITER):
+        constraints(w.q, w.qd, w.params, w.h, w.Jh, w.jdqd)
+        err = 0.0
+        for k in range(nv):
+            err = max(err, abs(w.h[k]))
+        for a in range(nv):
+            for b in range(nv):
+                w.Jv[a, b] = w.Jh[a, w.iv[b]]
+        if err < w.tol[0]:
+            break
+        if not lu_factor(w.Jv, nv, w.piv):
+            return -1 - it
+        for k in range(nv):
+            w.tmp[k] = -w.h[k]
+        lu_solve(w.Jv, nv, w.piv, w.tmp)
+        for k in range(nv):
+            w.q[w.iv[k]] += w.tmp[k]
+    else:
+        return -NR_MAX_ITER
+    # velocities: Jv qd_v = -(Ju qd_u + Jc qd_c)
+    lu_factor(w.Jv, nv, w.piv)
+    for a in range(nv):
+        w.qd[w.iv[a]] = 0.0
+    for a in range(nv):
+        s = 0.0
+        for j in range(w.q.shape[0]):
+            s += w.Jh[a, j] * w.qd[j]
+        w.tmp[a] = -s
+    lu_solve(w.Jv, nv, w.piv, w.tmp)
+    for a in range(nv):
+        w.qd[w.iv[a]] = w.tmp[a]
+    constraints(w.q, w.qd, w.params, w.h, w.Jh, w.jdqd)  # jdqd at the closed state
+    return it
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _point_kinematics(w):
+    if w.flags[F_KIN]:
+        point_kinematics(w.q, w.qd, w.params, w.P, w.R, w.V, w.OM)
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _link_kinematics(w):
+    if w.flags[F_LINK]:
+        link_kinematics(w.q, w.qd, w.params, w.Z, w.Zd, w.JZ)
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _solve_accelerations(w):
+    """M, c, then the reduced equations; fills qdd (all) and Qc. False if M singular."""
+    n = w.q.shape[0]
+    mass_matrix(w.q, w.params, w.M)
+    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
+    nu, nv, nc = w.iu.shape[0], w.iv.shape[0], w.ic.shape[0]
+    # r = Qq - c - M e, e = accelerations of c coordinates (and bv for v)
+    for i in range(n):
+        w.qdd[i] = w.qdd_c[i] if nc > 0 else 0.0
+    if nv > 0:  # bv = -Jv^-1 (jdqd + Jc qdd_c); B = -Jv^-1 Ju
+        for a in range(nv):
+            s = w.jdqd[a]
+            for k in range(nc):
+                s += w.Jh[a, w.ic[k]] * w.qdd_c[w.ic[k]]
+            w.bv[a] = -s
+        lu_solve(w.Jv, nv, w.piv, w.bv)
+        for a in range(nv):
+            w.qdd[w.iv[a]] = w.bv[a]
+        for k in range(nu):
+            for a in range(nv):
+                w.tmp[a] = -w.Jh[a, w.iu[k]]
+            lu_solve(w.Jv, nv, w.piv, w.tmp)
+            for a in range(nv):
+                w.B[a, k] = w.tmp[a]
+    for i in range(n):
+        s = w.Qq[i] - w.c[i]
+        if nc > 0 or nv > 0:  # qdd holds only the imposed (c) and bv (v) parts here
+            for j in range(n):
+                s -= w.M[i, j] * w.qdd[j]
+        w.r[i] = s
+    if nv == 0:
+        for a in range(nu):
+            ia = w.iu[a]
+            for b in range(a + 1):
+                w.L[a, b] = w.M[ia, w.iu[b]]
+            w.tmp[a] = w.r[ia]
+        if not ltl_factor(w.L, w.parent_u, nu):
+            return False
+        ltl_solve(w.L, w.parent_u, nu, w.tmp)
+    else:
+        # G = M T (n x nu); Mr = G[u] + B^T G[v]; rhs = r[u] + B^T r[v]
+        for k in range(nu):
+            for i in range(n):
+                s = w.M[i, w.iu[k]]
+                for a in range(nv):
+                    s += w.M[i, w.iv[a]] * w.B[a, k]
+                w.G[i, k] = s
+        for a in range(nu):
+            for b in range(nu):
+                s = w.G[w.iu[a], b]
+                for v in range(nv):
+                    s += w.B[v, a] * w.G[w.iv[v], b]
+                w.L[a, b] = s
+            s = w.r[w.iu[a]]
+            for v in range(nv):
+                s += w.B[v, a] * w.r[w.iv[v]]
+            w.tmp[a] = s
+        if not chol_factor(w.L, nu):
+            return False
+        chol_solve(w.L, nu, w.tmp)
+    for a in range(nu):
+        w.qdd[w.iu[a]] = w.tmp[a]
+    for a in range(nv):
+        s = w.bv[a]
+        for k in range(nu):
+            s += w.B[a, k] * w.tmp[k]
+        w.qdd[w.iv[a]] = s
+    if nc == 0:
+        return True
+    # forces needed at locked/driven joints (constraint reactions removed)
+    for i in range(n):
+        s = w.c[i] - w.Qq[i]
+        for j in range(n):
+            s += w.M[i, j] * w.qdd[j]
+        w.r[i] = s
+    for k in range(nc):
+        w.Qc[w.ic[k]] = w.r[w.ic[k]]
+    if nv > 0 and nc > 0:  # lambda: Jv^T lam = r[v]; Qc -= Jc^T lam
+        for a in range(nv):
+            for b in range(nv):
+                w.G[a, b] = w.Jh[b, w.iv[a]]
+            w.bv[a] = w.r[w.iv[a]]
+        lu_factor(w.G, nv, w.piv)
+        lu_solve(w.G, nv, w.piv, w.bv)
+        for k in range(nc):
+            s = 0.0
+            for a in range(nv):
+                s += w.Jh[a, w.ic[k]] * w.bv[a]
+            w.Qc[w.ic[k]] -= s
+        # restore the factors of Jv for the next use
+        for a in range(nv):
+            for b in range(nv):
+                w.Jv[a, b] = w.Jh[a, w.iv[b]]
+        lu_factor(w.Jv, nv, w.piv)
+    return True
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _evaluate(t, y, ydot, w):
+    """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok).
+
+    The NaN guard checks the accelerations (and the reactions at imposed coordinates)
+    where they are computed, in every RK4 stage: a non-finite hook output (driven
+    motion, point, link or joint forces) always reaches them, and stays in w for
+    mbs.dirdyn.fault_detail to name the hook and the entry. One sum per array: see
+    mbs.dirdyn._nonfinite_index."""
+    _load_state(w, y)
+    hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    _set_driven(w)
+    if _close_loops(w) < 0:
+        return LOOP_CLOSURE
+    _clear_forces(w)
+    _point_kinematics(w)
+    if w.flags[F_EXT]:
+        hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
+        _apply_point_forces(w)
+    if w.flags[F_LINK]:
+        _link_kinematics(w)
+        hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
+        _apply_link_forces(w)
+    hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
+    if not _solve_accelerations(w):
+        return SINGULAR_MASS
+    if _check_dynamics(w, t):
+        return FAULT_QDD
+    hook_derivatives(t, w.q, w.qd, w.ux, w.user, w.uxd)
+    if _check_output(w, FAULT_UXD, w.uxd, t):
+        return FAULT_UXD
+    _store_derivative(w, ydot)
+    return 0
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _post_step(t, y, w):
+    """Kinematics at the accepted state (no dynamics), then the discrete hooks."""
+    _load_state(w, y)
+    hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    _set_driven(w)
+    if _close_loops(w) < 0:
+        return LOOP_CLOSURE
+    _point_kinematics(w)
+    hook_step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
+    return 0
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _record(k, t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch):
+    rec_t[k] = t
+    for i in range(w.q.shape[0]):  # element loops: a slice copy may allocate a temporary
+        rec_q[k, i] = w.q[i]
+        rec_qd[k, i] = w.qd[i]
+        rec_qdd[k, i] = w.qdd[i]
+        rec_Qq[k, i] = w.Qq[i]
+        rec_Qc[k, i] = w.Qc[i]
+    for i in range(w.ux.shape[0]):
+        rec_ux[k, i] = w.ux[i]
+    hook_record(t, w.q, w.qd, w.ux, w.user, rec_ch[k])
+
+
+@njit(cache=True, _nrt=False)
+def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, K,
+               w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
+    """Advance n_steps fixed steps from global step index step0 (time t0 + step0 dt).
+
+    K: (4, ny) stage derivatives. One call site of _evaluate (inlined): the stages
+    loop over it, which keeps the compiled loop small. counter[0]: records written.
+    Returns (status, steps done); status 0 ok, 1 stop hook, 2 loop closure failed,
+    3 singular mass matrix, >= 10 non-finite state.
+    """
+    n_stages = 4 if method == 0 else 1
+    for s in range(n_steps):
+        step = step0 + s
+        t = t0 + step * dt
+        for j in range(n_stages):
+            tj = _stage_input(j, t, dt, y, K, stage)
+            status = _evaluate(tj, stage, K[j], w)
+            if j == 0:
+                if status == 0:
+                    status = _first_nonfinite(w, y, t)
+                if status != 0:
+                    return status, s
+                if step % save_every == 0:
+                    _record(counter[0], t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux,
+                            rec_ch)
+                    counter[0] += 1
+                if hook_stop(t, w.q, w.qd, w.ux, w.user):
+                    return STOP, s
+            elif status != 0:
+                return status, s
+        _combine(method, y, K, dt)
+        t1 = t0 + (step + 1) * dt
+        if _post_step(t1, y, w) != 0:
+            return LOOP_CLOSURE, s
+        if (step + 1) % ctrl_every == 0:
+            hook_controller(t1, w.q, w.qd, w.ux, w.user)
+    return T_END, n_steps
