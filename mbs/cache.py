@@ -150,11 +150,11 @@ def numba_cache_dirs() -> list:
     """Where numba keeps the cache files of our sources (numba's own rule: beside the
     source in __pycache__, or under $NUMBA_CACHE_DIR when that is set)."""
     from numba.core import config
-    out = []
-    for d in _source_dirs():
-        out.append(d / "__pycache__")
-        if config.CACHE_DIR:
-            out.append(Path(config.CACHE_DIR) / _CacheLocator.get_suitable_cache_subpath(str(d / "x.py")))
+    if config.CACHE_DIR:
+        out = [Path(config.CACHE_DIR) / _CacheLocator.get_suitable_cache_subpath(str(d / "x.py"))
+               for d in _source_dirs()]
+    else:
+        out = [d / "__pycache__" for d in _source_dirs()]
     return [p for p in out if p.is_dir()]
 
 

@@ -1,0 +1,141 @@
+"""numba's on-disk cache is never served stale, and still holds across processes.
+
+numba keys a cached function on its own file only: a hook whose module is unchanged but
+which calls a function (or reads a constant) of an edited module would run the old
+code. mbs.cache keys the cache entries on the digest of every source they depend on;
+the loop builder (mbs.dirdyn.loop_module) keys the loop on the hooks it binds. Each
+check runs in fresh processes with their own NUMBA_CACHE_DIR, as a user's runs do.
+"""
+import os
+import subprocess
+import sys
+import textwrap
+import types
+from pathlib import Path
+
+import pytest
+
+import mbs.dirdyn as dirdyn
+from mbs import cache
+from mbs.hooks import Hooks
+
+ROOT = Path(__file__).resolve().parents[2]
+
+DEP = """
+from numba import njit
+SCALE = {scale}
+
+@njit(cache=True)
+def scale(x):
+    return SCALE * x
+"""
+HOOK = """
+from numba import njit
+from stalepkg.dep import scale
+
+@njit(cache=True)
+def hook(x):
+    return scale(x) + 1.0
+"""
+RUN = """
+import sys
+sys.path.insert(0, {tmp!r})
+import stalepkg.hook as h
+if {keyed}:
+    from mbs.cache import key_caches
+    key_caches([h])
+print(h.hook(1.0), sum(h.hook.stats.cache_hits.values()))
+"""
+
+
+def _package(tmp_path, scale):
+    pkg = tmp_path / "stalepkg"
+    pkg.mkdir(exist_ok=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "dep.py").write_text(DEP.format(scale=scale))
+    if not (pkg / "hook.py").exists():  # written once: only its dependency is edited
+        (pkg / "hook.py").write_text(HOOK)
+
+
+def _run(tmp_path, keyed):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"))
+    r = subprocess.run([sys.executable, "-c", RUN.format(tmp=str(tmp_path), keyed=keyed)],
+                       cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    value, hits = r.stdout.split()
+    return float(value), int(hits)
+
+
+@pytest.mark.parametrize("keyed", [True, False], ids=["key_caches", "numba_alone"])
+def test_edited_dependency_of_a_cached_hook(tmp_path, keyed):
+    """With mbs.cache.key_caches the edit of dep.py is seen; numba alone serves the old
+    SCALE (the problem this guards against: the control proves the test can fail)."""
+    _package(tmp_path, 2.0)
+    assert _run(tmp_path, keyed) == (3.0, 0)   # compiled and saved
+    assert _run(tmp_path, keyed) == (3.0, 1)   # the cache holds in a new process
+    _package(tmp_path, 5.0)
+    value, hits = _run(tmp_path, keyed)
+    if keyed:
+        assert (value, hits) == (6.0, 0)       # the new source: a new entry
+        _package(tmp_path, 2.0)
+        assert _run(tmp_path, keyed) == (3.0, 1)  # the first entry is still there
+    else:
+        assert (value, hits) == (3.0, 1)       # stale: numba's known limitation
+
+
+def test_loop_key_follows_the_hooks_and_their_sources(tmp_path, monkeypatch):
+    """The compiled loop's key (its numba cache entry) changes with the hook bound and
+    with an edit of a module the hook depends on; not otherwise."""
+    _package(tmp_path, 2.0)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import stalepkg.hook as h
+    from mbs import hooks as defaults
+    model = types.SimpleNamespace(mass_matrix=defaults.no_record, nonlinear_terms=defaults.no_record,
+                                  point_kinematics=defaults.no_record)
+    eq = types.SimpleNamespace(name="m", compiled=model)
+    base = dirdyn.loop_key(eq, Hooks())
+    with_hook = dirdyn.loop_key(eq, Hooks(joint_forces=h.hook))
+    assert with_hook != base and dirdyn.loop_key(eq, Hooks(joint_forces=h.hook)) == with_hook
+    assert dirdyn.loop_key(eq, Hooks(stop=h.hook)) not in (base, with_hook)
+    _package(tmp_path, 5.0)  # the hook's module is unchanged, its dependency is not
+    assert dirdyn.loop_key(eq, Hooks(joint_forces=h.hook)) != with_hook
+    assert dirdyn.loop_key(eq, Hooks()) == base
+
+
+def test_loop_is_a_real_module():
+    """mbs.loop imports plainly; the loop copies execute that very file (a debugger's
+    breakpoints in mbs/loop.py hold), and a closure hook is refused by name."""
+    import mbs.loop as loop
+    assert loop._run_steps.py_func.__code__.co_filename == loop.__file__
+    assert int(loop.Status.STOP) == loop.STOP and loop.Status(11).text.startswith("non-finite")
+
+    def local_hook(t, q, qd, ux, user, Qq):
+        pass
+    eq = types.SimpleNamespace(name="m", compiled=types.SimpleNamespace(
+        mass_matrix=loop.no_record, nonlinear_terms=loop.no_record, point_kinematics=loop.no_record))
+    with pytest.raises(dirdyn.ModelError, match="hook joint_forces must be a module-level"):
+        dirdyn.loop_key(eq, Hooks(joint_forces=local_hook))
+
+
+def test_cache_cli(tmp_path):
+    """python -m mbs.cache --help / info / clear, on a private NUMBA_CACHE_DIR."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"), MBS_CACHE_DIR=str(tmp_path / "mbs"))
+
+    def cli(*args):
+        return subprocess.run([sys.executable, "-m", "mbs.cache", *args], cwd=ROOT, env=env,
+                              capture_output=True, text=True, timeout=300)
+    r = cli("--help")
+    assert r.returncode == 0 and "info" in r.stdout and "clear" in r.stdout
+    compile_one = ("import mbs.linalg as l, numpy as np; "
+                   "l.lu_factor(np.eye(2), 2, np.zeros(2, np.int64))")
+    subprocess.run([sys.executable, "-c", compile_one], cwd=ROOT, env=env, check=True, timeout=300)
+    r = cli("info")
+    assert r.returncode == 0 and "in all" in r.stdout
+    total = int(r.stdout.strip().splitlines()[-1].split()[0])
+    assert total >= 2  # lu_factor's index and data files
+    r = cli("clear")
+    assert r.returncode == 0 and f"removed {total} cache files" in r.stdout
+    assert int(cli("info").stdout.strip().splitlines()[-1].split()[0]) == 0
+    r = cli("bogus")
+    assert r.returncode == 2 and "invalid choice" in r.stderr
+    assert cache.KeyedCache.__mro__[1].__name__ == "FunctionCache"
