@@ -13,6 +13,7 @@ import math
 import sys
 import time
 from collections import namedtuple
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numba import njit
@@ -115,13 +116,15 @@ def _loop_bindings(eq, hooks: Hooks) -> dict:
     return bound
 
 
-def loop_key(eq, hooks: Hooks) -> str:
-    """The key of the compiled loop for this model and these hooks: the functions it
-    binds (by name) and the digest of every source they and the loop depend on
-    (mbs.cache.source_digest), so that an edit of any of them gives a new key."""
-    bound = _loop_bindings(eq, hooks)
-    names = [f"{g}={_hook_name(f, g[5:] if g.startswith('hook_') else g)}"
-             for g, f in bound.items()]
+def loop_key(eq, hooks: Hooks | None = None) -> str:
+    """The key of the compiled loop for this model and these hooks (None: the model's
+    own copy, no hooks): the functions it binds (by name) and the digest of every source
+    they and the loop depend on (mbs.cache.source_digest), so that an edit of any of
+    them gives a new key."""
+    bound = _loop_bindings(eq, hooks or Hooks())
+    if hooks is None:
+        bound = {g: f for g, f in bound.items() if not g.startswith("hook_")}
+    names = [f"{g}={_hook_name(f, g.removeprefix('hook_'))}" for g, f in bound.items()]
     roots = [sys.modules[f.__module__] for f in bound.values()] + [_loop, sys.modules[__name__]]
     text = "\n".join([eq.name] + names + [_cache.source_digest(roots)])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
@@ -144,23 +147,43 @@ def _own_dispatchers(module) -> dict:
             if isinstance(v, CPUDispatcher) and v.py_func.__globals__ is vars(module)}
 
 
-def loop_module(eq, hooks: Hooks):
-    """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
-    module ``mbs_loop_<key>`` with the model's functions and the hooks bound as its
-    globals (:func:`loop_key`). Its functions' numba cache entries are keyed on that key
-    (mbs.cache.KeyedCache), and the hooks' and the model's own cached functions on
-    their sources (mbs.cache.key_caches), so the cache holds across processes and an
-    edit of any source involved is never served stale. Once per process and key."""
-    key = loop_key(eq, hooks)
-    name = f"mbs_loop_{key}"
+def _keyed_copy(name: str, bound: dict, key: str):
+    """The loop copy `name` with these globals, its compiled functions' numba cache
+    entries keyed on `key` (mbs.cache.KeyedCache), and the cached functions it binds
+    keyed on their sources (mbs.cache.key_caches). Once per process."""
     if name in sys.modules:
         return sys.modules[name]
-    bound = _loop_bindings(eq, hooks)
     _cache.key_caches([sys.modules[f.__module__] for f in bound.values()])
     module = _load_loop_copy(name, bound)
     for d in _own_dispatchers(module).values():
         d._cache = _cache.KeyedCache(d.py_func, key)
     return module
+
+
+def model_loop(eq):
+    """The model's copy of mbs/loop.py (``mbs_loop_model_<key>``, no hooks): its
+    MODEL_PIECES (loop closure, the dynamics solve, force application) are compiled
+    once per model and shared by the loops of all hook sets."""
+    key = loop_key(eq)
+    bound = {g: f for g, f in _loop_bindings(eq, Hooks()).items() if not g.startswith("hook_")}
+    return _keyed_copy(f"mbs_loop_model_{key}", bound, key)
+
+
+def loop_module(eq, hooks: Hooks):
+    """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
+    module ``mbs_loop_<key>`` with the model's functions, the hooks and the model copy's
+    MODEL_PIECES (:func:`model_loop`) bound as its globals (:func:`loop_key`). Its numba
+    cache entries are keyed on that key, the hooks' and the model's own cached functions
+    on their sources (mbs.cache), so the cache holds across processes and an edit of any
+    source involved is never served stale."""
+    key = loop_key(eq, hooks)
+    name = f"mbs_loop_{key}"
+    if name in sys.modules:
+        return sys.modules[name]
+    pieces = model_loop(eq)
+    bound = _loop_bindings(eq, hooks)
+    bound.update({n: getattr(pieces, n) for n in _loop.MODEL_PIECES})
+    return _keyed_copy(name, bound, key)
 
 
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
@@ -171,9 +194,9 @@ def python_loop(eq, hooks: Hooks):
     """mbs/loop.py run as plain Python with these (Python) hooks: the same functions, in
     the same order as the compiled loop (a debugger steps through mbs/loop.py). The
     hook-free pieces (COMPILED_PIECES: loop closure, kinematics, the dynamics solve)
-    are the compiled ones of the loop with the default hooks; the NaN checks run as
+    are the compiled ones of the model's copy (:func:`model_loop`); the NaN checks run as
     Python (a compiled call would unbox all of the workspace, tens of arrays)."""
-    compiled = loop_module(eq, Hooks())
+    compiled = model_loop(eq)
     module = _load_loop_copy(f"mbs_loop_python_{id(hooks):x}", _loop_bindings(eq, hooks))
     del sys.modules[module.__name__]  # nothing of it is compiled or cached
     for name, d in _own_dispatchers(module).items():
@@ -274,6 +297,36 @@ def check_time_arguments(t0, t_end, dt, save_every, integrator, chunk_steps=1):
     return t_end, dt, _positive_int("save_every", save_every), _integrator_name(integrator)
 
 
+@dataclass(frozen=True)
+class SimOptions:
+    """How :func:`simulate` integrates and records; the keyword arguments of simulate
+    with the same names make one. :meth:`checked` validates them (ModelError naming the
+    option) and spells the integrator canonically.
+
+    t_end [s]: end time; dt [s]: step (fixed-step integrators) or record interval unit
+    (solve_ivp); integrator: 'rk4', 'euler' or a solve_ivp method (INTEGRATORS);
+    save_every: record every n-th step; chunk_steps: steps per call of the compiled loop
+    (between progress updates and signal checks); rtol, atol: solve_ivp tolerances;
+    progress: tqdm bar (None: when the run is long and stderr is a terminal);
+    python_hooks: run the loop as Python (None: only when a hook is not a numba function).
+    """
+    t_end: float = 1.0
+    dt: float = 5e-4
+    integrator: str = "rk4"
+    save_every: int = 1
+    chunk_steps: int = 2000
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    progress: bool | None = None
+    python_hooks: bool | None = None
+
+    def checked(self, t0: float) -> "SimOptions":
+        """These options validated for a run starting at t0 [s]."""
+        t_end, dt, save_every, integrator = check_time_arguments(
+            t0, self.t_end, self.dt, self.save_every, self.integrator, self.chunk_steps)
+        return replace(self, t_end=t_end, dt=dt, save_every=save_every, integrator=integrator)
+
+
 def _check_data(data: MbsData):
     """The run data arrays have the model's shapes (names the first one that does not)."""
     eq = data.eq
@@ -303,13 +356,16 @@ def _check_hooks(hooks: Hooks):
 
 def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, integrator="rk4",
              save_every=1, out=None, progress=None, python_hooks=None, meta=None,
-             chunk_steps=2000, rtol=1e-10, atol=1e-12) -> "_results.Run":
+             chunk_steps=2000, rtol=1e-10, atol=1e-12,
+             options: SimOptions | None = None) -> "_results.Run":
     """Run direct dynamics from data's state (t, q, qd, ux) until t_end [s].
 
     integrator: 'rk4' (default), 'euler' (fixed step dt), or any scipy solve_ivp method
     name ('DOP853', 'RK45', 'Radau', ...; variable step for accuracy checks: records at
     multiples of dt*save_every, the discrete hooks step_update/controller are not called).
-    Names are matched in any case. save_every: record every n-th step. out: run folder
+    Names are matched in any case. save_every: record every n-th step. options: a
+    SimOptions holding these settings instead of the keyword arguments (it then wins
+    over them). out: run folder
     to write (data.npz, meta.json). progress: tqdm bar (None: when the run is long and
     stderr is a terminal). Returns a Run; on divergence raises SimulationError whose
     .result keeps the record.
@@ -324,15 +380,19 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     """
     hooks = hooks or Hooks()
     eq = data.eq
-    t_end, dt, save_every, integrator = check_time_arguments(data.t, t_end, dt, save_every,
-                                                             integrator, chunk_steps)
+    if options is None:
+        options = SimOptions(t_end=t_end, dt=dt, integrator=integrator, save_every=save_every,
+                             chunk_steps=chunk_steps, rtol=rtol, atol=atol, progress=progress,
+                             python_hooks=python_hooks)
+    opts = options.checked(data.t)
+    t_end, dt, save_every, integrator = opts.t_end, opts.dt, opts.save_every, opts.integrator
+    chunk_steps, rtol, atol, progress = opts.chunk_steps, opts.rtol, opts.atol, opts.progress
+    python_hooks = opts.python_hooks
     _check_data(data)
     _check_hooks(hooks)
     w = make_work(data, hooks)
     hk = HookSet(**hooks.resolved())
     compiled = hooks.compiled if python_hooks is None else not python_hooks
-    # Python hooks run in the template executed as Python; the compiled module then only
-    # provides the hook-free pieces, so it is built with the default hooks
     loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
         t_origin, step0 = data.t_origin, data.step

@@ -100,6 +100,11 @@ hook_stop = never_stop
 #: the globals a specialised copy binds: model function names, then hook_<role>
 MODEL_FUNCTIONS = ("mass_matrix", "nonlinear_terms", "point_kinematics", "link_kinematics",
                    "constraints")
+#: the functions that call the model's functions but no hook. They are compiled once per
+#: model (in the model's copy of this module) and called, not inlined, by the loop of each
+#: hook set: a new hook set then compiles only the functions that call hooks.
+MODEL_PIECES = ("_close_loops", "_solve_accelerations", "_apply_point_forces",
+                "_apply_link_forces")
 
 
 # ---------------------------------------------------------------------------------------
@@ -148,7 +153,7 @@ def _clear_forces(w):
     w.Fl[:] = 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _apply_point_forces(w):
     for k in range(w.F.shape[0]):
         F = w.F[k]
@@ -156,7 +161,7 @@ def _apply_point_forces(w):
             _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _apply_link_forces(w):
     """Tension Fl pulls point1 toward point2 and point2 toward point1."""
     for k in range(w.Fl.shape[0]):
@@ -293,7 +298,7 @@ def _first_nonfinite(w, y, t):
 # ---------------------------------------------------------------------------------------
 # one evaluation, one step, the loop (these call the model's functions and the hooks)
 # ---------------------------------------------------------------------------------------
-@njit(cache=True, inline="always", _nrt=False)
+@njit(cache=True, _nrt=False)
 def _close_loops(w):
     """Newton-Raphson on h(q) = 0 for q_v, then qd_v from J qd = 0. Returns iterations
     (negative if it did not converge)."""
@@ -347,7 +352,7 @@ def _link_kinematics(w):
         link_kinematics(w.q, w.qd, w.params, w.Z, w.Zd, w.JZ)
 
 
-@njit(cache=True, inline="always", _nrt=False)
+@njit(cache=True, _nrt=False)
 def _solve_accelerations(w):
     """M, c, then the reduced equations; fills qdd (all) and Qc. False if M singular."""
     n = w.q.shape[0]
