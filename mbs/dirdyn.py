@@ -27,11 +27,9 @@ from .hooks import Hooks
 from .linalg import reduced_parent
 from .loop import (F_EXT, F_KIN, F_LINK, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
                    FAULT_QDD, FAULT_QQ, FAULT_STATE, FAULT_UXD, NR_MAX_ITER, Status,
-                   _first_nonfinite, _load_state, _nonfinite_index)
+                   _nonfinite_index)
 from .model import ModelError
 
-HookSet = namedtuple("HookSet", "joint_forces ext_forces link_forces derivatives driven_joints "
-                                "controller step_update record stop")
 Work = namedtuple("Work", [
     "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
     "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
@@ -162,8 +160,8 @@ def _keyed_copy(name: str, bound: dict, key: str):
 
 def model_loop(eq):
     """The model's copy of mbs/loop.py (``mbs_loop_model_<key>``, no hooks): its
-    MODEL_PIECES (loop closure, the dynamics solve, force application) are compiled
-    once per model and shared by the loops of all hook sets."""
+    MODEL_PIECES (the loop closure) are compiled once per model and shared by the loops
+    of all hook sets."""
     key = loop_key(eq)
     bound = {g: f for g, f in _loop_bindings(eq, Hooks()).items() if not g.startswith("hook_")}
     return _keyed_copy(f"mbs_loop_model_{key}", bound, key)
@@ -171,8 +169,9 @@ def model_loop(eq):
 
 def loop_module(eq, hooks: Hooks):
     """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
-    module ``mbs_loop_<key>`` with the model's functions, the hooks and the model copy's
-    MODEL_PIECES (:func:`model_loop`) bound as its globals (:func:`loop_key`). Its numba
+    module ``mbs_loop_<key>`` with the model's functions, the hooks, the model copy's
+    MODEL_PIECES (:func:`model_loop`) and mbs.loop's own GENERIC_PIECES bound as its
+    globals (:func:`loop_key`). Its numba
     cache entries are keyed on that key, the hooks' and the model's own cached functions
     on their sources (mbs.cache), so the cache holds across processes and an edit of any
     source involved is never served stale."""
@@ -183,6 +182,7 @@ def loop_module(eq, hooks: Hooks):
     pieces = model_loop(eq)
     bound = _loop_bindings(eq, hooks)
     bound.update({n: getattr(pieces, n) for n in _loop.MODEL_PIECES})
+    bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
     return _keyed_copy(name, bound, key)
 
 
@@ -200,7 +200,11 @@ def python_loop(eq, hooks: Hooks):
     module = _load_loop_copy(f"mbs_loop_python_{id(hooks):x}", _loop_bindings(eq, hooks))
     del sys.modules[module.__name__]  # nothing of it is compiled or cached
     for name, d in _own_dispatchers(module).items():
-        setattr(module, name, getattr(compiled, name) if name in COMPILED_PIECES else d.py_func)
+        if name in COMPILED_PIECES:
+            d = getattr(_loop if name in _loop.GENERIC_PIECES else compiled, name)
+        else:
+            d = d.py_func
+        setattr(module, name, d)
     return module
 
 
@@ -391,7 +395,6 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     _check_data(data)
     _check_hooks(hooks)
     w = make_work(data, hooks)
-    hk = HookSet(**hooks.resolved())
     compiled = hooks.compiled if python_hooks is None else not python_hooks
     loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
@@ -422,7 +425,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     try:
         with _results.signals_raise():
             if integrator in ("rk4", "euler"):
-                status, steps = _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every,
+                status, steps = _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every,
                                             ctrl_every, integrator, rec, counter, progress,
                                             chunk_steps, t_origin, step0)
             else:
@@ -434,7 +437,8 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     info["wall_time"] = time.perf_counter() - wall
     t_stop = t_origin + (step0 + steps) * dt if integrator in ("rk4", "euler") else data.t + steps * dt
     # hand the final state back to data
-    _load_state(w, y)
+    nu = w.iu.shape[0]  # y = [q_u, qd_u, ux] back into the workspace
+    w.q[w.iu], w.qd[w.iu], w.ux[:] = y[:nu], y[nu:2 * nu], y[2 * nu:]
     data.q[:], data.qd[:], data.ux = w.q, w.qd, w.ux.copy()
     data.qdd[:], data.Qq[:] = w.qdd, w.Qq
     data.t = t_stop
@@ -581,38 +585,29 @@ def _singular_detail(eq, q) -> str:
         return ""
 
 
-def _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every, ctrl_every,
+def _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every, ctrl_every,
                 integrator, rec, counter, progress, chunk_steps, t_origin, step0):
+    """Run the compiled loop in chunks of chunk_steps (progress bar, signals between
+    them): the first call starts the run (discrete state at step0), the last one also
+    records the final state. Returns (status, steps done)."""
     method = 0 if integrator == "rk4" else 1
     stage, K = np.zeros_like(y), np.zeros((4, y.size))
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
-    # discrete state at the start: kinematics, step_update, controller at t0
-    t_start = t_origin + step0 * dt
-    if loop._post_step(t_start, y, w) != 0:
-        return 2, 0
-    if step0 % ctrl_every == 0:
-        hk.controller(t_start, w.q, w.qd, w.ux, w.user)
     bar = _progress_bar(progress, n_steps, dt)
-    done = 0
+    done, start = 0, True
     try:
-        while done < n_steps:
-            status, steps = loop._run_steps(t_origin, dt, step0 + done, min(chunk_steps, n_steps - done),
-                                            method, save_every, ctrl_every, y, stage, K, w, *recs,
+        while True:
+            n = min(chunk_steps, n_steps - done)
+            finish = done + n >= n_steps
+            status, steps = loop._run_steps(t_origin, dt, step0 + done, n, method, save_every,
+                                            ctrl_every, start, finish, y, stage, K, w, *recs,
                                             counter)
+            start = False
             done += steps
             if bar is not None:
                 bar.update(steps)
-            if status != 0:
+            if status != 0 or finish:
                 return status, done
-        # the final state is recorded too (evaluated for its accelerations)
-        if (step0 + done) % save_every == 0 and counter[0] < rec["t"].shape[0]:
-            t = t_origin + (step0 + done) * dt
-            status = loop._evaluate(t, y, K[0], w) or _first_nonfinite(w, y, t)
-            if status != 0:
-                return status, done
-            loop._record(int(counter[0]), t, w, *recs)
-            counter[0] += 1
-        return 0, done
     finally:
         if bar is not None:
             bar.close()
@@ -679,7 +674,6 @@ class Stepper:
         self.dt = float(dt)
         self.method = 0 if integrator == "rk4" else 1
         self.w = make_work(data, self.hooks)
-        self.hk = HookSet(**self.hooks.resolved())
         self.loop = loop_module(self.eq, self.hooks)
         self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
         self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
@@ -695,9 +689,9 @@ class Stepper:
         self.t_origin = float(data.t)
         self.step = 0
         self.status = 0
-        if self.loop._post_step(self.t_origin, self.y, self.w) != 0:
+        # the discrete state at the start: kinematics, step_update, the controller
+        if self._run(0, start=True) != 0:
             raise ModelError(f"{eq.name}: loop closure failed at the initial state")
-        self.hk.controller(self.t_origin, self.w.q, self.w.qd, self.w.ux, self.w.user)
 
     @property
     def t(self) -> float:
@@ -724,10 +718,13 @@ class Stepper:
         simulate's STATUS), also kept in ``self.status``. A stopped run stays stopped."""
         if self.status != 0:
             return self.status
-        status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, int(n_steps),
-                                             self.method, self._save_every, self.ctrl_every,
-                                             self.y, self._stage, self._K, self.w, *self._recs,
-                                             self._counter)
-        self.step += steps
-        self.status = int(status)
+        self.status = self._run(int(n_steps))
         return self.status
+
+    def _run(self, n_steps: int, start=False) -> int:
+        status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, n_steps,
+                                             self.method, self._save_every, self.ctrl_every,
+                                             start, False, self.y, self._stage, self._K, self.w,
+                                             *self._recs, self._counter)
+        self.step += steps
+        return int(status)

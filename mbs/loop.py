@@ -100,17 +100,22 @@ hook_stop = never_stop
 #: the globals a specialised copy binds: model function names, then hook_<role>
 MODEL_FUNCTIONS = ("mass_matrix", "nonlinear_terms", "point_kinematics", "link_kinematics",
                    "constraints")
-#: the functions that call the model's functions but no hook. They are compiled once per
-#: model (in the model's copy of this module) and called, not inlined, by the loop of each
-#: hook set: a new hook set then compiles only the functions that call hooks.
-MODEL_PIECES = ("_close_loops", "_solve_accelerations", "_apply_point_forces",
-                "_apply_link_forces")
+#: The larger functions that call no hook are called, not inlined, by the loop of each
+#: hook set, which then compiles only what calls hooks. GENERIC_PIECES call no model
+#: function either: compiled once (in this module itself) for every model.
+#: MODEL_PIECES call the model's functions: compiled once per model (its copy of this
+#: module, mbs.dirdyn.model_loop).
+GENERIC_PIECES = ("_set_driven", "_clear_forces", "_apply_point_forces", "_apply_link_forces",
+                  "_load_state", "_store_derivative", "_stage_input", "_combine",
+                  "_nonfinite_index", "_check_dynamics", "_check_output", "_first_nonfinite",
+                  "_solve_accelerations")
+MODEL_PIECES = ("_close_loops",)
 
 
 # ---------------------------------------------------------------------------------------
 # pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
 # ---------------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _set_driven(w):
     """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
     for k in range(w.idrv.shape[0]):
@@ -144,7 +149,7 @@ def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
     w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _clear_forces(w):
     w.Qq[:] = 0.0
     w.frc[:, :] = 0.0
@@ -175,7 +180,7 @@ def _apply_link_forces(w):
         _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _load_state(w, y):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -185,7 +190,7 @@ def _load_state(w, y):
         w.ux[k] = y[2 * nu + k]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _store_derivative(w, ydot):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -195,7 +200,7 @@ def _store_derivative(w, ydot):
         ydot[2 * nu + k] = w.uxd[k]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _stage_input(j, t, dt, y, K, stage):
     """State and time at which RK4 stage j is evaluated (stage 0: y itself, at t)."""
     if j == 0:
@@ -208,7 +213,7 @@ def _stage_input(j, t, dt, y, K, stage):
     return t + h
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _combine(method, y, K, dt):
     """y <- y + dt/6 (k1 + 2 k2 + 2 k3 + k4) (RK4) or y + dt k1 (Euler)."""
     if method == 1:
@@ -239,7 +244,7 @@ def _fault(w, code, index, t, value):
     return code
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _nonfinite_index(a):
     """-1 if every entry of the 1-D array a is finite, else the first non-finite index.
     One sum decides the common case (NaN and inf propagate through it); the scan only
@@ -255,7 +260,7 @@ def _nonfinite_index(a):
     return -1  # every entry finite, only the sum overflowed
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _check_dynamics(w, t):
     """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
     locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
@@ -277,7 +282,7 @@ def _check_dynamics(w, t):
     return 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _check_output(w, code, a, t):
     """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
     k = _nonfinite_index(a)
@@ -286,7 +291,7 @@ def _check_output(w, code, a, t):
     return _fault(w, code, k, t, a[k])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, _nrt=False)
 def _first_nonfinite(w, y, t):
     """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
     k = _nonfinite_index(y)
@@ -354,10 +359,9 @@ def _link_kinematics(w):
 
 @njit(cache=True, _nrt=False)
 def _solve_accelerations(w):
-    """M, c, then the reduced equations; fills qdd (all) and Qc. False if M singular."""
+    """The reduced equations from M and c (in w); fills qdd (all) and Qc. False if M is
+    singular."""
     n = w.q.shape[0]
-    mass_matrix(w.q, w.params, w.M)
-    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
     nu, nv, nc = w.iu.shape[0], w.iv.shape[0], w.ic.shape[0]
     # r = Qq - c - M e, e = accelerations of c coordinates (and bv for v)
     for i in range(n):
@@ -474,6 +478,8 @@ def _evaluate(t, y, ydot, w):
         hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
         _apply_link_forces(w)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
+    mass_matrix(w.q, w.params, w.M)
+    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
     if not _solve_accelerations(w):
         return SINGULAR_MASS
     if _check_dynamics(w, t):
@@ -513,39 +519,49 @@ def _record(k, t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_
 
 
 @njit(cache=True, _nrt=False)
-def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, y, stage, K,
-               w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
+def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, start, finish, y, stage,
+               K, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux, rec_ch, counter):
     """Advance n_steps fixed steps from global step index step0 (time t0 + step0 dt).
 
-    K: (4, ny) stage derivatives. One call site of _evaluate (inlined): the stages
-    loop over it, which keeps the compiled loop small. counter[0]: records written.
-    Returns (status, steps done); status 0 ok, 1 stop hook, 2 loop closure failed,
-    3 singular mass matrix, >= 10 non-finite state.
+    The one entry point of the compiled loop (each other function here is inlined into
+    it once, which keeps the compile short). start: this call begins a run, so first
+    bring the discrete state up to date at step0 (kinematics, step_update, and the
+    controller when step0 is on its period), as after every step. finish: this call
+    ends a run, so also evaluate and record the state after the last step when it falls
+    on a record step. K: (4, ny) stage derivatives; counter[0]: records written.
+    Returns (status, steps done), status a Status value.
     """
     n_stages = 4 if method == 0 else 1
-    for s in range(n_steps):
-        step = step0 + s
-        t = t0 + step * dt
-        for j in range(n_stages):
-            tj = _stage_input(j, t, dt, y, K, stage)
-            status = _evaluate(tj, stage, K[j], w)
-            if j == 0:
-                if status == 0:
-                    status = _first_nonfinite(w, y, t)
-                if status != 0:
+    s = -1 if start else 0  # s = -1: only the discrete update at step0
+    while True:
+        if s >= 0:
+            step = step0 + s
+            t = t0 + step * dt
+            final = s == n_steps
+            if final and not (finish and step % save_every == 0 and counter[0] < rec_t.shape[0]):
+                return T_END, n_steps
+            for j in range(1 if final else n_stages):
+                tj = _stage_input(j, t, dt, y, K, stage)
+                status = _evaluate(tj, stage, K[j], w)
+                if j == 0:
+                    if status == 0:
+                        status = _first_nonfinite(w, y, t)
+                    if status != 0:
+                        return status, s
+                    if step % save_every == 0:
+                        _record(counter[0], t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc,
+                                rec_ux, rec_ch)
+                        counter[0] += 1
+                    if final:
+                        return T_END, n_steps
+                    if hook_stop(t, w.q, w.qd, w.ux, w.user):
+                        return STOP, s
+                elif status != 0:
                     return status, s
-                if step % save_every == 0:
-                    _record(counter[0], t, w, rec_t, rec_q, rec_qd, rec_qdd, rec_Qq, rec_Qc, rec_ux,
-                            rec_ch)
-                    counter[0] += 1
-                if hook_stop(t, w.q, w.qd, w.ux, w.user):
-                    return STOP, s
-            elif status != 0:
-                return status, s
-        _combine(method, y, K, dt)
-        t1 = t0 + (step + 1) * dt
+            _combine(method, y, K, dt)
+        s += 1
+        t1 = t0 + (step0 + s) * dt
         if _post_step(t1, y, w) != 0:
-            return LOOP_CLOSURE, s
-        if (step + 1) % ctrl_every == 0:
+            return LOOP_CLOSURE, max(s - 1, 0)
+        if (step0 + s) % ctrl_every == 0:
             hook_controller(t1, w.q, w.qd, w.ux, w.user)
-    return T_END, n_steps
