@@ -25,7 +25,7 @@ from . import results as _results
 from .data import MbsData
 from .hooks import Hooks
 from .linalg import reduced_parent
-from .loop import (F_EXT, F_KIN, F_LINK, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
+from .loop import (F_EXT, F_KIN, F_LINK, F_STEP, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
                    FAULT_QDD, FAULT_QQ, FAULT_STATE, FAULT_UXD, NR_MAX_ITER, Status,
                    _nonfinite_index)
 from .model import ModelError
@@ -225,10 +225,11 @@ def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
         data.uxd = np.zeros(hooks.n_ux)
     pidx = {p: i for i, p in enumerate(eq.points)}
     link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
-    flags = np.zeros(3, dtype=np.int64)
+    flags = np.zeros(4, dtype=np.int64)
     flags[F_EXT] = hooks.is_set("ext_forces")
     flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
     flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
+    flags[F_STEP] = hooks.is_set("step_update")
     m = max(n, 1)
     return Work(
         q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),

@@ -81,8 +81,9 @@ _STATUS_TEXT = {
 T_END, STOP, LOOP_CLOSURE, SINGULAR_MASS = 0, 1, 2, 3
 FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
 
-# workspace flags (w.flags[...])
-F_EXT, F_LINK, F_KIN = 0, 1, 2
+# workspace flags (w.flags[...]): ext_forces set, link_forces set (and links exist),
+# point kinematics needed in evaluations, step_update set
+F_EXT, F_LINK, F_KIN, F_STEP = 0, 1, 2, 3
 NR_MAX_ITER = 20
 
 # The model's functions and the hooks, rebound in each specialised copy of this module
@@ -499,8 +500,9 @@ def _post_step(t, y, w):
     _set_driven(w)
     if _close_loops(w) < 0:
         return LOOP_CLOSURE
-    _point_kinematics(w)
-    hook_step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
+    if w.flags[F_STEP]:  # the point kinematics are for step_update only
+        _point_kinematics(w)
+        hook_step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
     return 0
 
 

@@ -11,10 +11,17 @@ kinematics, tree solve) measured alone in a compiled loop.
     python tools/bench_sim.py                # everything (the 3D model compiles ~1 min cold)
     python tools/bench_sim.py --cases planar --t-end 5
     python tools/bench_sim.py --cold --cases 3d  # first simulate() with empty caches, per backend
+    python tools/bench_sim.py --walk             # the GroundWalker walk with the reflex controller
 
 --cold: the first simulate() (10 steps) in a fresh process with empty numba and loop
 caches (NUMBA_CACHE_DIR, MBS_CACHE_DIR), once with the LLVM kernels (MBS_BACKEND=llvm,
-the default) and once with the numba-compiled Python functions (MBS_BACKEND=numba).
+the default) and once with the numba-compiled Python functions (MBS_BACKEND=numba);
+--backends llvm keeps the first only.
+
+--walk: the wall time of a 15 s (--t-end) GroundWalker walk under the reflex controller
+(coman_model.walking.walk: Table 5.2, seed 0, SEAs; 0.5 ms RK4, 1 ms controller with 20
+muscle sub-steps, records every 2 ms), with the fall stop disabled so that every run
+simulates the whole time; best of --repeat runs after a compiling warm-up.
 """
 from __future__ import annotations
 
@@ -149,7 +156,7 @@ def cold_simulate(case, backend, dt) -> dict:
 def main_cold(args):
     rows = []
     for case in args.cases:
-        for backend in ("llvm", "numba"):
+        for backend in args.backends:
             r = dict(cold_simulate(case, backend, args.dt), case=case, backend_requested=backend)
             print(f"{case} {backend}: load {r['load_s']:.1f} s, first simulate() "
                   f"{r['first_simulate_s']:.1f} s, process {r['process_s']:.1f} s", file=sys.stderr)
@@ -163,6 +170,30 @@ def main_cold(args):
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
 
+def main_walk(args):
+    from coman_model import walking
+    data, hooks, _ = walking.walk(fall_z=-1e9)
+    t = time.perf_counter()
+    simulate(data, hooks, t_end=10 * args.dt, dt=args.dt, progress=False)  # compile / warm up
+    first = time.perf_counter() - t
+    walls = []
+    for _ in range(args.repeat):
+        data, hooks, _ = walking.walk(fall_z=-1e9)
+        run = simulate(data, hooks, t_end=args.t_end, dt=args.dt, save_every=4, progress=False)
+        walls.append(run.meta["wall_time"])
+    best = min(walls)
+    row = dict(case="walk", t_end=args.t_end, dt=args.dt, first_simulate_s=first,
+               walls_s=walls, best_s=best, rtf=args.t_end / best,
+               step_us=best / run.meta["steps"] * 1e6, stop_reason=run.meta["stop_reason"])
+    print("| walk | simulated [s] | first simulate() [s] | best wall [s] | real-time factor | "
+          "per step [us] |")
+    print("|---|---:|---:|---:|---:|---:|")
+    print(f"| GroundWalker, reflex controller | {args.t_end:g} | {first:.1f} | {best:.3f} | "
+          f"{row['rtf']:.0f} | {row['step_us']:.2f} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(row, indent=1))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
@@ -173,12 +204,19 @@ def main(argv=None):
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--cold", action="store_true",
                     help="time the first simulate() with empty caches, LLVM kernels vs numba")
+    ap.add_argument("--backends", nargs="+", default=["llvm", "numba"], choices=["llvm", "numba"],
+                    help="--cold: the backends to time (default both)")
+    ap.add_argument("--walk", action="store_true",
+                    help="time the 15 s GroundWalker walk with the reflex controller")
+    ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept (default 3)")
     ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.cold_worker:
         return cold_worker(args.cold_worker, args.dt)
     if args.cold:
         return main_cold(args)
+    if args.walk:
+        return main_walk(args)
     rows = []
     for case in args.cases:
         eq, wall, steps, run = run_case(case, args.t_end, args.dt, python_hooks=False)
