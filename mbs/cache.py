@@ -121,8 +121,8 @@ def key_caches(roots) -> int:
             if isinstance(d._cache, KeyedCache) and d._cache.key == key:
                 continue
             d._cache = KeyedCache(d.py_func, key)
-            if d.overloads:
-                d._clear()
+            if d.overloads:  # compiled (or loaded from the unkeyed entry) before: forget it
+                d._reset_overloads()
             count += 1
     return count
 

@@ -41,6 +41,8 @@ RUN = """
 import sys
 sys.path.insert(0, {tmp!r})
 import stalepkg.hook as h
+if {early}:  # compiled before keying: from numba's own (unkeyed) entry
+    print(h.hook(1.0), end=" ")
 if {keyed}:
     from mbs.cache import key_caches
     key_caches([h])
@@ -57,13 +59,14 @@ def _package(tmp_path, scale):
         (pkg / "hook.py").write_text(HOOK)
 
 
-def _run(tmp_path, keyed):
+def _run(tmp_path, keyed, early=False):
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"))
-    r = subprocess.run([sys.executable, "-c", RUN.format(tmp=str(tmp_path), keyed=keyed)],
-                       cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    script = RUN.format(tmp=str(tmp_path), keyed=keyed, early=early)
+    r = subprocess.run([sys.executable, "-c", script], cwd=ROOT, env=env, capture_output=True,
+                       text=True, timeout=300)
     assert r.returncode == 0, r.stderr
-    value, hits = r.stdout.split()
-    return float(value), int(hits)
+    *values, hits = r.stdout.split()
+    return (*map(float, values), int(hits))
 
 
 @pytest.mark.parametrize("keyed", [True, False], ids=["key_caches", "numba_alone"])
@@ -81,6 +84,16 @@ def test_edited_dependency_of_a_cached_hook(tmp_path, keyed):
         assert _run(tmp_path, keyed) == (3.0, 1)  # the first entry is still there
     else:
         assert (value, hits) == (3.0, 1)       # stale: numba's known limitation
+
+
+def test_keying_after_a_stale_load_recompiles(tmp_path):
+    """A hook already loaded stale from numba's own entry (compiled before key_caches in
+    this process) is forgotten by key_caches: its next call runs the current sources."""
+    _package(tmp_path, 2.0)
+    assert _run(tmp_path, keyed=False) == (3.0, 0)
+    _package(tmp_path, 5.0)
+    stale_first, fresh_after, _ = _run(tmp_path, keyed=True, early=True)
+    assert (stale_first, fresh_after) == (3.0, 6.0)
 
 
 def test_loop_key_follows_the_hooks_and_their_sources(tmp_path, monkeypatch):
