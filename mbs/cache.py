@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import os
+import pickle
 import shutil
 import sys
 import sysconfig
@@ -38,6 +39,8 @@ from numba.core.caching import FunctionCache, _CacheLocator
 from numba.core.registry import CPUDispatcher
 
 NUMBA_SUFFIXES = (".nbi", ".nbc")
+#: what unpickling a cache index written by other code can raise
+UNREADABLE = (AttributeError, ImportError, EOFError, pickle.UnpicklingError)
 
 
 class KeyedCache(FunctionCache):
@@ -51,6 +54,22 @@ class KeyedCache(FunctionCache):
 
     def _index_key(self, sig, codegen):
         return super()._index_key(sig, codegen) + (self.key,)
+
+    # An index file written by older code can hold types that no longer exist (a renamed
+    # class): numba unpickles it before it checks its stamp, and raises. Such an index
+    # is read as empty and written afresh.
+    def load_overload(self, sig, target_context):
+        try:
+            return super().load_overload(sig, target_context)
+        except UNREADABLE:
+            return None
+
+    def save_overload(self, sig, data):
+        try:
+            super().save_overload(sig, data)
+        except UNREADABLE:
+            self._cache_file.flush()
+            super().save_overload(sig, data)
 
 
 def _skipped_prefixes() -> tuple:

@@ -12,7 +12,6 @@ import importlib.util
 import math
 import sys
 import time
-from collections import namedtuple
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -24,22 +23,11 @@ from . import loop as _loop
 from . import results as _results
 from .data import MbsData
 from .hooks import Hooks
-from .linalg import reduced_parent
 from .loop import (F_EXT, F_KIN, F_LINK, F_STEP, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
                    FAULT_QDD, FAULT_QQ, FAULT_STATE, FAULT_UXD, NR_MAX_ITER, Status,
                    _nonfinite_index)
 from .model import ModelError
-
-Work = namedtuple("Work", [
-    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
-    "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
-    "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
-    "iu", "iv", "ic", "idrv", "parent_u",
-    "qc", "qdc", "qddc", "qdd_c",
-    "point_body", "point_dpt", "body_com", "link_pts",
-    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
-])
-
+from .workspace import Workspace, make_workspace  # noqa: F401
 
 @njit(cache=True)
 def _noop_link(q, qd, params, Z, Zd, JZ):
@@ -64,34 +52,6 @@ class SimulationError(RuntimeError):
 
 #: status -> the text meta.json's stop_reason starts with (see mbs.loop.Status)
 STATUS = {int(s): s.text for s in Status}
-
-
-def _partition(data: MbsData, eq):
-    """(iu, iv, ic, idrv): independent, dependent, locked+driven, driven coordinates."""
-    free, locked, driven = data.index_sets()
-    nh = eq.nh
-    if nh == 0:
-        return free, np.zeros(0, np.int64), np.sort(np.r_[locked, driven]).astype(np.int64), driven
-    if data.dependent:
-        iv = np.array(sorted(data.dependent), dtype=np.int64)
-        bad = [eq.joints[i] for i in iv if i not in free]
-        if bad:
-            raise ModelError(f"dependent coordinates must be free joints: {', '.join(bad)}")
-    else:
-        h, J, _ = eq.constraints(data.q, data.qd, data.params)
-        Jf = J[:, free]
-        import scipy.linalg
-        _, _, perm = scipy.linalg.qr(Jf, pivoting=True)
-        rank = np.linalg.matrix_rank(Jf, tol=1e-9 * max(1.0, np.abs(Jf).max()))
-        if rank < nh:
-            names = [c[0] for c in eq.meta["constraints"]]
-            raise ModelError(f"constraints {', '.join(names)} are redundant or singular at the "
-                             f"initial configuration (rank {rank} < {nh} equations)")
-        iv = np.sort(free[perm[:nh]]).astype(np.int64)
-    if len(iv) != nh:
-        raise ModelError(f"{len(iv)} dependent coordinates given for {nh} constraint equations")
-    iu = np.array([i for i in free if i not in set(iv.tolist())], dtype=np.int64)
-    return iu, iv, np.sort(np.r_[locked, driven]).astype(np.int64), driven
 
 
 def _hook_name(func, role) -> str:
@@ -164,6 +124,7 @@ def model_loop(eq):
     of all hook sets."""
     key = loop_key(eq)
     bound = {g: f for g, f in _loop_bindings(eq, Hooks()).items() if not g.startswith("hook_")}
+    bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
     return _keyed_copy(f"mbs_loop_model_{key}", bound, key)
 
 
@@ -187,68 +148,21 @@ def loop_module(eq, hooks: Hooks):
 
 
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
-COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_solve_accelerations")
+COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_accelerations")
 
 
 def python_loop(eq, hooks: Hooks):
     """mbs/loop.py run as plain Python with these (Python) hooks: the same functions, in
     the same order as the compiled loop (a debugger steps through mbs/loop.py). The
-    hook-free pieces (COMPILED_PIECES: loop closure, kinematics, the dynamics solve)
+    hook-free pieces (COMPILED_PIECES: loop closure, kinematics, M, c and the solve)
     are the compiled ones of the model's copy (:func:`model_loop`); the NaN checks run as
     Python (a compiled call would unbox all of the workspace, tens of arrays)."""
     compiled = model_loop(eq)
     module = _load_loop_copy(f"mbs_loop_python_{id(hooks):x}", _loop_bindings(eq, hooks))
     del sys.modules[module.__name__]  # nothing of it is compiled or cached
     for name, d in _own_dispatchers(module).items():
-        if name in COMPILED_PIECES:
-            d = getattr(_loop if name in _loop.GENERIC_PIECES else compiled, name)
-        else:
-            d = d.py_func
-        setattr(module, name, d)
+        setattr(module, name, getattr(compiled, name) if name in COMPILED_PIECES else d.py_func)
     return module
-
-
-def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
-    eq = data.eq
-    n, npt, nb = eq.nq, eq.npt, eq.nbody
-    nl, nh = len(eq.meta["links"]), eq.nh
-    iu, iv, ic, idrv = _partition(data, eq)
-    nu, nv = len(iu), len(iv)
-    if nv:
-        from .constraints import assemble
-        assemble(eq, data.q, data.qd, data.params, iv)
-    user = np.zeros(0) if hooks.user is None else hooks.user
-    if not (isinstance(user, np.ndarray) and user.dtype == np.float64 and user.ndim == 1):
-        raise ModelError("hooks.user must be a 1-D float64 numpy array")
-    if data.ux.size != hooks.n_ux:
-        data.ux = np.resize(data.ux, hooks.n_ux)
-        data.uxd = np.zeros(hooks.n_ux)
-    pidx = {p: i for i, p in enumerate(eq.points)}
-    link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
-    flags = np.zeros(4, dtype=np.int64)
-    flags[F_EXT] = hooks.is_set("ext_forces")
-    flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
-    flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
-    flags[F_STEP] = hooks.is_set("step_update")
-    m = max(n, 1)
-    return Work(
-        q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
-        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)),
-        frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
-        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
-        Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
-        h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
-        ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,
-        iu=iu, iv=iv, ic=ic, idrv=idrv,
-        parent_u=reduced_parent(eq.parent, iu) if nv == 0 else np.full(nu, -1, np.int64),
-        qc=np.zeros(len(idrv)), qdc=np.zeros(len(idrv)), qddc=np.zeros(len(idrv)), qdd_c=np.zeros(n),
-        point_body=np.array(eq.meta["point_body"], dtype=np.int64),
-        point_dpt=np.array(eq.meta["point_params"], dtype=np.int64).reshape(npt, 3),
-        body_com=np.array(eq.meta["body_com_params"], dtype=np.int64).reshape(nb, 3),
-        link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
-        Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
-        G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
-        tol=np.array([nr_tol]), fault=np.zeros(4))
 
 
 SCIPY_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -395,7 +309,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     python_hooks = opts.python_hooks
     _check_data(data)
     _check_hooks(hooks)
-    w = make_work(data, hooks)
+    w = make_workspace(data, hooks)
     compiled = hooks.compiled if python_hooks is None else not python_hooks
     loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
@@ -674,7 +588,7 @@ class Stepper:
         self.eq = data.eq
         self.dt = float(dt)
         self.method = 0 if integrator == "rk4" else 1
-        self.w = make_work(data, self.hooks)
+        self.w = make_workspace(data, self.hooks)
         self.loop = loop_module(self.eq, self.hooks)
         self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
         self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
@@ -689,7 +603,7 @@ class Stepper:
         self._save_every = 2 ** 62
         self.t_origin = float(data.t)
         self.step = 0
-        self.status = 0
+        self.status = Status.T_END
         # the discrete state at the start: kinematics, step_update, the controller
         if self._run(0, start=True) != 0:
             raise ModelError(f"{eq.name}: loop closure failed at the initial state")
@@ -715,11 +629,11 @@ class Stepper:
         return self.w.user
 
     def advance(self, n_steps: int) -> int:
-        """Run n_steps steps; returns the status (0 ok, 1 stop hook, >= 2 failure as in
-        simulate's STATUS), also kept in ``self.status``. A stopped run stays stopped."""
-        if self.status != 0:
+        """Run n_steps steps; returns the Status (T_END: done, STOP: stop hook, a failure
+        otherwise), also kept in ``self.status``. A stopped run stays stopped."""
+        if self.status != Status.T_END:
             return self.status
-        self.status = self._run(int(n_steps))
+        self.status = Status(self._run(int(n_steps)))
         return self.status
 
     def _run(self, n_steps: int, start=False) -> int:

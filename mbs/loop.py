@@ -12,13 +12,13 @@ only between steps (:func:`_post_step`), never inside RK4 stages.
 **Where the model and the hooks come from.** The loop calls the model's functions
 (``mass_matrix``, ``nonlinear_terms``, ``point_kinematics``, ``link_kinematics``,
 ``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
-:mod:`mbs.hooks`) as module globals. :func:`mbs.dirdyn.loop_module` loads one copy of
-this file per model and hook set (module ``mbs.loop.<key>``), binds those globals, and
-gives its compiled functions a numba cache entry keyed on that copy (see
-:mod:`mbs.cache`): numba then inlines the hooks into one compiled loop (no call
-overhead, no reference counting: ``_nrt=False`` makes any allocation a compile error)
-and its on-disk cache holds across processes. Imported plainly, the globals are the
-do-nothing hooks and no model.
+:mod:`mbs.hooks`) as module globals. :func:`mbs.dirdyn.loop_module` executes this file
+once per model and hook set as module ``mbs_loop_<key>``, binds those globals, and gives
+its compiled functions a numba cache entry keyed on that copy (see :mod:`mbs.cache`):
+numba then inlines the hooks into one compiled loop (no reference counting:
+``_nrt=False`` makes any allocation a compile error) and its on-disk cache holds across
+processes. Imported plainly, the globals are the do-nothing hooks and no model. Every
+function works on ``w``, the run's :class:`mbs.workspace.Workspace`.
 
 Why globals and not arguments (measured with numba 0.68, tools/bench_sim.py):
 a function that takes a jitted function as an argument is specialised on the
@@ -456,6 +456,15 @@ def _solve_accelerations(w):
 
 
 @njit(cache=True, inline="always", _nrt=False)
+def _accelerations(w):
+    """M(q) and c(q, qd, forces) from the model's functions, then the accelerations
+    (:func:`_solve_accelerations`). False if M is singular."""
+    mass_matrix(w.q, w.params, w.M)
+    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
+    return _solve_accelerations(w)
+
+
+@njit(cache=True, inline="always", _nrt=False)
 def _evaluate(t, y, ydot, w):
     """ydot = f(t, y); leaves the whole consistent state in w. Returns status (0 ok).
 
@@ -479,9 +488,7 @@ def _evaluate(t, y, ydot, w):
         hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
         _apply_link_forces(w)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
-    mass_matrix(w.q, w.params, w.M)
-    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
-    if not _solve_accelerations(w):
+    if not _accelerations(w):
         return SINGULAR_MASS
     if _check_dynamics(w, t):
         return FAULT_QDD

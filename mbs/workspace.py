@@ -1,0 +1,118 @@
+"""The simulation loop's workspace (the Data of Pinocchio's Model/Data split): every
+array one run reads and writes, allocated once by :func:`make_workspace`.
+
+Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equations):
+
+- state and its derivatives: q, qd, qdd (n) [m, rad and their rates]; ux, uxd (user
+  states of the hooks); Qq (joint forces from the hooks), Qc (forces needed at locked and
+  driven coordinates), c (nonlinear terms), M (n, n) and its factor L;
+- forces on the bodies, body frame at the CoM: frc, trq (nb, 3) [N, N m];
+- points: F (npt, 6) force and torque from ext_forces (inertial frame), P, R, V, OM (point
+  kinematics: position, rotation, velocity, angular velocity); link lengths Z, rates Zd,
+  Jacobians JZ (nl, n) and tensions Fl;
+- loop closure: h, Jh (nh, n), jdqd (Jdot qd); B, bv, Jv, piv, G the reduced system;
+- driven joints: qc, qdc, qddc (their hook's output), qdd_c (imposed accelerations);
+- the partition (index arrays into q): iu independent, iv dependent, ic locked or driven,
+  idrv driven; parent_u the tree of the independent coordinates (LTL factorisation);
+- the model's point and body tables: point_body, point_dpt (params indices of each
+  point's position), body_com (params indices of each CoM), link_pts;
+- params (the model parameters) and user (the hooks' array, the caller's);
+- scratch r, tmp; flags (mbs.loop.F_*), tol (Newton-Raphson tolerance), fault (the NaN
+  guard's note: code, index, t, value).
+"""
+from __future__ import annotations
+
+from collections import namedtuple
+
+import numpy as np
+
+from .data import MbsData
+from .hooks import Hooks
+from .linalg import reduced_parent
+from .loop import F_EXT, F_KIN, F_LINK, F_STEP
+from .model import ModelError
+
+Workspace = namedtuple("Workspace", [
+    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
+    "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
+    "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
+    "iu", "iv", "ic", "idrv", "parent_u",
+    "qc", "qdc", "qddc", "qdd_c",
+    "point_body", "point_dpt", "body_com", "link_pts",
+    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
+])
+
+
+def partition(data: MbsData, eq):
+    """(iu, iv, ic, idrv): independent, dependent, locked+driven, driven coordinates."""
+    free, locked, driven = data.index_sets()
+    nh = eq.nh
+    if nh == 0:
+        return free, np.zeros(0, np.int64), np.sort(np.r_[locked, driven]).astype(np.int64), driven
+    if data.dependent:
+        iv = np.array(sorted(data.dependent), dtype=np.int64)
+        bad = [eq.joints[i] for i in iv if i not in free]
+        if bad:
+            raise ModelError(f"dependent coordinates must be free joints: {', '.join(bad)}")
+    else:
+        h, J, _ = eq.constraints(data.q, data.qd, data.params)
+        Jf = J[:, free]
+        import scipy.linalg
+        _, _, perm = scipy.linalg.qr(Jf, pivoting=True)
+        rank = np.linalg.matrix_rank(Jf, tol=1e-9 * max(1.0, np.abs(Jf).max()))
+        if rank < nh:
+            names = [c[0] for c in eq.meta["constraints"]]
+            raise ModelError(f"constraints {', '.join(names)} are redundant or singular at the "
+                             f"initial configuration (rank {rank} < {nh} equations)")
+        iv = np.sort(free[perm[:nh]]).astype(np.int64)
+    if len(iv) != nh:
+        raise ModelError(f"{len(iv)} dependent coordinates given for {nh} constraint equations")
+    iu = np.array([i for i in free if i not in set(iv.tolist())], dtype=np.int64)
+    return iu, iv, np.sort(np.r_[locked, driven]).astype(np.int64), driven
+
+
+def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
+    """The loop's Workspace for a run of data's model from data's state with these hooks:
+    partitions the coordinates (:func:`partition`), assembles the closed loops at the
+    initial state, and allocates every buffer once. nr_tol: Newton-Raphson tolerance on
+    |h(q)| of the loop closure."""
+    eq = data.eq
+    n, npt, nb = eq.nq, eq.npt, eq.nbody
+    nl, nh = len(eq.meta["links"]), eq.nh
+    iu, iv, ic, idrv = partition(data, eq)
+    nu, nv = len(iu), len(iv)
+    if nv:
+        from .constraints import assemble
+        assemble(eq, data.q, data.qd, data.params, iv)
+    user = np.zeros(0) if hooks.user is None else hooks.user
+    if not (isinstance(user, np.ndarray) and user.dtype == np.float64 and user.ndim == 1):
+        raise ModelError("hooks.user must be a 1-D float64 numpy array")
+    if data.ux.size != hooks.n_ux:
+        data.ux = np.resize(data.ux, hooks.n_ux)
+        data.uxd = np.zeros(hooks.n_ux)
+    pidx = {p: i for i, p in enumerate(eq.points)}
+    link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
+    flags = np.zeros(4, dtype=np.int64)
+    flags[F_EXT] = hooks.is_set("ext_forces")
+    flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
+    flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
+    flags[F_STEP] = hooks.is_set("step_update")
+    m = max(n, 1)
+    return Workspace(
+        q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
+        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)),
+        frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
+        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
+        Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
+        h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
+        ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,
+        iu=iu, iv=iv, ic=ic, idrv=idrv,
+        parent_u=reduced_parent(eq.parent, iu) if nv == 0 else np.full(nu, -1, np.int64),
+        qc=np.zeros(len(idrv)), qdc=np.zeros(len(idrv)), qddc=np.zeros(len(idrv)), qdd_c=np.zeros(n),
+        point_body=np.array(eq.meta["point_body"], dtype=np.int64),
+        point_dpt=np.array(eq.meta["point_params"], dtype=np.int64).reshape(npt, 3),
+        body_com=np.array(eq.meta["body_com_params"], dtype=np.int64).reshape(nb, 3),
+        link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
+        Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
+        G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
+        tol=np.array([nr_tol]), fault=np.zeros(4))
