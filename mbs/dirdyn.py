@@ -132,10 +132,10 @@ def loop_module(eq, hooks: Hooks):
     """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
     module ``mbs_loop_<key>`` with the model's functions, the hooks, the model copy's
     MODEL_PIECES (:func:`model_loop`) and mbs.loop's own GENERIC_PIECES bound as its
-    globals (:func:`loop_key`). Its numba
-    cache entries are keyed on that key, the hooks' and the model's own cached functions
-    on their sources (mbs.cache), so the cache holds across processes and an edit of any
-    source involved is never served stale."""
+    globals (:func:`loop_key`). Its numba cache entries are keyed on that key, the
+    hooks' and the model's own cached functions on their sources (mbs.cache), so the
+    cache holds across processes and an edit of any source involved is never served
+    stale."""
     key = loop_key(eq, hooks)
     name = f"mbs_loop_{key}"
     if name in sys.modules:

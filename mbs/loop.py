@@ -2,7 +2,7 @@
 
 This is an ordinary module: read it top to bottom, set a breakpoint in it (the Python
 path runs these very functions as Python), import it. One derivative evaluation
-(:func:`_evaluate`) follows Robotran's order (mbs_dirdyn.c, report section 2.3):
+(:func:`_evaluate`) follows Robotran's order (mbs_dirdyn.c):
 driven joints -> loop closure (Newton-Raphson on h(q) = 0 for the dependent
 coordinates, qd_v from J qd = 0) -> forces (points, links, joints) -> M, c -> reduced
 equations for the independent accelerations -> user derivatives. The state integrated
@@ -20,14 +20,19 @@ numba then inlines the hooks into one compiled loop (no reference counting:
 processes. Imported plainly, the globals are the do-nothing hooks and no model. Every
 function works on ``w``, the run's :class:`mbs.workspace.Workspace`.
 
-Why globals and not arguments (measured with numba 0.68, tools/bench_sim.py):
+Why globals and not arguments (measured with numba 0.68 on this project's machine):
 a function that takes a jitted function as an argument is specialised on the
 dispatcher object, whose type does not survive pickling, so its cache never hits in a
 new process (it recompiles and adds an index entry each time). Declaring the arguments
 as first-class function types (``numba.types.FunctionType``) does cache, but each call
-from Python unboxes every function (65-235 us per call for two functions, against a
-~2 us call here), calls go through a pointer (4 ns each, 0.6 ns inlined), and through
-the C wrapper an exception raised in a hook is printed and lost.
+from Python unboxes every function again (235 us per call for two functions; 65 us
+through objects of numba's wrapper-address protocol), each hook call goes through a
+pointer (3.9 ns against 0.6 ns inlined, for three array arguments), and through the
+wrapper-address objects an exception raised in a hook is printed and lost.
+
+Which functions are compiled where: GENERIC_PIECES (no hook, no model function) once,
+in this module itself; MODEL_PIECES once per model; the rest (what calls hooks) once
+per hook set, inlined into :func:`_run_steps`, the one compiled entry point.
 """
 from __future__ import annotations
 
