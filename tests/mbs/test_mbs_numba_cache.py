@@ -152,3 +152,35 @@ def test_cache_cli(tmp_path):
     r = cli("bogus")
     assert r.returncode == 2 and "invalid choice" in r.stderr
     assert cache.KeyedCache.__mro__[1].__name__ == "FunctionCache"
+
+
+def test_an_index_written_by_older_code_is_read_as_empty(tmp_path, monkeypatch):
+    """numba unpickles a cache index before checking its stamp, so an index whose keys
+    name a class that no longer exists (e.g. after a rename) makes numba's own cache
+    raise; KeyedCache reads it as empty and writes it afresh."""
+    import pickle
+
+    import numba
+    from numba.core.caching import FunctionCache
+    (tmp_path / "oldidx.py").write_text(
+        "from numba import njit\n\n@njit(cache=True)\ndef f(x):\n    return x + 1.0\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import oldidx
+    d = oldidx.f
+    d._cache = cache.KeyedCache(d.py_func, "k")
+    assert d(1.0) == 2.0
+    index = Path(d._cache._cache_file._index_path)
+    ghost_module = types.ModuleType("mbs_ghost_module")
+    ghost = type("Ghost", (), {"__module__": "mbs_ghost_module"})
+    ghost_module.Ghost = ghost
+    monkeypatch.setitem(sys.modules, "mbs_ghost_module", ghost_module)
+    unreadable = pickle.dumps(("stamp", {ghost(): "f.1.nbc"}))
+    monkeypatch.delitem(sys.modules, "mbs_ghost_module")
+    index.write_bytes(pickle.dumps(numba.__version__) + unreadable)
+    sig = next(iter(d.overloads))
+    with pytest.raises(ImportError):  # numba's own cache
+        FunctionCache(d.py_func).load_overload(sig, d.targetctx)
+    d._reset_overloads()
+    d._cache = cache.KeyedCache(d.py_func, "k")
+    assert d(1.0) == 2.0  # read as empty, compiled, saved
+    assert len(cache.KeyedCache(d.py_func, "k")._cache_file._load_index()) == 1
