@@ -1,9 +1,10 @@
 """Suite-wide set-up: numba caches keyed on the sources they depend on.
 
-Tests call compiled controller and plant functions directly, not only through
-mbs.dirdyn (which keys the caches of the hooks it binds). Keying them here, before
-anything is compiled, means an edit of, say, controller/muscles.py is never answered
-by a stale cached controller.step (mbs.cache explains the problem)."""
+Tests call compiled controller and coman_model functions directly, not only through
+mbs.dirdyn (which keys the caches of the hooks it binds). Keying every module of those
+packages with cached numba functions here, before anything is compiled, means an edit
+of, say, controller/muscles.py is never answered by a stale cached controller.step
+(mbs.cache explains the problem)."""
 import sys
 from pathlib import Path
 
@@ -16,6 +17,7 @@ def pytest_configure(config):
     import importlib
 
     from mbs.cache import key_caches
-    names = ("controller.hg_main", "coman_model.plant", "coman_model.interface",
-             "coman_model.perturb")
+    names = [f"{package}.{f.stem}" for package in ("controller", "coman_model")
+             for f in sorted((ROOT / package).glob("*.py"))
+             if f.stem != "__init__" and "cache=True" in f.read_text()]
     key_caches([importlib.import_module(n) for n in names])
