@@ -1,43 +1,33 @@
-"""Direct dynamics: fixed-step RK4 / Euler loop (compiled with numba hooks), solve_ivp.
+"""Direct dynamics: the fixed-step RK4 / Euler run (compiled with numba hooks), solve_ivp.
 
-One derivative evaluation, in Robotran's order (mbs_dirdyn.c):
-driven joints -> loop closure (Newton-Raphson on h(q) = 0 for the dependent
-coordinates, qd_v from J qd = 0) -> forces (points, links, joints) -> M, c ->
-reduced equations for the independent accelerations -> user derivatives.
-The state integrated is y = [q_u, qd_u, ux]. Discrete states (contact anchors,
-controller outputs) change only between steps, never inside RK4 stages.
+The step loop itself is the module :mod:`mbs.loop` (one evaluation in Robotran's order,
+the NaN guard, the RK4 stages); this module prepares a run (workspace, partition of
+the coordinates, the loop for the model and hooks, the record), drives it in chunks
+and turns how it ended into a Run or a SimulationError.
 """
 from __future__ import annotations
 
+import hashlib
+import importlib.util
 import math
+import sys
 import time
-from collections import namedtuple
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numba import njit
+from numba.core.registry import CPUDispatcher
 
+from . import cache as _cache
+from . import loop as _loop
+from . import results as _results
 from .data import MbsData
 from .hooks import Hooks
-from .linalg import reduced_parent
+from .loop import (F_EXT, F_KIN, F_LINK, F_STEP, FAULT_DRIVEN, FAULT_F, FAULT_FL,  # noqa: F401
+                   FAULT_QDD, FAULT_QQ, FAULT_STATE, FAULT_UXD, NR_MAX_ITER, Status,
+                   _nonfinite_index)
 from .model import ModelError
-from . import results as _results
-
-HookSet = namedtuple("HookSet", "joint_forces ext_forces link_forces derivatives driven_joints "
-                                "controller step_update record stop")
-Work = namedtuple("Work", [
-    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
-    "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
-    "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
-    "iu", "iv", "ic", "idrv", "parent_u",
-    "qc", "qdc", "qddc", "qdd_c",
-    "point_body", "point_dpt", "body_com", "link_pts",
-    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
-])
-
-# flags
-F_EXT, F_LINK, F_KIN = 0, 1, 2
-NR_MAX_ITER = 20
-
+from .workspace import Workspace, make_workspace  # noqa: F401
 
 @njit(cache=True)
 def _noop_link(q, qd, params, Z, Zd, JZ):
@@ -47,195 +37,6 @@ def _noop_link(q, qd, params, Z, Zd, JZ):
 @njit(cache=True)
 def _noop_cons(q, qd, params, h, Jh, jdqd):
     pass
-
-
-# ---------------------------------------------------------------------------------------
-# pieces of one evaluation (shared by the compiled loop and the Python-hook loop)
-# ---------------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
-def _set_driven(w):
-    """Copy the driven hook's output into q, qd and the c-coordinate accelerations."""
-    for k in range(w.idrv.shape[0]):
-        i = w.idrv[k]
-        w.q[i] = w.qc[k]
-        w.qd[i] = w.qdc[k]
-        w.qdd_c[i] = w.qddc[k]
-
-
-@njit(cache=True, inline="always")
-def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
-    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
-    b = w.point_body[k]
-    if b < 0:
-        return
-    R = w.R[k]
-    f0 = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
-    f1 = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
-    f2 = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
-    m0 = R[0, 0] * mx + R[1, 0] * my + R[2, 0] * mz
-    m1 = R[0, 1] * mx + R[1, 1] * my + R[2, 1] * mz
-    m2 = R[0, 2] * mx + R[1, 2] * my + R[2, 2] * mz
-    d0 = w.params[w.point_dpt[k, 0]] - w.params[w.body_com[b, 0]]
-    d1 = w.params[w.point_dpt[k, 1]] - w.params[w.body_com[b, 1]]
-    d2 = w.params[w.point_dpt[k, 2]] - w.params[w.body_com[b, 2]]
-    w.frc[b, 0] += f0
-    w.frc[b, 1] += f1
-    w.frc[b, 2] += f2
-    w.trq[b, 0] += m0 + d1 * f2 - d2 * f1
-    w.trq[b, 1] += m1 + d2 * f0 - d0 * f2
-    w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
-
-
-@njit(cache=True, inline="always")
-def _clear_forces(w):
-    w.Qq[:] = 0.0
-    w.frc[:, :] = 0.0
-    w.trq[:, :] = 0.0
-    w.F[:, :] = 0.0
-    w.Fl[:] = 0.0
-
-
-@njit(cache=True, inline="always")
-def _apply_point_forces(w):
-    for k in range(w.F.shape[0]):
-        F = w.F[k]
-        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0 or F[3] != 0.0 or F[4] != 0.0 or F[5] != 0.0:
-            _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
-
-
-@njit(cache=True, inline="always")
-def _apply_link_forces(w):
-    """Tension Fl pulls point1 toward point2 and point2 toward point1."""
-    for k in range(w.Fl.shape[0]):
-        a, b = w.link_pts[k, 0], w.link_pts[k, 1]
-        inv = 1.0 / w.Z[k]
-        ux = (w.P[b, 0] - w.P[a, 0]) * inv
-        uy = (w.P[b, 1] - w.P[a, 1]) * inv
-        uz = (w.P[b, 2] - w.P[a, 2]) * inv
-        f = w.Fl[k]
-        _add_point_wrench(w, a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0)
-        _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
-
-
-@njit(cache=True, inline="always")
-def _load_state(w, y):
-    nu = w.iu.shape[0]
-    for k in range(nu):
-        w.q[w.iu[k]] = y[k]
-        w.qd[w.iu[k]] = y[nu + k]
-    for k in range(w.ux.shape[0]):
-        w.ux[k] = y[2 * nu + k]
-
-
-@njit(cache=True, inline="always")
-def _store_derivative(w, ydot):
-    nu = w.iu.shape[0]
-    for k in range(nu):
-        ydot[k] = w.qd[w.iu[k]]
-        ydot[nu + k] = w.qdd[w.iu[k]]
-    for k in range(w.ux.shape[0]):
-        ydot[2 * nu + k] = w.uxd[k]
-
-
-@njit(cache=True, inline="always")
-def _stage_input(j, t, dt, y, K, stage):
-    """State and time at which RK4 stage j is evaluated (stage 0: y itself, at t)."""
-    if j == 0:
-        for i in range(y.shape[0]):
-            stage[i] = y[i]
-        return t
-    h = dt if j == 3 else 0.5 * dt
-    for i in range(y.shape[0]):
-        stage[i] = y[i] + h * K[j - 1, i]
-    return t + h
-
-
-@njit(cache=True, inline="always")
-def _combine(method, y, K, dt):
-    """y <- y + dt/6 (k1 + 2 k2 + 2 k3 + k4) (RK4) or y + dt k1 (Euler)."""
-    if method == 1:
-        for i in range(y.shape[0]):
-            y[i] += dt * K[0, i]
-        return
-    h = dt / 6.0
-    for i in range(y.shape[0]):
-        y[i] += h * (K[0, i] + 2.0 * K[1, i] + 2.0 * K[2, i] + K[3, i])
-
-
-# ---------------------------------------------------------------------------------------
-# compiled evaluation and loop
-# ---------------------------------------------------------------------------------------
-# Fault codes of the NaN guard: which hook output (or which computed quantity) was the
-# first non-finite one. w.fault = [code, index, t, value] says where the loop found it
-# (FAULT_STATE: index into y; FAULT_QDD: joint, + nq for Qc; FAULT_UXD: user state);
-# fault_detail then names the hook output it came from (FAULT_QQ ... FAULT_DRIVEN).
-FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
-
-
-@njit(cache=True, inline="always")
-def _fault(w, code, index, t, value):
-    """Note where the first non-finite number was found; return its code."""
-    w.fault[0] = code
-    w.fault[1] = index
-    w.fault[2] = t
-    w.fault[3] = value
-    return code
-
-
-@njit(cache=True, inline="always")
-def _nonfinite_index(a):
-    """-1 if every entry of the 1-D array a is finite, else the first non-finite index.
-    One sum decides the common case (NaN and inf propagate through it); the scan only
-    runs when the sum is not finite."""
-    s = 0.0
-    for i in range(a.shape[0]):
-        s += a[i]
-    if math.isfinite(s):
-        return -1
-    for i in range(a.shape[0]):
-        if not math.isfinite(a[i]):
-            return i
-    return -1  # every entry finite, only the sum overflowed
-
-
-@njit(cache=True, inline="always")
-def _check_dynamics(w, t):
-    """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
-    locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
-    k = _nonfinite_index(w.qdd)
-    if k >= 0:
-        return _fault(w, FAULT_QDD, k, t, w.qdd[k])
-    nc = w.ic.shape[0]
-    if nc == 0:
-        return 0
-    s = 0.0
-    for k in range(nc):
-        s += w.Qc[w.ic[k]]
-    if math.isfinite(s):
-        return 0
-    for k in range(nc):
-        i = w.ic[k]
-        if not math.isfinite(w.Qc[i]):
-            return _fault(w, FAULT_QDD, w.q.shape[0] + i, t, w.Qc[i])
-    return 0
-
-
-@njit(cache=True, inline="always")
-def _check_output(w, code, a, t):
-    """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
-    k = _nonfinite_index(a)
-    if k < 0:
-        return 0
-    return _fault(w, code, k, t, a[k])
-
-
-@njit(cache=True, inline="always")
-def _first_nonfinite(w, y, t):
-    """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
-    k = _nonfinite_index(y)
-    if k < 0:
-        return 0
-    return _fault(w, FAULT_STATE, k, t, y[k])
 
 
 # ---------------------------------------------------------------------------------------
@@ -249,198 +50,119 @@ class SimulationError(RuntimeError):
         self.result = result
 
 
-STATUS = {0: "t_end reached", 1: "stop condition", 2: "loop closure failed (Newton-Raphson)",
-          3: "mass matrix not positive definite", FAULT_STATE: "non-finite state (q, qd or ux)",
-          FAULT_QDD: "non-finite acceleration qdd", FAULT_QQ: "non-finite joint force Qq",
-          FAULT_UXD: "non-finite user derivative uxd", FAULT_F: "non-finite point force F",
-          FAULT_FL: "non-finite link force Fl", FAULT_DRIVEN: "non-finite driven joint motion"}
+#: status -> the text meta.json's stop_reason starts with (see mbs.loop.Status)
+STATUS = {int(s): s.text for s in Status}
 
 
-def _partition(data: MbsData, eq):
-    """(iu, iv, ic, idrv): independent, dependent, locked+driven, driven coordinates."""
-    free, locked, driven = data.index_sets()
-    nh = eq.nh
-    if nh == 0:
-        return free, np.zeros(0, np.int64), np.sort(np.r_[locked, driven]).astype(np.int64), driven
-    if data.dependent:
-        iv = np.array(sorted(data.dependent), dtype=np.int64)
-        bad = [eq.joints[i] for i in iv if i not in free]
-        if bad:
-            raise ModelError(f"dependent coordinates must be free joints: {', '.join(bad)}")
-    else:
-        h, J, _ = eq.constraints(data.q, data.qd, data.params)
-        Jf = J[:, free]
-        import scipy.linalg
-        _, _, perm = scipy.linalg.qr(Jf, pivoting=True)
-        rank = np.linalg.matrix_rank(Jf, tol=1e-9 * max(1.0, np.abs(Jf).max()))
-        if rank < nh:
-            names = [c[0] for c in eq.meta["constraints"]]
-            raise ModelError(f"constraints {', '.join(names)} are redundant or singular at the "
-                             f"initial configuration (rank {rank} < {nh} equations)")
-        iv = np.sort(free[perm[:nh]]).astype(np.int64)
-    if len(iv) != nh:
-        raise ModelError(f"{len(iv)} dependent coordinates given for {nh} constraint equations")
-    iu = np.array([i for i in free if i not in set(iv.tolist())], dtype=np.int64)
-    return iu, iv, np.sort(np.r_[locked, driven]).astype(np.int64), driven
+def _hook_name(func, role) -> str:
+    """'module.qualname' of a compiled hook (or model function), which must be a
+    module-level function for the loop to bind it by name and cache it."""
+    module, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", "?")
+    if module is None or "<" in qualname:
+        raise ModelError(f"hook {role} must be a module-level function (got {qualname})")
+    return f"{module}.{qualname}"
 
 
-LOOP_HEADER = '''"""Machine-written by mbs.dirdyn: the fixed-step loop specialised for model '{model}'.
-
-Hooks: {hooks}.
-Importing every function by name (instead of passing them as arguments) lets numba
-cache the compiled loop across processes. Do not edit: it is rewritten when needed.
-"""
-from numba import njit
-
-from mbs.dirdyn import (F_EXT, F_KIN, F_LINK, NR_MAX_ITER, _apply_link_forces,  # noqa: F401
-                        _apply_point_forces, _clear_forces, _combine, _first_nonfinite,
-                        _load_state, _set_driven, _stage_input, _store_derivative,
-                        FAULT_QDD, FAULT_UXD, _check_dynamics, _check_output)
-from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve  # noqa: F401
-'''
-
-
-def _import_line(func, alias):
-    module, name = func.__module__, func.__name__
-    if module is None or "<" in func.__qualname__:
-        raise ModelError(f"hook {alias[5:] if alias.startswith('hook_') else alias} must be a "
-                         f"module-level function (got {func.__qualname__})")
-    return f"from {module} import {name} as {alias}\n"
-
-
-def _own_modules(roots):
-    """The modules the hooks depend on, outside the standard library and site-packages:
-    the roots and, recursively, the modules of the functions and modules they reference."""
-    import sys
-    import sysconfig
-    import types
-    skip = tuple({sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"],
-                  sysconfig.get_paths()["platlib"]})
-    seen, todo = {}, list(roots)
-    while todo:
-        m = todo.pop()
-        path = getattr(m, "__file__", None)
-        if m is None or m.__name__ in seen or not path or path.startswith(skip):
-            continue
-        seen[m.__name__] = m
-        for value in vars(m).values():
-            if isinstance(value, types.ModuleType):
-                todo.append(value)
-            else:
-                name = getattr(getattr(value, "py_func", value), "__module__", None)
-                if isinstance(name, str) and name in sys.modules:
-                    todo.append(sys.modules[name])
-    return list(seen.values())
-
-
-def _source_stamp(modules) -> str:
-    import hashlib
-    digest = hashlib.sha1()
-    for m in sorted(_own_modules(modules), key=lambda m: m.__name__):
-        digest.update(m.__name__.encode())
-        digest.update(open(m.__file__, "rb").read())
-    return digest.hexdigest()[:16]
-
-
-def loop_module(eq, hooks: Hooks):
-    """The loop module for this model and these hooks (written once, then cached)."""
-    import hashlib
-    import importlib.util
-    import os
-    import sys
-    from pathlib import Path
+def _loop_bindings(eq, hooks: Hooks) -> dict:
+    """{global of mbs.loop: function}: the model's functions and the hooks to bind."""
     mod = eq.compiled
-    lines = [_import_line(getattr(mod, n), n) for n in ("mass_matrix", "nonlinear_terms", "point_kinematics")]
-    lines.append(_import_line(getattr(mod, "link_kinematics", _noop_link), "link_kinematics"))
-    lines.append(_import_line(getattr(mod, "constraints", _noop_cons), "constraints"))
-    resolved = hooks.resolved()
-    lines += [_import_line(f, f"hook_{name}") for name, f in resolved.items()]
-    template = (Path(__file__).parent / "_loop_template.py").read_text()
-    described = ", ".join(f"{k}={getattr(f, '__module__', '?')}.{getattr(f, '__name__', '?')}"
-                          for k, f in resolved.items() if hooks.is_set(k)) or "none"
-    # numba's cache checks only this file's date: name the sources it inlines, so that an
-    # edit of any of them gives a new loop file instead of a stale cached loop
-    stamp = _source_stamp([sys.modules[f.__module__] for f in resolved.values()]
-                          + [sys.modules[__name__], sys.modules["mbs.linalg"], mod])
-    text = (LOOP_HEADER.format(model=eq.name, hooks=described) + f"# sources {stamp}\n"
-            + "".join(lines) + "\n\n" + template)
-    key = hashlib.sha1(text.encode()).hexdigest()[:16]
-    name = f"_mbs_loop_{key}"
-    if name in sys.modules:
-        return sys.modules[name]
-    folder = Path(os.environ.get("MBS_CACHE_DIR", Path.home() / ".cache" / "mbs")) / "loops"
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{name}.py"
-    if not path.exists() or path.read_text() != text:
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, path)  # atomic: parallel workers may write the same file
-    spec = importlib.util.spec_from_file_location(name, path)
+    bound = {"mass_matrix": mod.mass_matrix, "nonlinear_terms": mod.nonlinear_terms,
+             "point_kinematics": mod.point_kinematics,
+             "link_kinematics": getattr(mod, "link_kinematics", _noop_link),
+             "constraints": getattr(mod, "constraints", _noop_cons)}
+    bound.update({f"hook_{role}": f for role, f in hooks.resolved().items()})
+    return bound
+
+
+def loop_key(eq, hooks: Hooks | None = None) -> str:
+    """The key of the compiled loop for this model and these hooks (None: the model's
+    own copy, no hooks): the functions it binds (by name) and the digest of every source
+    they and the loop depend on (mbs.cache.source_digest), so that an edit of any of
+    them gives a new key."""
+    bound = _loop_bindings(eq, hooks or Hooks())
+    if hooks is None:
+        bound = {g: f for g, f in bound.items() if not g.startswith("hook_")}
+    names = [f"{g}={_hook_name(f, g.removeprefix('hook_'))}" for g, f in bound.items()]
+    roots = [sys.modules[f.__module__] for f in bound.values()] + [_loop, sys.modules[__name__]]
+    text = "\n".join([eq.name] + names + [_cache.source_digest(roots)])
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _load_loop_copy(name: str, bound: dict):
+    """A fresh module object executed from mbs/loop.py's source file, registered in
+    sys.modules as `name`, with the given globals bound."""
+    spec = importlib.util.spec_from_file_location(name, _loop.__file__)
     module = importlib.util.module_from_spec(spec)
-    sys.modules[name] = module
     spec.loader.exec_module(module)
+    vars(module).update(bound)
+    sys.modules[name] = module
     return module
 
 
+def _own_dispatchers(module) -> dict:
+    """The jitted functions defined by this module object (its globals are theirs)."""
+    return {k: v for k, v in vars(module).items()
+            if isinstance(v, CPUDispatcher) and v.py_func.__globals__ is vars(module)}
+
+
+def _keyed_copy(name: str, bound: dict, key: str):
+    """The loop copy `name` with these globals, its compiled functions' numba cache
+    entries keyed on `key` (mbs.cache.KeyedCache), and the cached functions it binds
+    keyed on their sources (mbs.cache.key_caches). Once per process."""
+    if name in sys.modules:
+        return sys.modules[name]
+    _cache.key_caches([sys.modules[f.__module__] for f in bound.values()])
+    module = _load_loop_copy(name, bound)
+    for d in _own_dispatchers(module).values():
+        d._cache = _cache.KeyedCache(d.py_func, key)
+    return module
+
+
+def model_loop(eq):
+    """The model's copy of mbs/loop.py (``mbs_loop_model_<key>``, no hooks): its
+    MODEL_PIECES (the loop closure) are compiled once per model and shared by the loops
+    of all hook sets."""
+    key = loop_key(eq)
+    bound = {g: f for g, f in _loop_bindings(eq, Hooks()).items() if not g.startswith("hook_")}
+    bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
+    return _keyed_copy(f"mbs_loop_model_{key}", bound, key)
+
+
+def loop_module(eq, hooks: Hooks):
+    """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
+    module ``mbs_loop_<key>`` with the model's functions, the hooks, the model copy's
+    MODEL_PIECES (:func:`model_loop`) and mbs.loop's own GENERIC_PIECES bound as its
+    globals (:func:`loop_key`). Its numba cache entries are keyed on that key, the
+    hooks' and the model's own cached functions on their sources (mbs.cache), so the
+    cache holds across processes and an edit of any source involved is never served
+    stale."""
+    key = loop_key(eq, hooks)
+    name = f"mbs_loop_{key}"
+    if name in sys.modules:
+        return sys.modules[name]
+    pieces = model_loop(eq)
+    bound = _loop_bindings(eq, hooks)
+    bound.update({n: getattr(pieces, n) for n in _loop.MODEL_PIECES})
+    bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
+    return _keyed_copy(name, bound, key)
+
+
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
-COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_solve_accelerations")
+COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_accelerations")
 
 
-def python_loop(mod, hooks: Hooks):
-    """The loop template run as plain Python with the (Python) hooks: the same code and
-    order as the compiled loop; the hook-free pieces are the compiled ones of `mod`."""
-    import types
-    namespace = {"njit": lambda *a, **k: (lambda f: f)}
-    exec(compile(mod.__loader__.get_source(mod.__name__).replace("from numba import njit\n", ""),
-                 mod.__file__, "exec"), namespace)
-    namespace.update({name: getattr(mod, name) for name in COMPILED_PIECES})
-    # the checks as Python: each compiled call would unbox all of w (tens of arrays)
-    namespace.update({name: globals()[name].py_func for name in PYTHON_CHECKS})
-    namespace.update({f"hook_{k}": f for k, f in hooks.resolved().items()})
-    return types.SimpleNamespace(**{k: namespace[k] for k in ("_run_steps", "_post_step",
-                                                              "_evaluate", "_record")})
-
-
-def make_work(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Work:
-    eq = data.eq
-    n, npt, nb = eq.nq, eq.npt, eq.nbody
-    nl, nh = len(eq.meta["links"]), eq.nh
-    iu, iv, ic, idrv = _partition(data, eq)
-    nu, nv = len(iu), len(iv)
-    if nv:
-        from .constraints import assemble
-        assemble(eq, data.q, data.qd, data.params, iv)
-    user = np.zeros(0) if hooks.user is None else hooks.user
-    if not (isinstance(user, np.ndarray) and user.dtype == np.float64 and user.ndim == 1):
-        raise ModelError("hooks.user must be a 1-D float64 numpy array")
-    if data.ux.size != hooks.n_ux:
-        data.ux = np.resize(data.ux, hooks.n_ux)
-        data.uxd = np.zeros(hooks.n_ux)
-    pidx = {p: i for i, p in enumerate(eq.points)}
-    link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
-    flags = np.zeros(3, dtype=np.int64)
-    flags[F_EXT] = hooks.is_set("ext_forces")
-    flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
-    flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
-    m = max(n, 1)
-    return Work(
-        q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
-        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)),
-        frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
-        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
-        Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
-        h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
-        ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,
-        iu=iu, iv=iv, ic=ic, idrv=idrv,
-        parent_u=reduced_parent(eq.parent, iu) if nv == 0 else np.full(nu, -1, np.int64),
-        qc=np.zeros(len(idrv)), qdc=np.zeros(len(idrv)), qddc=np.zeros(len(idrv)), qdd_c=np.zeros(n),
-        point_body=np.array(eq.meta["point_body"], dtype=np.int64),
-        point_dpt=np.array(eq.meta["point_params"], dtype=np.int64).reshape(npt, 3),
-        body_com=np.array(eq.meta["body_com_params"], dtype=np.int64).reshape(nb, 3),
-        link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
-        Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
-        G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
-        tol=np.array([nr_tol]), fault=np.zeros(4))
+def python_loop(eq, hooks: Hooks):
+    """mbs/loop.py run as plain Python with these (Python) hooks: the same functions, in
+    the same order as the compiled loop (a debugger steps through mbs/loop.py). The
+    hook-free pieces (COMPILED_PIECES: loop closure, kinematics, M, c and the solve)
+    are the compiled ones of the model's copy (:func:`model_loop`); the NaN checks run as
+    Python (a compiled call would unbox all of the workspace, tens of arrays)."""
+    compiled = model_loop(eq)
+    module = _load_loop_copy(f"mbs_loop_python_{id(hooks):x}", _loop_bindings(eq, hooks))
+    del sys.modules[module.__name__]  # nothing of it is compiled or cached
+    for name, d in _own_dispatchers(module).items():
+        setattr(module, name, getattr(compiled, name) if name in COMPILED_PIECES else d.py_func)
+    return module
 
 
 SCIPY_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -494,6 +216,36 @@ def check_time_arguments(t0, t_end, dt, save_every, integrator, chunk_steps=1):
     return t_end, dt, _positive_int("save_every", save_every), _integrator_name(integrator)
 
 
+@dataclass(frozen=True)
+class SimOptions:
+    """How :func:`simulate` integrates and records; the keyword arguments of simulate
+    with the same names make one. :meth:`checked` validates them (ModelError naming the
+    option) and spells the integrator canonically.
+
+    t_end [s]: end time; dt [s]: step (fixed-step integrators) or record interval unit
+    (solve_ivp); integrator: 'rk4', 'euler' or a solve_ivp method (INTEGRATORS);
+    save_every: record every n-th step; chunk_steps: steps per call of the compiled loop
+    (between progress updates and signal checks); rtol, atol: solve_ivp tolerances;
+    progress: tqdm bar (None: when the run is long and stderr is a terminal);
+    python_hooks: run the loop as Python (None: only when a hook is not a numba function).
+    """
+    t_end: float = 1.0
+    dt: float = 5e-4
+    integrator: str = "rk4"
+    save_every: int = 1
+    chunk_steps: int = 2000
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    progress: bool | None = None
+    python_hooks: bool | None = None
+
+    def checked(self, t0: float) -> "SimOptions":
+        """These options validated for a run starting at t0 [s]."""
+        t_end, dt, save_every, integrator = check_time_arguments(
+            t0, self.t_end, self.dt, self.save_every, self.integrator, self.chunk_steps)
+        return replace(self, t_end=t_end, dt=dt, save_every=save_every, integrator=integrator)
+
+
 def _check_data(data: MbsData):
     """The run data arrays have the model's shapes (names the first one that does not)."""
     eq = data.eq
@@ -523,13 +275,16 @@ def _check_hooks(hooks: Hooks):
 
 def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, integrator="rk4",
              save_every=1, out=None, progress=None, python_hooks=None, meta=None,
-             chunk_steps=2000, rtol=1e-10, atol=1e-12) -> "_results.Run":
+             chunk_steps=2000, rtol=1e-10, atol=1e-12,
+             options: SimOptions | None = None) -> "_results.Run":
     """Run direct dynamics from data's state (t, q, qd, ux) until t_end [s].
 
     integrator: 'rk4' (default), 'euler' (fixed step dt), or any scipy solve_ivp method
     name ('DOP853', 'RK45', 'Radau', ...; variable step for accuracy checks: records at
     multiples of dt*save_every, the discrete hooks step_update/controller are not called).
-    Names are matched in any case. save_every: record every n-th step. out: run folder
+    Names are matched in any case. save_every: record every n-th step. options: a
+    SimOptions holding these settings instead of the keyword arguments (it then wins
+    over them). out: run folder
     to write (data.npz, meta.json). progress: tqdm bar (None: when the run is long and
     stderr is a terminal). Returns a Run; on divergence raises SimulationError whose
     .result keeps the record.
@@ -544,17 +299,19 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     """
     hooks = hooks or Hooks()
     eq = data.eq
-    t_end, dt, save_every, integrator = check_time_arguments(data.t, t_end, dt, save_every,
-                                                             integrator, chunk_steps)
+    if options is None:
+        options = SimOptions(t_end=t_end, dt=dt, integrator=integrator, save_every=save_every,
+                             chunk_steps=chunk_steps, rtol=rtol, atol=atol, progress=progress,
+                             python_hooks=python_hooks)
+    opts = options.checked(data.t)
+    t_end, dt, save_every, integrator = opts.t_end, opts.dt, opts.save_every, opts.integrator
+    chunk_steps, rtol, atol, progress = opts.chunk_steps, opts.rtol, opts.atol, opts.progress
+    python_hooks = opts.python_hooks
     _check_data(data)
     _check_hooks(hooks)
-    w = make_work(data, hooks)
-    hk = HookSet(**hooks.resolved())
+    w = make_workspace(data, hooks)
     compiled = hooks.compiled if python_hooks is None else not python_hooks
-    # Python hooks run in the template executed as Python; the compiled module then only
-    # provides the hook-free pieces, so it is built with the default hooks
-    mod = loop_module(eq, hooks if compiled else Hooks())
-    loop = mod if compiled else python_loop(mod, hooks)
+    loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
         t_origin, step0 = data.t_origin, data.step
     else:
@@ -583,7 +340,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     try:
         with _results.signals_raise():
             if integrator in ("rk4", "euler"):
-                status, steps = _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every,
+                status, steps = _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every,
                                             ctrl_every, integrator, rec, counter, progress,
                                             chunk_steps, t_origin, step0)
             else:
@@ -595,7 +352,8 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     info["wall_time"] = time.perf_counter() - wall
     t_stop = t_origin + (step0 + steps) * dt if integrator in ("rk4", "euler") else data.t + steps * dt
     # hand the final state back to data
-    _load_state(w, y)
+    nu = w.iu.shape[0]  # y = [q_u, qd_u, ux] back into the workspace
+    w.q[w.iu], w.qd[w.iu], w.ux[:] = y[:nu], y[nu:2 * nu], y[2 * nu:]
     data.q[:], data.qd[:], data.ux = w.q, w.qd, w.ux.copy()
     data.qdd[:], data.Qq[:] = w.qdd, w.Qq
     data.t = t_stop
@@ -742,38 +500,29 @@ def _singular_detail(eq, q) -> str:
         return ""
 
 
-def _fixed_step(data, hooks, w, loop, hk, y, n_steps, dt, save_every, ctrl_every,
+def _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every, ctrl_every,
                 integrator, rec, counter, progress, chunk_steps, t_origin, step0):
+    """Run the compiled loop in chunks of chunk_steps (progress bar, signals between
+    them): the first call starts the run (discrete state at step0), the last one also
+    records the final state. Returns (status, steps done)."""
     method = 0 if integrator == "rk4" else 1
     stage, K = np.zeros_like(y), np.zeros((4, y.size))
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
-    # discrete state at the start: kinematics, step_update, controller at t0
-    t_start = t_origin + step0 * dt
-    if loop._post_step(t_start, y, w) != 0:
-        return 2, 0
-    if step0 % ctrl_every == 0:
-        hk.controller(t_start, w.q, w.qd, w.ux, w.user)
     bar = _progress_bar(progress, n_steps, dt)
-    done = 0
+    done, start = 0, True
     try:
-        while done < n_steps:
-            status, steps = loop._run_steps(t_origin, dt, step0 + done, min(chunk_steps, n_steps - done),
-                                            method, save_every, ctrl_every, y, stage, K, w, *recs,
+        while True:
+            n = min(chunk_steps, n_steps - done)
+            finish = done + n >= n_steps
+            status, steps = loop._run_steps(t_origin, dt, step0 + done, n, method, save_every,
+                                            ctrl_every, start, finish, y, stage, K, w, *recs,
                                             counter)
+            start = False
             done += steps
             if bar is not None:
                 bar.update(steps)
-            if status != 0:
+            if status != 0 or finish:
                 return status, done
-        # the final state is recorded too (evaluated for its accelerations)
-        if (step0 + done) % save_every == 0 and counter[0] < rec["t"].shape[0]:
-            t = t_origin + (step0 + done) * dt
-            status = loop._evaluate(t, y, K[0], w) or _first_nonfinite(w, y, t)
-            if status != 0:
-                return status, done
-            loop._record(int(counter[0]), t, w, *recs)
-            counter[0] += 1
-        return 0, done
     finally:
         if bar is not None:
             bar.close()
@@ -839,8 +588,7 @@ class Stepper:
         self.eq = data.eq
         self.dt = float(dt)
         self.method = 0 if integrator == "rk4" else 1
-        self.w = make_work(data, self.hooks)
-        self.hk = HookSet(**self.hooks.resolved())
+        self.w = make_workspace(data, self.hooks)
         self.loop = loop_module(self.eq, self.hooks)
         self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
         self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
@@ -855,10 +603,10 @@ class Stepper:
         self._save_every = 2 ** 62
         self.t_origin = float(data.t)
         self.step = 0
-        self.status = 0
-        if self.loop._post_step(self.t_origin, self.y, self.w) != 0:
+        self.status = Status.T_END
+        # the discrete state at the start: kinematics, step_update, the controller
+        if self._run(0, start=True) != 0:
             raise ModelError(f"{eq.name}: loop closure failed at the initial state")
-        self.hk.controller(self.t_origin, self.w.q, self.w.qd, self.w.ux, self.w.user)
 
     @property
     def t(self) -> float:
@@ -881,14 +629,17 @@ class Stepper:
         return self.w.user
 
     def advance(self, n_steps: int) -> int:
-        """Run n_steps steps; returns the status (0 ok, 1 stop hook, >= 2 failure as in
-        simulate's STATUS), also kept in ``self.status``. A stopped run stays stopped."""
-        if self.status != 0:
+        """Run n_steps steps; returns the Status (T_END: done, STOP: stop hook, a failure
+        otherwise), also kept in ``self.status``. A stopped run stays stopped."""
+        if self.status != Status.T_END:
             return self.status
-        status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, int(n_steps),
-                                             self.method, self._save_every, self.ctrl_every,
-                                             self.y, self._stage, self._K, self.w, *self._recs,
-                                             self._counter)
-        self.step += steps
-        self.status = int(status)
+        self.status = Status(self._run(int(n_steps)))
         return self.status
+
+    def _run(self, n_steps: int, start=False) -> int:
+        status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, n_steps,
+                                             self.method, self._save_every, self.ctrl_every,
+                                             start, False, self.y, self._stage, self._K, self.w,
+                                             *self._recs, self._counter)
+        self.step += steps
+        return int(status)
