@@ -28,6 +28,12 @@ class Recorder:
         self.assignments: list[tuple[sp.Symbol, sp.Expr]] = []
         self._names: set[str] = set()
         self.inputs: dict[sp.Symbol, str] = {}  # symbol -> source text, e.g. "q[3]"
+        self._by_source: dict[str, sp.Symbol] = {}
+
+    def reserve(self, names, sources: dict):
+        """Take `names` (not handed out again) and add `sources` (symbol -> text) as inputs."""
+        self._names.update(names)
+        self.inputs.update(sources)
 
     def _fresh(self, name: str) -> sp.Symbol:
         base, k = name, 1
@@ -38,9 +44,12 @@ class Recorder:
         return sp.Symbol(name, real=True)
 
     def input(self, name: str, source: str) -> sp.Symbol:
-        """A symbol read from an input array (loaded where needed)."""
-        sym = self._fresh(name)
-        self.inputs[sym] = source
+        """The symbol read from `source` (e.g. "q[3]", "cos(q[3])"), loaded where needed;
+        one symbol per source, named `name` when first asked for."""
+        sym = self._by_source.get(source)
+        if sym is None:
+            sym = self._by_source[source] = self._fresh(name)
+            self.inputs[sym] = source
         return sym
 
     def __call__(self, expr, name: str):

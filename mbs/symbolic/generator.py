@@ -1,4 +1,11 @@
-"""Model -> generated Python package of numba functions + metadata.json."""
+"""Model -> generated package: Python source, LLVM kernels and metadata.json.
+
+Each generated function is built from one algorithm module, a function of the tree and a
+fresh recorder: :mod:`~mbs.symbolic.crba` (mass matrix), :mod:`~mbs.symbolic.rnea`
+(nonlinear terms, inverse dynamics), :mod:`~mbs.symbolic.sensors` (points, links,
+constraints), all over :mod:`~mbs.symbolic.kinematics`; then written by
+:mod:`~mbs.symbolic.codegen` (Python) and :mod:`~mbs.symbolic.llvm_writer` (LLVM IR).
+"""
 from __future__ import annotations
 
 import hashlib
@@ -11,30 +18,24 @@ import sympy as sp
 from ..model import Model
 from ..manifest import MANIFEST, manifest_text
 from .codegen import Function, emit
-from .dynamics import Builder
-from .expressions import ZERO, Recorder, dot, sub
+from .crba import mass_matrix_lower
+from .expressions import ZERO, dot, sub
+from .kinematics import coordinate_inputs, joint_position, recorder
 from .llvm_writer import WRITER_VERSION, kernel_ir
+from .rnea import rnea
+from .sensors import point_kinematics
 from .tree import Tree, identifier
 
 FORMAT_VERSION = 1
 XYZ = "xyz"
 
 
-def _builder(tree):
-    rec = Recorder()
-    return Builder(tree, rec), rec
-
-
-def _velocity_inputs(b, tree, array="qd"):
-    return [b.array_input(array, i, f"{array}_{b.nid(i)}") for i in range(tree.nq)]
-
-
 def mass_matrix(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("mass_matrix", ["q", "params", "M"],
                   "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
     fn.zero.append("M")
-    for (i, j), expr in b.crba().items():
+    for (i, j), expr in mass_matrix_lower(tree, rec).items():
         sym = rec(expr, f"M_{i}_{j}")
         if sym != ZERO:
             fn.store(f"M[{i}, {j}]", sym)
@@ -43,20 +44,20 @@ def mass_matrix(tree: Tree) -> Function:
 
 
 def nonlinear_terms(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("nonlinear_terms", ["q", "qd", "frc", "trq", "params", "c"],
                   "Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.\n\n"
                   "    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.", rec)
-    for i, expr in enumerate(b.rnea(_velocity_inputs(b, tree), None)):
+    for i, expr in enumerate(rnea(tree, rec, coordinate_inputs(tree, rec), None)):
         fn.store(f"c[{i}]", rec(expr, f"c_{i}"))
     return fn
 
 
 def inverse_dynamics(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("inverse_dynamics", ["q", "qd", "qdd", "frc", "trq", "params", "Q"],
                   "Inverse dynamics Q = M(q) qdd + c(q, qd, frc, trq, g), recursive Newton-Euler.", rec)
-    Q = b.rnea(_velocity_inputs(b, tree), _velocity_inputs(b, tree, "qdd"))
+    Q = rnea(tree, rec, coordinate_inputs(tree, rec), coordinate_inputs(tree, rec, "qdd"))
     for i, expr in enumerate(Q):
         fn.store(f"Q[{i}]", rec(expr, f"Q_{i}"))
     return fn
@@ -69,7 +70,7 @@ def _store_vec(fn, target, vec):
 
 
 def sensors(tree: Tree, jacobian=True) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     if jacobian:
         fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
                       "Kinematics of every named point, inertial frame.\n\n"
@@ -81,7 +82,8 @@ def sensors(tree: Tree, jacobian=True) -> Function:
         fn = Function("point_kinematics", ["q", "qd", "params", "P", "R", "V", "OM"],
                       "Position, orientation, velocity and angular velocity of every named point\n"
                       "    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.", rec)
-    pts = b.point_kinematics(_velocity_inputs(b, tree), jacobian=jacobian, accelerations=jacobian)
+    pts = point_kinematics(tree, rec, coordinate_inputs(tree, rec), jacobian=jacobian,
+                           accelerations=jacobian)
     for k, pt in enumerate(pts):
         _store_vec(fn, f"P[{k}, ", pt["P"])
         _store_vec(fn, f"V[{k}, ", pt["V"])
@@ -98,11 +100,11 @@ def sensors(tree: Tree, jacobian=True) -> Function:
     return fn
 
 
-def _point_pairs(b, tree, names):
+def _point_pairs(tree, rec, names):
     """Point kinematics (with Jacobian) of the given points, by name."""
     if not names:
         return []
-    pts = {p["name"]: p for p in b.point_kinematics(_velocity_inputs(b, tree))}
+    pts = {p["name"]: p for p in point_kinematics(tree, rec, coordinate_inputs(tree, rec))}
     return [pts[n] for n in names]
 
 
@@ -111,12 +113,12 @@ def _jv(pt, nq):
 
 
 def link_kinematics(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("link_kinematics", ["q", "qd", "params", "Z", "Zd", "JZ"],
                   "Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2).", rec)
     fn.zero.append("JZ")
     links = tree.model.links
-    pts = _point_pairs(b, tree, [n for l in links for n in (l.point1, l.point2)])
+    pts = _point_pairs(tree, rec, [n for l in links for n in (l.point1, l.point2)])
     for k, link in enumerate(links):
         p1, p2 = pts[2 * k], pts[2 * k + 1]
         ln = identifier(link.name)
@@ -136,7 +138,7 @@ def link_kinematics(tree: Tree) -> Function:
 
 
 def constraints(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("constraints", ["q", "qd", "params", "h", "Jh", "jdqd"],
                   "Constraint residuals h(q), Jacobian Jh (nh, nq) and Jdot*qd (nh).\n\n"
                   "    distance: h = (|P2 - P1|^2 - length^2) / 2; fixed: h = P1 - position.", rec)
@@ -144,7 +146,7 @@ def constraints(tree: Tree) -> Function:
     # docstring, so that models without couplings keep their generated text
     fn.zero.append("Jh")
     cons = tree.model.constraints
-    pts = iter(_point_pairs(b, tree, [n for c in cons for n in c.points]))
+    pts = iter(_point_pairs(tree, rec, [n for c in cons for n in c.points]))
     column = {node.name: node.index for node in tree.nodes}
     row = 0
     for c, cpar in zip(cons, tree.constraint_params):
@@ -154,7 +156,7 @@ def constraints(tree: Tree) -> Function:
             ratio, offset = cpar
             jrow = [ZERO] * tree.nq
             jrow[i], jrow[m] = sp.Integer(1), -ratio
-            rows = [(b.q(i) - ratio * b.q(m) - offset, jrow, ZERO)]
+            rows = [(joint_position(tree, rec, i) - ratio * joint_position(tree, rec, m) - offset, jrow, ZERO)]
         elif c.kind == "distance":
             p1, p2 = next(pts), next(pts)
             dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{cn}")
