@@ -12,7 +12,7 @@ branch-induced sparsity that :mod:`mbs.linalg` factorises without fill-in.
 """
 from __future__ import annotations
 
-from .expressions import ZERO, Recorder, add, cross, dot, matvec, scale
+from .expressions import ZERO, Recorder, add, cross, dot, matmul, matmul_t, matvec, minus, mul, scale, total
 from .kinematics import JointFrames, body_in_node, joint_frames, node_id, unit
 from .tree import Tree, identifier
 
@@ -67,30 +67,31 @@ def composite_in_parent(rec: Recorder, frames: JointFrames, tree: Tree, ch: int,
     R, r = frames.R[ch], frames.r[ch]
     n = node_id(tree, ch)
     Rh = rec.vec(matvec(R, h), f"RH_{n}")
-    RJ = [[sum((R[i][k] * J[k][l] for k in range(3)), ZERO) for l in range(3)] for i in range(3)]
+    RJ = matmul(R, J)
     RJ = [[rec(RJ[i][l], f"RJ_{n}_{i}{l}") for l in range(3)] for i in range(3)]
-    JR = [[sum((RJ[i][k] * R[l][k] for k in range(3)), ZERO) if l >= i else None
-           for l in range(3)] for i in range(3)]
+    JR = matmul_t(RJ, R, upper=True)
     for i in range(3):
         for l in range(i):
             JR[i][l] = JR[l][i]
     hp = add(Rh, scale(m, r))
     # J' = R J R^T - m [r][r] - ([r][Rh] + [Rh][r]);  [a][b] = b a^T - (a.b) I
     rr, rh = dot(r, r), dot(r, Rh)
-    Jp = [[JR[i][l] - m * (r[i] * r[l] - (rr if i == l else 0))
-           - (Rh[i] * r[l] + r[i] * Rh[l] - (2 * rh if i == l else 0))
+    rh2 = mul(2, rh)
+    Jp = [[minus(minus(JR[i][l], mul(m, minus(mul(r[i], r[l]), rr if i == l else ZERO))),
+                 minus(total((mul(Rh[i], r[l]), mul(r[i], Rh[l]))), rh2 if i == l else ZERO))
            for l in range(3)] for i in range(3)]
     return m, hp, Jp
 
 
 def _madd(*ms):
-    return [[sum((m[i][k] for m in ms), ZERO) for k in range(3)] for i in range(3)]
+    return [[total(m[i][k] for m in ms) for k in range(3)] for i in range(3)]
 
 
 def _scaled_sq(m, c):
     """m ([c]^T [c]) = m (|c|^2 I - c c^T): parallel-axis term."""
     cc = dot(c, c)
-    return [[m * ((cc if i == k else 0) - c[i] * c[k]) for k in range(3)] for i in range(3)]
+    return [[mul(m, minus(cc if i == k else ZERO, mul(c[i], c[k]))) for k in range(3)]
+            for i in range(3)]
 
 
 def _sym_rec(rec, J, name):

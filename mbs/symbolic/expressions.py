@@ -9,6 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 ZERO = sp.Integer(0)
+ONE = sp.Integer(1)
 
 
 def is_trivial(expr) -> bool:
@@ -64,33 +65,85 @@ class Recorder:
         return [self(e, f"{name}_{s}") for e, s in zip(exprs, suffixes)]
 
 
-# ---- vector helpers on lists of sympy scalars ---------------------------------------
+# ---- arithmetic on sympy scalars and lists of them -------------------------------------
+# Products with an exact 0 or 1 and sums with 0 are what sympy would prune: they are
+# taken here without building the sympy expression (most entries of the rotation
+# matrices and unit axes are 0 or 1). The results are the expressions sympy builds.
+def _exact(x):
+    return sp.Integer(x) if type(x) is int else x
+
+
+def mul(a, b):
+    """a * b."""
+    a, b = _exact(a), _exact(b)
+    if a is ZERO or b is ZERO:
+        return ZERO
+    if a is ONE:
+        return b
+    if b is ONE:
+        return a
+    return a * b
+
+
+def total(terms):
+    """Sum of terms, left to right (sum(terms, 0))."""
+    out = ZERO
+    for t in terms:
+        if t is ZERO:
+            continue
+        out = t if out is ZERO else out + t
+    return out
+
+
+def minus(a, b):
+    """a - b."""
+    if b is ZERO:
+        return a
+    if a is ZERO:
+        return -b
+    return a - b
+
+
 def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    return [minus(mul(a[1], b[2]), mul(a[2], b[1])), minus(mul(a[2], b[0]), mul(a[0], b[2])),
+            minus(mul(a[0], b[1]), mul(a[1], b[0]))]
 
 
 def dot(a, b):
-    return sum((x * y for x, y in zip(a, b)), ZERO)
+    return total(mul(x, y) for x, y in zip(a, b))
 
 
 def add(*vs):
-    return [sum(c, ZERO) for c in zip(*vs)]
+    return [total(c) for c in zip(*vs)]
 
 
 def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
+    return [minus(x, y) for x, y in zip(a, b)]
 
 
 def scale(s, a):
-    return [s * x for x in a]
+    return [mul(s, x) for x in a]
 
 
 def matvec(m, v):
-    return [sum((m[i][j] * v[j] for j in range(3)), ZERO) for i in range(3)]
+    """m v."""
+    return [total(mul(m[i][j], v[j]) for j in range(3)) for i in range(3)]
 
 
 def mat_t_vec(m, v):
-    return [sum((m[j][i] * v[j] for j in range(3)), ZERO) for i in range(3)]
+    """m^T v."""
+    return [total(mul(m[j][i], v[j]) for j in range(3)) for i in range(3)]
+
+
+def matmul(a, b):
+    """a b of 3x3 nested lists."""
+    return [[total(mul(a[i][k], b[k][j]) for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def matmul_t(a, b, upper=False):
+    """a b^T of 3x3 nested lists (upper: only the entries j >= i, others None)."""
+    return [[total(mul(a[i][k], b[j][k]) for k in range(3)) if j >= i or not upper else None
+             for j in range(3)] for i in range(3)]
 
 
 # ---- printing ------------------------------------------------------------------------

@@ -19,7 +19,7 @@ from ..model import Model
 from ..manifest import MANIFEST, manifest_text
 from .codegen import Function, emit
 from .crba import mass_matrix_lower
-from .expressions import ZERO, dot, sub
+from .expressions import ZERO, dot, minus, mul, sub, total
 from .kinematics import coordinate_inputs, joint_position, recorder
 from .llvm_writer import WRITER_VERSION, kernel_ir
 from .rnea import rnea
@@ -131,7 +131,7 @@ def link_kinematics(tree: Tree) -> Function:
         fn.store(f"Zd[{k}]", rec(dot(u, dv), f"Zd_{ln}"))
         J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
         for c in range(tree.nq):
-            e = rec(sum((u[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO), f"JZ_{ln}_{c}")
+            e = rec(total(mul(u[r], minus(J2[r][c], J1[r][c])) for r in range(3)), f"JZ_{ln}_{c}")
             if e != ZERO:
                 fn.store(f"JZ[{k}, {c}]", e)
     return fn
@@ -164,7 +164,7 @@ def constraints(tree: Tree) -> Function:
             da = sub(p2["JdQd"][:3], p1["JdQd"][:3])
             L = cpar[0]
             J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
-            jrow = [sum((dx[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO)
+            jrow = [total(mul(dx[r], minus(J2[r][c], J1[r][c])) for r in range(3))
                     for c in range(tree.nq)]
             rows = [((dot(dx, dx) - L * L) / 2, jrow, dot(dv, dv) + dot(dx, da))]
         else:

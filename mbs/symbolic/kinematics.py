@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .expressions import ZERO, Recorder, add, cross, matvec, mat_t_vec, scale
+from .expressions import ZERO, Recorder, add, cross, matmul, matmul_t, matvec, mat_t_vec, scale
 from .tree import BodyAttach, Tree, identifier, rot, smat
 
 
@@ -80,8 +80,7 @@ def joint_rotation(tree: Tree, rec: Recorder, i: int):
         return Rc
     c, s = joint_trig(tree, rec, i)
     E = rot(node.axis, c, s)
-    return [[sum((Rc[a][k] * E[k][b] for k in range(3)), ZERO) for b in range(3)]
-            for a in range(3)]
+    return matmul(Rc, E)
 
 
 def joint_offset(tree: Tree, rec: Recorder, i: int):
@@ -164,8 +163,7 @@ def world_poses(tree: Tree, rec: Recorder, frames: JointFrames):
             Wi, pi = R, r
         else:
             Wp = W[node.parent]
-            Wi = [[sum((Wp[a][k] * R[k][b] for k in range(3)), ZERO) for b in range(3)]
-                  for a in range(3)]
+            Wi = matmul(Wp, R)
             pi = add(p[node.parent], matvec(Wp, r))
         W[i] = [[rec(Wi[a][b], f"W_{n}_{a}{b}") for b in range(3)] for a in range(3)]
         p[i] = rec.vec(pi, f"P_{n}")
@@ -180,8 +178,5 @@ def body_in_node(b: BodyAttach):
     c = add(b.r, matvec(Rb, b.com))
     I = b.inertia
     if any(Rb[i][k] != (1 if i == k else 0) for i in range(3) for k in range(3)):
-        RI = [[sum((Rb[i][k] * I[k][l] for k in range(3)), ZERO) for l in range(3)]
-              for i in range(3)]
-        I = [[sum((RI[i][k] * Rb[l][k] for k in range(3)), ZERO) for l in range(3)]
-             for i in range(3)]
+        I = matmul_t(matmul(Rb, I), Rb)
     return b.mass, c, I

@@ -10,7 +10,7 @@ translation (the geometric Jacobian); the accelerations computed at qdd = 0 are 
 """
 from __future__ import annotations
 
-from .expressions import ZERO, Recorder, add, cross, matvec, sub
+from .expressions import ZERO, Recorder, add, cross, matmul, matvec, sub
 from .kinematics import joint_frames, node_motion, world_poses
 from .tree import Tree, identifier, smat
 
@@ -36,8 +36,7 @@ def point_kinematics(tree: Tree, rec: Recorder, qd, jacobian=True, accelerations
         P = rec.vec(add(pos[k], matvec(Wk, d)), f"PT_{pn}")
         Rb = smat(pt.R)
         res["P"] = P
-        res["R"] = [[sum((Wk[a][c] * Rb[c][b] for c in range(3)), ZERO) for b in range(3)]
-                    for a in range(3)]
+        res["R"] = matmul(Wk, Rb)
         wd = rec.vec(cross(OM[k], d), f"WD_{pn}")
         res["V"] = matvec(Wk, add(V[k], wd))
         res["OM"] = matvec(Wk, OM[k])
