@@ -28,6 +28,7 @@ class Function:
     zero: list = field(default_factory=list)      # outputs set to 0.0 before the stores
     mirror: str | None = None                     # square output: lower triangle copied up
     ops: dict = field(default_factory=dict)
+    listing: tuple | None = None                  # (body, stores) Lines, see listing()
 
     def store(self, target: str, expr):
         expr = sp.sympify(expr)
@@ -47,64 +48,93 @@ def _postlude(fn: Function) -> list:
             f"        {a}[j, i] = {a}[i, j]"]
 
 
-def needed(fn: Function):
-    """Assignments reachable from the stores (dead code removed), in demand order.
+@dataclass
+class Line:
+    """One statement of a generated function: ``target = expression``."""
+    target: str            # a symbol name or an array element ("M[3, 2]")
+    expr: sp.Expr
+    text: str              # the expression printed (expressions.to_code)
+    free: frozenset        # its free symbols
+    symbol: sp.Symbol | None = None   # the assigned symbol (None for a store)
+
+
+def _line(target, expr) -> Line:
+    return Line(target, expr, to_code(expr), frozenset(expr.free_symbols))
+
+
+def listing(fn: Function):
+    """(body, stores) of fn as Lines, computed once and kept on fn: body is the
+    assignments reachable from the stores (dead code removed), in demand order.
 
     A depth-first walk from the stores places each assignment just before its first
     use, which keeps live ranges short: few values cross a chunk boundary.
     """
+    if fn.listing is not None:
+        return fn.listing
     defs = dict(fn.rec.assignments)
     rank = {sym: i for i, (sym, _) in enumerate(fn.rec.assignments)}
+    free = {}
+
+    def deps(sym):
+        if sym not in free:
+            free[sym] = frozenset(defs[sym].free_symbols)
+        return free[sym]
+
+    stores = [_line(target, expr) for target, expr in fn.stores]
     done, order = set(), []
-    for _, expr in fn.stores:
-        stack = [(s, False) for s in sorted(expr.free_symbols & defs.keys(), key=rank.get, reverse=True)]
+    for st in stores:
+        stack = [(s, False) for s in sorted(st.free & defs.keys(), key=rank.get, reverse=True)]
         while stack:
             sym, expanded = stack.pop()
             if sym in done:
                 continue
             if expanded:
                 done.add(sym)
-                order.append((sym, defs[sym]))
+                order.append(sym)
                 continue
             stack.append((sym, True))
-            deps = [s for s in defs[sym].free_symbols if s in defs and s not in done]
-            stack += [(s, False) for s in sorted(deps, key=rank.get, reverse=True)]
-    return order
+            todo = [s for s in deps(sym) if s in defs and s not in done]
+            stack += [(s, False) for s in sorted(todo, key=rank.get, reverse=True)]
+    body = [Line(sym.name, defs[sym], to_code(defs[sym]), deps(sym), sym) for sym in order]
+    fn.listing = (body, stores)
+    return fn.listing
 
 
 def emit(fn: Function) -> str:
     """Source text of the function and its chunks."""
     rec = fn.rec
-    body = needed(fn)
+    body, stores = listing(fn)
     counts = {"mul": 0, "add": 0, "call": 0}
-    for _, expr in body:
-        count_ops(expr, counts)
-    for _, expr in fn.stores:
-        count_ops(expr, counts)
-    counts["call"] += sum(1 for s in _used_inputs(rec, body, fn.stores) if "(" in rec.inputs[s])
+    for line in body:
+        count_ops(line.expr, counts)
+    for line in stores:
+        count_ops(line.expr, counts)
+    counts["call"] += sum(1 for s in _used_inputs(rec, body, stores) if "(" in rec.inputs[s])
     fn.ops = counts
     chunks = [body[i:i + CHUNK_LINES] for i in range(0, len(body), CHUNK_LINES)] or [[]]
     defined_in = {}
     for k, chunk in enumerate(chunks):
-        for sym, _ in chunk:
-            defined_in[sym] = k
+        for line in chunk:
+            defined_in[line.target] = k
     stores_in = [[] for _ in chunks]
-    for target, expr in fn.stores:
-        ks = [defined_in[s] for s in expr.free_symbols if s in defined_in]
-        stores_in[max(ks) if ks else 0].append((target, expr))
+    for line in stores:
+        ks = [defined_in[s.name] for s in line.free if s.name in defined_in]
+        stores_in[max(ks) if ks else 0].append(line)
     # liveness: symbols defined in chunk <= k and used in a chunk > k
     used_in = [set() for _ in chunks]
     for k, chunk in enumerate(chunks):
-        for _, expr in chunk:
-            used_in[k] |= expr.free_symbols
-        for _, expr in stores_in[k]:
-            used_in[k] |= expr.free_symbols
-    order = {sym: i for i, (sym, _) in enumerate(body)}
+        for line in chunk:
+            used_in[k] |= line.free
+        for line in stores_in[k]:
+            used_in[k] |= line.free
+    order = {line.target: i for i, line in enumerate(body)}
     live_out = []
-    for k in range(len(chunks)):
-        used_after = set().union(*used_in[k + 1:]) if k + 1 < len(chunks) else set()
-        live_out.append(sorted((s for s in used_after if defined_in.get(s, k + 1) <= k),
-                               key=order.get))
+    used_after = set()
+    for k in reversed(range(len(chunks))):
+        live_out.append(sorted((s for s in used_after if defined_in.get(s.name, k + 1) <= k),
+                               key=lambda s: order[s.name]))
+        used_after |= used_in[k]
+    live_out.reverse()
     args = ", ".join(fn.args)
     lines = []
     names = []
@@ -121,10 +151,10 @@ def emit(fn: Function) -> str:
         inputs = _used_inputs(rec, chunk, stores_in[k])
         for sym in inputs:
             lines.append(f"    {sym.name} = {rec.inputs[sym]}")
-        for sym, expr in chunk:
-            lines.append(f"    {sym.name} = {to_code(expr)}")
-        for target, expr in stores_in[k]:
-            lines.append(f"    {target} = {to_code(expr)}")
+        for line in chunk:
+            lines.append(f"    {line.target} = {line.text}")
+        for line in stores_in[k]:
+            lines.append(f"    {line.target} = {line.text}")
         if k < len(chunks) - 1 and live_out[k]:
             lines.append(f"    return {_tuple_value(live_out[k])}")
         elif not (chunk or stores_in[k] or inputs):
@@ -151,10 +181,10 @@ def emit(fn: Function) -> str:
 
 def _used_inputs(rec, chunk, stores):
     used = set()
-    for _, expr in chunk:
-        used |= expr.free_symbols
-    for _, expr in stores:
-        used |= expr.free_symbols
+    for line in chunk:
+        used |= line.free
+    for line in stores:
+        used |= line.free
     return sorted((s for s in used if s in rec.inputs), key=lambda s: s.name)
 
 

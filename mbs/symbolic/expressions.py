@@ -10,6 +10,7 @@ import sympy as sp
 
 ZERO = sp.Integer(0)
 ONE = sp.Integer(1)
+NEG_ONE = sp.Integer(-1)
 
 
 def is_trivial(expr) -> bool:
@@ -18,7 +19,7 @@ def is_trivial(expr) -> bool:
         return True
     if expr.is_Mul and len(expr.args) == 2:
         a, b = expr.args
-        return a == -1 and b.is_Symbol
+        return (a is NEG_ONE or (a.is_Float and a == -1)) and b.is_Symbol
     return False
 
 
@@ -196,9 +197,12 @@ def _split_sign(term):
     if not term.is_Mul:
         return False, _factor(term) if term.is_Add else to_code(term)
     coeff, rest = term.as_coeff_Mul()
-    neg = coeff < 0
+    if coeff is ONE or coeff is NEG_ONE:  # the common cases, without sympy comparisons
+        neg, unit = coeff is NEG_ONE, True
+    else:
+        neg, unit = coeff < 0, abs(coeff) == 1
     factors = list(sp.Mul.make_args(rest))
-    parts = [] if abs(coeff) == 1 else [_num(abs(coeff))]
+    parts = [] if unit else [_num(abs(coeff))]
     parts += [_factor(f) for f in factors]
     return neg, "*".join(parts)
 

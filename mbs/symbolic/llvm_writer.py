@@ -30,8 +30,7 @@ import math
 
 from llvmlite import ir
 
-from .codegen import Function, needed
-from .expressions import to_code
+from .codegen import Function, listing
 
 WRITER_VERSION = 1
 DOUBLE = ir.DoubleType()
@@ -126,8 +125,9 @@ class _Kernel:
             return b.call(intr, [self.value(node.args[0])])
         raise ValueError(f"{self.fn.name}: cannot translate {ast.unparse(node)}")
 
-    def expression(self, expr):
-        return self.value(ast.parse(to_code(expr), mode="eval").body)
+    def expression(self, text):
+        """SSA value of one printed expression."""
+        return self.value(ast.parse(text, mode="eval").body)
 
     def zero_fill(self, name):
         """memset(0) of a whole output array: the bytes of +0.0 are all zero."""
@@ -149,14 +149,15 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     k = _Kernel(fn, symbol)
     for name in fn.zero:
         k.zero_fill(name)
-    for sym, expr in needed(fn):
-        value = k.expression(expr)
-        k.values[sym.name] = value
-        k.name(value, sym.name)
+    body, stores = listing(fn)
+    for line in body:
+        value = k.expression(line.text)
+        k.values[line.target] = value
+        k.name(value, line.target)
     final = {}  # (array, index) -> value: the last store wins, as in the Python code
-    for target, expr in fn.stores:
-        name, index = _subscript(ast.parse(target, mode="eval").body, fn.name)
-        final[(name, tuple(index))] = k.expression(expr)
+    for line in stores:
+        name, index = _subscript(ast.parse(line.target, mode="eval").body, fn.name)
+        final[(name, tuple(index))] = k.expression(line.text)
     if fn.mirror is not None:  # M[j, i] = M[i, j] for j < i, after all stores
         a = fn.mirror
         n = fn.shapes[a][0]
