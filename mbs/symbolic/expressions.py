@@ -7,6 +7,7 @@ grows beyond a handful of terms. sympy prunes products with 0 and 1 as they are 
 from __future__ import annotations
 
 import sympy as sp
+from sympy.core.basic import _args_sortkey
 
 ZERO = sp.Integer(0)
 ONE = sp.Integer(1)
@@ -74,6 +75,73 @@ def _exact(x):
     return sp.Integer(x) if type(x) is int else x
 
 
+def _monomial(e):
+    """(coefficient, symbols) of a symbol or of a product of distinct symbols with a
+    coefficient 1, -1 or a Float; None for anything else."""
+    if e.is_Symbol:
+        return ONE, (e,)
+    if e.is_Mul:
+        args = e.args
+        head = args[0]
+        if head is NEG_ONE or head.is_Float:
+            coeff, syms = head, args[1:]
+        else:
+            coeff, syms = ONE, args
+        if all(x.is_Symbol for x in syms):
+            return coeff, syms
+    return None
+
+
+def _monomial_product(a, b):
+    """a * b for two monomials without a common symbol, built as sympy's Mul.flatten
+    builds it (coefficient first, symbols in sympy's order: by name); None otherwise.
+    tests/mbs/test_mbs_expressions.py checks it against sympy."""
+    ma, mb = _monomial(a), _monomial(b)
+    if ma is None or mb is None:
+        return None
+    (ca, sa), (cb, sb) = ma, mb
+    syms = sa + sb
+    if len(set(syms)) != len(syms):
+        return None
+    coeff = cb if ca is ONE else ca if cb is ONE else ca * cb
+    syms = tuple(sorted(syms, key=_name))
+    if coeff is ONE:
+        return syms[0] if len(syms) == 1 else sp.Mul._from_args(syms, True)
+    if coeff.is_zero:
+        return None
+    return sp.Mul._from_args((coeff,) + syms, True)
+
+
+def _name(sym):
+    return sym.name
+
+
+def _terms(e):
+    """The terms of a sum of monomials (e itself if a monomial) as {symbols: term}; None
+    if e has a constant term or a term that is not a monomial."""
+    out = {}
+    for t in (e.args if e.is_Add else (e,)):
+        m = _monomial(t)
+        if m is None:
+            return None
+        out[m[1]] = t
+    return out
+
+
+def _sum_of_distinct(a, b):
+    """a + b for two sums of monomials without a like term in common, built as sympy's
+    Add.flatten builds it (terms in sympy's canonical order); None otherwise."""
+    ta = _terms(a)
+    if ta is None:
+        return None
+    tb = _terms(b)
+    if tb is None or not ta.keys().isdisjoint(tb.keys()):
+        return None
+    terms = list(ta.values()) + list(tb.values())
+    terms.sort(key=_args_sortkey)
+    return sp.Add._from_args(terms, True)
+
+
 def mul(a, b):
     """a * b."""
     a, b = _exact(a), _exact(b)
@@ -83,16 +151,25 @@ def mul(a, b):
         return b
     if b is ONE:
         return a
-    return a * b
+    fast = _monomial_product(a, b)
+    return a * b if fast is None else fast
+
+
+def plus(a, b):
+    """a + b."""
+    if a is ZERO:
+        return b
+    if b is ZERO:
+        return a
+    fast = _sum_of_distinct(a, b)
+    return a + b if fast is None else fast
 
 
 def total(terms):
     """Sum of terms, left to right (sum(terms, 0))."""
     out = ZERO
     for t in terms:
-        if t is ZERO:
-            continue
-        out = t if out is ZERO else out + t
+        out = plus(out, t)
     return out
 
 
@@ -100,9 +177,7 @@ def minus(a, b):
     """a - b."""
     if b is ZERO:
         return a
-    if a is ZERO:
-        return -b
-    return a - b
+    return plus(a, -b)
 
 
 def cross(a, b):

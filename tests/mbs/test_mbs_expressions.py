@@ -1,0 +1,58 @@
+"""The generator's arithmetic shortcuts (mbs.symbolic.expressions: mul, plus, minus,
+total) build exactly the expression sympy builds: same value, same arguments in the same
+order (the generated text depends on it), on random monomials and sums of them."""
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mbs.symbolic.expressions import minus, mul, plus, total
+
+NAMES = ["a", "b", "B", "x2", "x10", "x_1", "x__1", "q_LHip", "C_q", "S_q", "_b", "z9"]
+SYMS = [sp.Symbol(n, real=True) for n in NAMES]
+COEFFS = [sp.Integer(1), sp.Integer(-1), sp.Integer(0), sp.Integer(2), sp.Float(0.5, 17),
+          sp.Float(-1.0, 17), sp.Float(1.0, 17), sp.Float(0.1234567890123456789, 17),
+          sp.Float(-3.75e-3, 17)]
+
+
+@st.composite
+def monomials(draw):
+    syms = draw(st.lists(st.sampled_from(SYMS), min_size=0, max_size=3))
+    out = draw(st.sampled_from(COEFFS))
+    for s in syms:
+        out = out * s
+    return out
+
+
+@st.composite
+def expressions(draw):
+    """Numbers, monomials, sums of monomials, and now and then a power or a product
+    with a sum (the cases the shortcuts hand back to sympy)."""
+    terms = draw(st.lists(monomials(), min_size=1, max_size=4))
+    out = sp.Add(*terms)
+    kind = draw(st.integers(0, 9))
+    if kind == 0:
+        out = out * draw(st.sampled_from(SYMS))
+    elif kind == 1:
+        out = draw(st.sampled_from(SYMS)) ** 2 + out
+    return out
+
+
+def same(fast, slow):
+    assert fast == slow
+    assert sp.srepr(fast) == sp.srepr(slow)  # arguments and their order
+
+
+@settings(max_examples=600, deadline=None)
+@given(expressions(), expressions())
+def test_shortcuts_build_what_sympy_builds(a, b):
+    same(mul(a, b), a * b)
+    same(plus(a, b), a + b)
+    same(minus(a, b), a - b)
+    same(total([a, b, a]), a + b + a)
+
+
+def test_python_integers():
+    x = SYMS[0]
+    same(mul(2, x), 2 * x)
+    same(mul(x, 0), sp.Integer(0))
+    same(mul(1, x), x)
