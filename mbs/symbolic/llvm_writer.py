@@ -34,8 +34,6 @@ from .codegen import Function, listing
 
 WRITER_VERSION = 1
 DOUBLE = ir.DoubleType()
-DOUBLE_PTR = ir.PointerType(DOUBLE)
-I64 = ir.IntType(64)
 
 _CALLS = {"sin": "llvm.sin", "cos": "llvm.cos", "sqrt": "llvm.sqrt", "abs": "llvm.fabs"}
 _BINARY = {ast.Add: "fadd", ast.Sub: "fsub", ast.Mult: "fmul", ast.Div: "fdiv"}
@@ -61,43 +59,98 @@ def _subscript(node, where):
     return node.value.id, [e.value for e in items]
 
 
+class _Register:
+    """An SSA value of the kernel: its name is final before any instruction uses it."""
+    __slots__ = ("name",)
+
+    def __init__(self, name):
+        self.name = name
+
+    @property
+    def ref(self):
+        return f'%"{self.name}"'
+
+
+class _Constant:
+    __slots__ = ("ref",)
+
+    def __init__(self, value: float):
+        self.ref = DOUBLE.format_constant(value)
+
+
+class _Names:
+    """The function's name scope, as llvmlite.ir keeps it: every instruction takes the
+    next ".N" when created; a name asked for twice gets a ".k" suffix."""
+
+    def __init__(self, first: int):
+        self.used = {""}
+        self.suffix = {"": first}
+
+    def register(self, name):
+        base = name
+        while name in self.used:
+            self.suffix[base] = k = self.suffix.get(base, 0) + 1
+            name = f"{base}.{k}"
+        self.used.add(name)
+        return name
+
+
 class _Kernel:
-    """Builder state of one kernel: argument pointers, named SSA values, the IR builder."""
+    """Builder state of one kernel: argument registers, named SSA values, the lines.
+
+    The IR text is written directly, in the form llvmlite.ir prints a module built with
+    its IRBuilder (same value numbering and names), much faster than building the
+    llvmlite objects; llvmlite.binding parses and compiles it at load (mbs.kernels)."""
 
     def __init__(self, fn: Function, symbol: str):
         self.fn = fn
-        self.module = ir.Module(name=symbol)
-        fnty = ir.FunctionType(ir.VoidType(), [DOUBLE_PTR] * len(fn.args))
-        self.func = ir.Function(self.module, fnty, name=symbol)
-        self.func.attributes.add("nounwind")
-        self.func.attributes.add("noinline")  # one call from every caller, compiled once
+        self.symbol = symbol
+        self.names = _Names(len(fn.args) + 1)   # llvmlite numbers the arguments first
         self.pointers = {}
-        for arg, name in zip(self.func.args, fn.args):
-            arg.name = name
-            arg.add_attribute("noalias")  # distinct arrays (inputs may share: only read)
-            self.pointers[name] = arg
-        self.builder = ir.IRBuilder(self.func.append_basic_block("entry"))
-        self.values = {}                                        # symbol name -> SSA value
+        for name in fn.args:
+            self.pointers[name] = _Register(self.names.register(name))
+        self.lines = []        # [result register or None, instruction text]
+        self.intrinsics = {}   # name -> declaration, in order of first use
+        self.values = {}       # symbol name -> SSA value
         self.inputs = {s.name: src for s, src in fn.rec.inputs.items()}
         self.named = set()
 
+    def instruction(self, text, result=True):
+        """Append an instruction (its result register, unnamed for now, or None)."""
+        number = self.names.register("")
+        reg = _Register(number) if result else None
+        self.lines.append([reg, text])
+        return reg
+
     def name(self, value, name):
         """Give a new instruction the Python code's name (readable IR)."""
-        if isinstance(value, ir.Instruction) and id(value) not in self.named:
-            value.name = name
+        if isinstance(value, _Register) and id(value) not in self.named:
+            value.name = self.names.register(name)
             self.named.add(id(value))
+
+    def intrinsic(self, name, args):
+        """Declare an intrinsic once; return its reference."""
+        if name not in self.intrinsics:
+            params = ", ".join(f'{a} %".{i + 1}"' for i, a in enumerate(args))
+            ret = "void" if name.startswith("llvm.memset") else "double"
+            self.intrinsics[name] = f'declare {ret} @"{name}"({params})'
+        return f'@"{name}"'
 
     def element(self, name, index):
         """Pointer to element `index` of argument array `name`."""
         shape = self.fn.shapes[name]
         flat = _flat_index(shape, index, f"{self.fn.name}: {name}")
-        return self.builder.gep(self.pointers[name], [ir.Constant(I64, flat)], inbounds=True)
+        ptr = self.pointers[name].ref
+        return self.instruction(f"getelementptr inbounds double, double* {ptr}, i64 {flat}")
+
+    def call(self, intrinsic, args):
+        f = self.intrinsic(intrinsic, ["double"] * len(args))
+        return self.instruction(f"call double {f}(" + ", ".join(f"double {a.ref}" for a in args) + ")")
 
     def value(self, node):
         """SSA value of one node of a printed expression (Python syntax tree)."""
-        b = self.builder
         if isinstance(node, ast.Constant):
-            return ir.Constant(DOUBLE, float(node.value))
+            return _constant(float(node.value))
         if isinstance(node, ast.Name):
             if node.id not in self.values:
                 if node.id not in self.inputs:
@@ -107,22 +160,23 @@ class _Kernel:
                 self.name(self.values[node.id], node.id)
             return self.values[node.id]
         if isinstance(node, ast.Subscript):
-            return b.load(self.element(*_subscript(node, self.fn.name)))
+            ptr = self.element(*_subscript(node, self.fn.name))
+            return self.instruction(f"load double, double* {ptr.ref}")
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
             # CPython folds a negated literal into one constant; numba sees the constant
             if isinstance(node.operand, ast.Constant):
-                return ir.Constant(DOUBLE, -float(node.operand.value))
-            return b.fsub(ir.Constant(DOUBLE, -0.0), self.value(node.operand))
+                return _constant(-float(node.operand.value))
+            operand = self.value(node.operand)
+            return self.instruction(f"fsub double {_NEG_ZERO.ref}, {operand.ref}")
         if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
             lhs, rhs = self.value(node.left), self.value(node.right)
-            return getattr(b, _BINARY[type(node.op)])(lhs, rhs)
+            return self.instruction(f"{_BINARY[type(node.op)]} double {lhs.ref}, {rhs.ref}")
         if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
             lhs, rhs = self.value(node.left), self.value(node.right)
-            return b.call(self.module.declare_intrinsic("llvm.pow", [DOUBLE]), [lhs, rhs])
+            return self.call("llvm.pow.f64", [lhs, rhs])
         if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                 and node.func.id in _CALLS and len(node.args) == 1):
-            intr = self.module.declare_intrinsic(_CALLS[node.func.id], [DOUBLE])
-            return b.call(intr, [self.value(node.args[0])])
+            return self.call(_CALLS[node.func.id] + ".f64", [self.value(node.args[0])])
         raise ValueError(f"{self.fn.name}: cannot translate {ast.unparse(node)}")
 
     def expression(self, text):
@@ -134,11 +188,39 @@ class _Kernel:
         n = math.prod(self.fn.shapes[name])
         if n == 0:
             return
-        i8p = ir.IntType(8).as_pointer()
-        memset = self.module.declare_intrinsic("llvm.memset", [i8p, I64])
-        dst = self.builder.bitcast(self.pointers[name], i8p)
-        self.builder.call(memset, [dst, ir.Constant(ir.IntType(8), 0), ir.Constant(I64, 8 * n),
-                                   ir.Constant(ir.IntType(1), 0)])
+        memset = self.intrinsic("llvm.memset.p0i8.i64", ["i8*", "i8", "i64", "i1"])
+        dst = self.instruction(f"bitcast double* {self.pointers[name].ref} to i8*")
+        self.instruction(f"call void {memset}(i8* {dst.ref}, i8 0, i64 {8 * n}, i1 0)",
+                         result=False)
+
+    def store(self, value, name, index):
+        ptr = self.element(name, index)
+        self.instruction(f"store double {value.ref}, double* {ptr.ref}", result=False)
+
+    def text(self) -> str:
+        args = ", ".join(f"double* noalias {self.pointers[a].ref}" for a in self.fn.args)
+        out = [f'; ModuleID = "{self.symbol}"', 'target triple = "unknown-unknown-unknown"',
+               'target datalayout = ""', "",
+               f'define void @"{self.symbol}"({args}) noinline nounwind', "{", "entry:"]
+        out += [f"  {reg.ref} = {text}" if reg is not None else f"  {text}"
+                for reg, text in self.lines]
+        out.append("}")
+        for decl in self.intrinsics.values():
+            out += ["", decl]
+        return "\n".join(out) + "\n"
+
+
+_CONSTANTS = {}
+
+
+def _constant(value: float) -> _Constant:
+    key = value.hex()  # one key per bit pattern (-0.0 apart from 0.0)
+    if key not in _CONSTANTS:
+        _CONSTANTS[key] = _Constant(value)
+    return _CONSTANTS[key]
+
+
+_NEG_ZERO = _Constant(-0.0)
 
 
 def kernel_ir(fn: Function, symbol: str) -> str:
@@ -161,7 +243,7 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     if fn.mirror is not None:  # M[j, i] = M[i, j] for j < i, after all stores
         a = fn.mirror
         n = fn.shapes[a][0]
-        zero = ir.Constant(DOUBLE, 0.0)
+        zero = _constant(0.0)
         for i in range(n):
             for j in range(i):
                 if (a, (i, j)) in final:
@@ -169,6 +251,6 @@ def kernel_ir(fn: Function, symbol: str) -> str:
                 elif (a, (j, i)) in final:
                     final[(a, (j, i))] = zero  # the lower element is still zero-filled
     for (name, index), value in final.items():
-        k.builder.store(value, k.element(name, list(index)))
-    k.builder.ret_void()
-    return str(k.module)
+        k.store(value, name, list(index))
+    k.instruction("ret void", result=False)
+    return k.text()
