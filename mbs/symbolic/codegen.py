@@ -120,21 +120,22 @@ def emit(fn: Function) -> str:
     for line in stores:
         ks = [defined_in[s.name] for s in line.free if s.name in defined_in]
         stores_in[max(ks) if ks else 0].append(line)
-    # liveness: symbols defined in chunk <= k and used in a chunk > k
     used_in = [set() for _ in chunks]
     for k, chunk in enumerate(chunks):
         for line in chunk:
             used_in[k] |= line.free
         for line in stores_in[k]:
             used_in[k] |= line.free
-    order = {line.target: i for i, line in enumerate(body)}
-    live_out = []
-    used_after = set()
-    for k in reversed(range(len(chunks))):
-        live_out.append(sorted((s for s in used_after if defined_in.get(s.name, k + 1) <= k),
-                               key=lambda s: order[s.name]))
-        used_after |= used_in[k]
-    live_out.reverse()
+    # liveness: a value crosses the boundaries from the chunk that defines it to the last
+    # chunk that uses it
+    last_use = {}
+    for k, used in enumerate(used_in):
+        for s in used:
+            last_use[s.name] = k
+    live_out = [[] for _ in chunks]
+    for line in body:   # in body order
+        for k in range(defined_in[line.target], last_use.get(line.target, -1)):
+            live_out[k].append(line.symbol)
     args = ", ".join(fn.args)
     lines = []
     names = []

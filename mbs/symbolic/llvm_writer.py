@@ -83,10 +83,15 @@ class _Names:
     next ".N" when created; a name asked for twice gets a ".k" suffix."""
 
     def __init__(self, first: int):
-        self.used = {""}
-        self.suffix = {"": first}
+        self.used = set()
+        self.suffix = {}
+        self.count = first
 
-    def register(self, name):
+    def unnamed(self) -> str:
+        self.count += 1
+        return f".{self.count}"   # no other name starts with a dot
+
+    def register(self, name) -> str:
         base = name
         while name in self.used:
             self.suffix[base] = k = self.suffix.get(base, 0) + 1
@@ -117,7 +122,7 @@ class _Kernel:
 
     def instruction(self, text, result=True):
         """Append an instruction (its result register, unnamed for now, or None)."""
-        number = self.names.register("")
+        number = self.names.unnamed()
         reg = _Register(number) if result else None
         self.lines.append([reg, text])
         return reg
@@ -179,10 +184,6 @@ class _Kernel:
             return self.call(_CALLS[node.func.id] + ".f64", [self.value(node.args[0])])
         raise ValueError(f"{self.fn.name}: cannot translate {ast.unparse(node)}")
 
-    def expression(self, text):
-        """SSA value of one printed expression."""
-        return self.value(ast.parse(text, mode="eval").body)
-
     def zero_fill(self, name):
         """memset(0) of a whole output array: the bytes of +0.0 are all zero."""
         n = math.prod(self.fn.shapes[name])
@@ -232,14 +233,17 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     for name in fn.zero:
         k.zero_fill(name)
     body, stores = listing(fn)
-    for line in body:
-        value = k.expression(line.text)
+    # one parse of all statements (as the Python writer prints them) is much faster
+    # than one parse per expression
+    parsed = ast.parse("\n".join(f"{line.target} = {line.text}" for line in body + stores)).body
+    for line, stmt in zip(body, parsed):
+        value = k.value(stmt.value)
         k.values[line.target] = value
         k.name(value, line.target)
     final = {}  # (array, index) -> value: the last store wins, as in the Python code
-    for line in stores:
-        name, index = _subscript(ast.parse(line.target, mode="eval").body, fn.name)
-        final[(name, tuple(index))] = k.expression(line.text)
+    for stmt in parsed[len(body):]:
+        name, index = _subscript(stmt.targets[0], fn.name)
+        final[(name, tuple(index))] = k.value(stmt.value)
     if fn.mirror is not None:  # M[j, i] = M[i, j] for j < i, after all stores
         a = fn.mirror
         n = fn.shapes[a][0]
