@@ -37,6 +37,7 @@ DOUBLE = ir.DoubleType()
 
 _CALLS = {"sin": "llvm.sin", "cos": "llvm.cos", "sqrt": "llvm.sqrt", "abs": "llvm.fabs"}
 _BINARY = {ast.Add: "fadd", ast.Sub: "fsub", ast.Mult: "fmul", ast.Div: "fdiv"}
+_PARSE_BATCH = 64  # statements per ast.parse
 
 
 def _flat_index(shape, index, where):
@@ -233,9 +234,11 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     for name in fn.zero:
         k.zero_fill(name)
     body, stores = listing(fn)
-    # one parse of all statements (as the Python writer prints them) is much faster
-    # than one parse per expression
-    parsed = ast.parse("\n".join(f"{line.target} = {line.text}" for line in body + stores)).body
+    # statements parsed in batches (as the Python writer prints them): much faster than
+    # one parse per expression, and than one parse of a very long text
+    text = [f"{line.target} = {line.text}" for line in body + stores]
+    parsed = [stmt for i in range(0, len(text), _PARSE_BATCH)
+              for stmt in ast.parse("\n".join(text[i:i + _PARSE_BATCH])).body]
     for line, stmt in zip(body, parsed):
         value = k.value(stmt.value)
         k.values[line.target] = value
