@@ -6,6 +6,8 @@ grows beyond a handful of terms. sympy prunes products with 0 and 1 as they are 
 """
 from __future__ import annotations
 
+from bisect import insort
+
 import sympy as sp
 from sympy.core.basic import _args_sortkey
 
@@ -137,8 +139,14 @@ def _sum_of_distinct(a, b):
     tb = _terms(b)
     if tb is None or not ta.keys().isdisjoint(tb.keys()):
         return None
-    terms = list(ta.values()) + list(tb.values())
-    terms.sort(key=_args_sortkey)
+    if len(tb) == 1:    # one term into a sorted sum: a binary search
+        terms = list(ta.values())
+        insort(terms, b, key=_args_sortkey)
+    elif len(ta) == 1:
+        terms = list(tb.values())
+        insort(terms, a, key=_args_sortkey)
+    else:               # two sorted runs: one merge
+        terms = sorted(list(ta.values()) + list(tb.values()), key=_args_sortkey)
     return sp.Add._from_args(terms, True)
 
 
