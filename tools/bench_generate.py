@@ -3,6 +3,7 @@ and compiled per-call cost, for serial chains and random floating-base trees.
 
 For every model kind and size:
   gen_s       wall time of mbs.symbolic.generate (all functions, in this process)
+  gen_cpu_s   its CPU time (time.process_time): less sensitive to a busy machine
   M+c ops     multiplications / additions / calls of mass_matrix + nonlinear_terms
               (from the generated metadata; other functions' counts go to --json)
   backend     llvm: the LLVM kernels (generated kernels.py, what mbs.load uses);
@@ -238,12 +239,20 @@ def _row_from(pkg: Path, meta: dict, row: dict, backends, compile_: bool) -> lis
     return rows
 
 
-def _describe(pkg: Path, kind: str, n, gen_s) -> tuple[dict, dict]:
+def _timed_generate(model, out) -> tuple[float, float]:
+    """(wall, CPU) seconds of generate(model, out)."""
+    t, c = time.perf_counter(), time.process_time()
+    generate(model, out)
+    return time.perf_counter() - t, time.process_time() - c
+
+
+def _describe(pkg: Path, kind: str, n, gen_s, gen_cpu_s) -> tuple[dict, dict]:
     meta = json.loads((pkg / "metadata.json").read_text())
     ops = meta["operations"]
     mc = {k: ops["mass_matrix"][k] + ops["nonlinear_terms"][k] for k in ("mul", "add", "call")}
     lines = {p.stem: len(p.read_text().splitlines()) for p in pkg.glob("*.py")}
-    return meta, {"kind": kind, "bodies": n, "nq": meta["nq"], "gen_s": gen_s, "ops_mc": mc,
+    return meta, {"kind": kind, "bodies": n, "nq": meta["nq"], "gen_s": gen_s,
+                  "gen_cpu_s": gen_cpu_s, "ops_mc": mc,
                   "ops": ops, "lines": lines}
 
 
@@ -252,10 +261,8 @@ def bench_one(kind: str, n: int, compile_: bool, seed: int, backends) -> list[di
     work = Path(tempfile.mkdtemp(prefix=f"mbs_bench_{model.name}_"))
     pkg = work / model.name
     try:
-        t = time.perf_counter()
-        generate(model, pkg)
-        gen_s = time.perf_counter() - t
-        meta, row = _describe(pkg, kind, n, gen_s)
+        gen_s, gen_cpu_s = _timed_generate(model, pkg)
+        meta, row = _describe(pkg, kind, n, gen_s, gen_cpu_s)
         return _row_from(pkg, meta, row, backends, compile_)
     finally:
         shutil.rmtree(work, ignore_errors=True)
@@ -266,16 +273,14 @@ def bench_registered(name: str, compile_: bool, backends) -> list[dict]:
     the workers use a fresh one). gen_s: generation of the same files, in this process."""
     from mbs.loader import build_registered
     model = build_registered(name)
-    t = time.perf_counter()
-    generate(model, None)
-    gen_s = time.perf_counter() - t
+    gen_s, gen_cpu_s = _timed_generate(model, None)
     pkg = ROOT / "generated" / name
-    meta, row = _describe(pkg, name, len(model.bodies), gen_s)
+    meta, row = _describe(pkg, name, len(model.bodies), gen_s, gen_cpu_s)
     return _row_from(pkg, meta, row, backends, compile_)
 
 
 def table(rows, compile_: bool) -> str:
-    head = ["model", "bodies", "nq", "gen [s]", "M+c mul", "M+c add", "M+c calls",
+    head = ["model", "bodies", "nq", "gen [s]", "gen CPU [s]", "M+c mul", "M+c add", "M+c calls",
             "ID ops", "sensors ops"]
     if compile_:
         head += ["backend", "cold M [s]", "cold c [s]", "cold all [s]", "cached load [s]",
@@ -283,7 +288,8 @@ def table(rows, compile_: bool) -> str:
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         tot = lambda f: sum(r["ops"].get(f, {}).values())
-        cells = [r["kind"], r["bodies"], r["nq"], f"{r['gen_s']:.2f}", r["ops_mc"]["mul"],
+        cells = [r["kind"], r["bodies"], r["nq"], f"{r['gen_s']:.2f}", f"{r['gen_cpu_s']:.2f}",
+                 r["ops_mc"]["mul"],
                  r["ops_mc"]["add"], r["ops_mc"]["call"], tot("inverse_dynamics"), tot("sensors")]
         if compile_:
             cells += [r["backend"], f"{r['cold_M_s']:.2f}", f"{r['cold_c_s']:.2f}",
@@ -317,7 +323,7 @@ def main(argv=None) -> int:
     for label, job in tqdm(jobs, desc="models", disable=None):
         for row in job():
             rows.append(row)
-            msg = f"{label}: nq {row['nq']}, gen {row['gen_s']:.2f} s"
+            msg = f"{label}: nq {row['nq']}, gen {row['gen_s']:.2f} s (CPU {row['gen_cpu_s']:.2f} s)"
             if not args.no_compile:
                 msg += (f", {row['backend']}: cold M {row['cold_M_s']:.2f} s, c {row['cold_c_s']:.2f} s,"
                         f" all {row['cold_all_s']:.1f} s, cached {row['cached_s']:.2f} s, "

@@ -23,6 +23,6 @@ def test_bench_help_and_no_compile(tmp_path):
     assert [r["nq"] for r in rows] == [2, 3, 6 + len(bench_generate.tree(2).bodies[1].joints),
                                        6 + sum(len(b.joints) for b in bench_generate.tree(3).bodies[1:])]
     for r in rows:
-        assert r["ops_mc"]["mul"] > 0 and r["gen_s"] > 0
+        assert r["ops_mc"]["mul"] > 0 and r["gen_s"] > 0 and r["gen_cpu_s"] > 0
     # a longer chain needs more operations
     assert rows[1]["ops_mc"]["mul"] > rows[0]["ops_mc"]["mul"]
