@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .expressions import Recorder, count_ops, to_code
+from .expressions import Recorder, count_ops, free_symbols, to_code
 
 CHUNK_LINES = 250
 
@@ -59,7 +59,7 @@ class Line:
 
 
 def _line(target, expr) -> Line:
-    return Line(target, expr, to_code(expr), frozenset(expr.free_symbols))
+    return Line(target, expr, to_code(expr), free_symbols(expr))
 
 
 def listing(fn: Function):
@@ -77,7 +77,7 @@ def listing(fn: Function):
 
     def deps(sym):
         if sym not in free:
-            free[sym] = frozenset(defs[sym].free_symbols)
+            free[sym] = free_symbols(defs[sym])
         return free[sym]
 
     stores = [_line(target, expr) for target, expr in fn.stores]

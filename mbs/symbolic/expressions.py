@@ -159,6 +159,8 @@ def mul(a, b):
         return b
     if b is ONE:
         return a
+    if a.is_Symbol and b.is_Symbol and a.name != b.name:  # the most common product
+        return sp.Mul._from_args((a, b) if a.name < b.name else (b, a), True)
     fast = _monomial_product(a, b)
     return a * b if fast is None else fast
 
@@ -302,6 +304,21 @@ def _pow(expr) -> str:
     if exp == sp.Rational(-1, 2):
         return f"1.0/sqrt({to_code(base)})"
     return f"{b}**{_num(exp)}"
+
+
+def free_symbols(expr) -> frozenset:
+    """The symbols in expr (sympy's expr.free_symbols for the generator's expressions:
+    numbers, symbols, sums, products, powers and functions of them), faster."""
+    if expr.is_Symbol:
+        return frozenset((expr,))
+    out, stack = set(), list(expr.args)
+    while stack:
+        x = stack.pop()
+        if x.is_Symbol:
+            out.add(x)
+        elif x.args:
+            stack.extend(x.args)
+    return frozenset(out)
 
 
 # ---- operation counts ------------------------------------------------------------------

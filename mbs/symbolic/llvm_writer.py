@@ -155,9 +155,15 @@ class _Kernel:
 
     def value(self, node):
         """SSA value of one node of a printed expression (Python syntax tree)."""
-        if isinstance(node, ast.Constant):
-            return _constant(float(node.value))
-        if isinstance(node, ast.Name):
+        kind = type(node)
+        if kind is ast.BinOp:
+            op = type(node.op)
+            lhs, rhs = self.value(node.left), self.value(node.right)
+            if op in _BINARY:
+                return self.instruction(f"{_BINARY[op]} double {lhs.ref}, {rhs.ref}")
+            if op is ast.Pow:
+                return self.call("llvm.pow.f64", [lhs, rhs])
+        elif kind is ast.Name:
             if node.id not in self.values:
                 if node.id not in self.inputs:
                     raise ValueError(f"{self.fn.name}: {node.id} used before it is assigned")
@@ -165,23 +171,19 @@ class _Kernel:
                 self.values[node.id] = self.value(src)
                 self.name(self.values[node.id], node.id)
             return self.values[node.id]
-        if isinstance(node, ast.Subscript):
-            ptr = self.element(*_subscript(node, self.fn.name))
-            return self.instruction(f"load double, double* {ptr.ref}")
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        elif kind is ast.Constant:
+            return _constant(float(node.value))
+        elif kind is ast.UnaryOp and type(node.op) is ast.USub:
             # CPython folds a negated literal into one constant; numba sees the constant
-            if isinstance(node.operand, ast.Constant):
+            if type(node.operand) is ast.Constant:
                 return _constant(-float(node.operand.value))
             operand = self.value(node.operand)
             return self.instruction(f"fsub double {_NEG_ZERO.ref}, {operand.ref}")
-        if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-            lhs, rhs = self.value(node.left), self.value(node.right)
-            return self.instruction(f"{_BINARY[type(node.op)]} double {lhs.ref}, {rhs.ref}")
-        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
-            lhs, rhs = self.value(node.left), self.value(node.right)
-            return self.call("llvm.pow.f64", [lhs, rhs])
-        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                and node.func.id in _CALLS and len(node.args) == 1):
+        elif kind is ast.Subscript:
+            ptr = self.element(*_subscript(node, self.fn.name))
+            return self.instruction(f"load double, double* {ptr.ref}")
+        elif (kind is ast.Call and type(node.func) is ast.Name and node.func.id in _CALLS
+              and len(node.args) == 1):
             return self.call(_CALLS[node.func.id] + ".f64", [self.value(node.args[0])])
         raise ValueError(f"{self.fn.name}: cannot translate {ast.unparse(node)}")
 

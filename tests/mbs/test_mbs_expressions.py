@@ -5,7 +5,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mbs.symbolic.expressions import minus, mul, plus, total
+from mbs.symbolic.expressions import free_symbols, minus, mul, plus, total
 
 NAMES = ["a", "b", "B", "x2", "x10", "x_1", "x__1", "q_LHip", "C_q", "S_q", "_b", "z9"]
 SYMS = [sp.Symbol(n, real=True) for n in NAMES]
@@ -56,3 +56,10 @@ def test_python_integers():
     same(mul(2, x), 2 * x)
     same(mul(x, 0), sp.Integer(0))
     same(mul(1, x), x)
+
+
+@settings(max_examples=200, deadline=None)
+@given(expressions(), expressions())
+def test_free_symbols_are_sympys(a, b):
+    for e in (a, b, a * b, sp.sqrt(a * a + b), sp.cos(a) + sp.Abs(b), a ** sp.Float(2.5)):
+        assert free_symbols(e) == e.free_symbols
