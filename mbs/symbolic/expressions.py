@@ -274,6 +274,18 @@ def _factor(f) -> str:
     return text
 
 
+def _coeff_factors(term):
+    """(coefficient, factors) of a product: term.as_coeff_Mul() with the rest split by
+    Mul.make_args, without building the rest."""
+    args = term.args
+    if args[0].is_Number:
+        if len(args) == 2:
+            rest = args[1]
+            return args[0], (rest.args if rest.is_Mul else (rest,))
+        return args[0], args[1:]
+    return ONE, args
+
+
 def _split_sign(term):
     """(negative?, text of |term|) for a product or atom."""
     if term.is_Number:
@@ -281,12 +293,11 @@ def _split_sign(term):
         return v < 0, _num(abs(v))
     if not term.is_Mul:
         return False, _factor(term) if term.is_Add else to_code(term)
-    coeff, rest = term.as_coeff_Mul()
+    coeff, factors = _coeff_factors(term)
     if coeff is ONE or coeff is NEG_ONE:  # the common cases, without sympy comparisons
         neg, unit = coeff is NEG_ONE, True
     else:
         neg, unit = coeff < 0, abs(coeff) == 1
-    factors = list(sp.Mul.make_args(rest))
     parts = [] if unit else [_num(abs(coeff))]
     parts += [_factor(f) for f in factors]
     return neg, "*".join(parts)
@@ -329,9 +340,10 @@ def count_ops(expr, counts: dict):
     if expr.is_Add:
         counts["add"] += len(expr.args) - 1
     elif expr.is_Mul:
-        coeff, rest = expr.as_coeff_Mul()
-        n = len(sp.Mul.make_args(rest))
-        counts["mul"] += n - 1 + (0 if abs(coeff) == 1 else 1)
+        coeff, factors = _coeff_factors(expr)
+        n = len(factors)
+        unit = coeff is ONE or coeff is NEG_ONE or abs(coeff) == 1
+        counts["mul"] += n - 1 + (0 if unit else 1)
     elif expr.is_Pow:
         exp = expr.args[1]
         counts["mul"] += int(exp) - 1 if exp.is_Integer and exp > 0 else 1
