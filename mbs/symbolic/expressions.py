@@ -176,9 +176,20 @@ def plus(a, b):
 
 
 def total(terms):
-    """Sum of terms, left to right (sum(terms, 0))."""
+    """Sum of terms, left to right (sum(terms, 0)); three or more sums of distinct
+    monomials are sorted into one sum at once."""
+    items = [t for t in terms if t is not ZERO]
+    if len(items) > 2:
+        collected = {}
+        for t in items:
+            tt = _terms(t)
+            if tt is None or not collected.keys().isdisjoint(tt.keys()):
+                break
+            collected.update(tt)
+        else:
+            return sp.Add._from_args(sorted(collected.values(), key=_args_sortkey), True)
     out = ZERO
-    for t in terms:
+    for t in items:
         out = plus(out, t)
     return out
 

@@ -43,12 +43,14 @@ def same(fast, slow):
 
 
 @settings(max_examples=600, deadline=None)
-@given(expressions(), expressions())
-def test_shortcuts_build_what_sympy_builds(a, b):
+@given(expressions(), expressions(), st.lists(monomials(), min_size=1, max_size=5))
+def test_shortcuts_build_what_sympy_builds(a, b, more):
     same(mul(a, b), a * b)
     same(plus(a, b), a + b)
     same(minus(a, b), a - b)
     same(total([a, b, a]), a + b + a)
+    same(total([a, b] + more), sum([a, b] + more, sp.Integer(0)))
+    same(total(more), sum(more, sp.Integer(0)))
 
 
 def test_python_integers():
