@@ -14,6 +14,7 @@ from sympy.core.basic import _args_sortkey
 ZERO = sp.Integer(0)
 ONE = sp.Integer(1)
 NEG_ONE = sp.Integer(-1)
+TWO = sp.Integer(2)
 
 
 def is_trivial(expr) -> bool:
@@ -77,41 +78,45 @@ def _exact(x):
     return sp.Integer(x) if type(x) is int else x
 
 
-def _monomial(e):
-    """(coefficient, symbols) of a symbol or of a product of distinct symbols with a
-    coefficient 1, -1 or a Float; None for anything else."""
-    if e.is_Symbol:
+def _product(e):
+    """(coefficient, factors) of a symbol, of a sum, or of a product of distinct symbols
+    and sums with a coefficient 1, -1 or a Float; None for anything else."""
+    if e.is_Symbol or e.is_Add:
         return ONE, (e,)
     if e.is_Mul:
         args = e.args
         head = args[0]
         if head is NEG_ONE or head.is_Float:
-            coeff, syms = head, args[1:]
+            coeff, factors = head, args[1:]
         else:
-            coeff, syms = ONE, args
-        if all(x.is_Symbol for x in syms):
-            return coeff, syms
+            coeff, factors = ONE, args
+        if all(x.is_Symbol or x.is_Add for x in factors):
+            return coeff, factors
     return None
 
 
-def _monomial_product(a, b):
-    """a * b for two monomials without a common symbol, built as sympy's Mul.flatten
-    builds it (coefficient first, symbols in sympy's order: by name); None otherwise.
+def _fast_product(a, b):
+    """a * b for two such products without a common factor, built as sympy's
+    Mul.flatten builds it (coefficient first, factors in sympy's canonical order: symbols
+    by name); None otherwise (also when sympy would distribute a number over a sum).
     tests/mbs/test_mbs_expressions.py checks it against sympy."""
-    ma, mb = _monomial(a), _monomial(b)
-    if ma is None or mb is None:
+    pa, pb = _product(a), _product(b)
+    if pa is None or pb is None:
         return None
-    (ca, sa), (cb, sb) = ma, mb
-    syms = sa + sb
-    if len(set(syms)) != len(syms):
+    (ca, fa), (cb, fb) = pa, pb
+    factors = fa + fb
+    if len(set(factors)) != len(factors):
         return None
     coeff = cb if ca is ONE else ca if cb is ONE else ca * cb
-    syms = tuple(sorted(syms, key=_name))
+    if all(f.is_Symbol for f in factors):
+        factors = tuple(sorted(factors, key=_name))
+    else:
+        factors = tuple(sorted(factors, key=_args_sortkey))
     if coeff is ONE:
-        return syms[0] if len(syms) == 1 else sp.Mul._from_args(syms, True)
-    if coeff.is_zero:
+        return sp.Mul._from_args(factors, True)  # two factors or more
+    if coeff.is_zero or len(factors) == 1:
         return None
-    return sp.Mul._from_args((coeff,) + syms, True)
+    return sp.Mul._from_args((coeff,) + factors, True)
 
 
 def _name(sym):
@@ -119,11 +124,13 @@ def _name(sym):
 
 
 def _terms(e):
-    """The terms of a sum of monomials (e itself if a monomial) as {symbols: term}; None
-    if e has a constant term or a term that is not a monomial."""
+    """The terms of a sum (e itself if not a sum) as {factors: term}; None if e has a
+    constant term or a term that is not a product as _product sees it."""
     out = {}
     for t in (e.args if e.is_Add else (e,)):
-        m = _monomial(t)
+        if t.is_Add:
+            return None
+        m = _product(t)
         if m is None:
             return None
         out[m[1]] = t
@@ -131,8 +138,9 @@ def _terms(e):
 
 
 def _sum_of_distinct(a, b):
-    """a + b for two sums of monomials without a like term in common, built as sympy's
-    Add.flatten builds it (terms in sympy's canonical order); None otherwise."""
+    """a + b for two sums of products (see _product) without a like term in common,
+    built as sympy's Add.flatten builds it (terms in sympy's canonical order); None
+    otherwise."""
     ta = _terms(a)
     if ta is None:
         return None
@@ -159,9 +167,11 @@ def mul(a, b):
         return b
     if b is ONE:
         return a
-    if a.is_Symbol and b.is_Symbol and a.name != b.name:  # the most common product
+    if a.is_Symbol and b.is_Symbol:  # the most common product
+        if a.name == b.name:
+            return sp.Pow(a, TWO)
         return sp.Mul._from_args((a, b) if a.name < b.name else (b, a), True)
-    fast = _monomial_product(a, b)
+    fast = _fast_product(a, b)
     return a * b if fast is None else fast
 
 
@@ -176,8 +186,8 @@ def plus(a, b):
 
 
 def total(terms):
-    """Sum of terms, left to right (sum(terms, 0)); three or more sums of distinct
-    monomials are sorted into one sum at once."""
+    """Sum of terms, left to right (sum(terms, 0)); three or more sums without a like
+    term in common are sorted into one sum at once."""
     items = [t for t in terms if t is not ZERO]
     if len(items) > 2:
         collected = {}

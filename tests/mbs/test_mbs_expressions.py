@@ -24,16 +24,26 @@ def monomials(draw):
 
 
 @st.composite
+def sums(draw):
+    return sp.Add(*draw(st.lists(monomials(), min_size=1, max_size=4)))
+
+
+@st.composite
 def expressions(draw):
-    """Numbers, monomials, sums of monomials, and now and then a power or a product
-    with a sum (the cases the shortcuts hand back to sympy)."""
-    terms = draw(st.lists(monomials(), min_size=1, max_size=4))
-    out = sp.Add(*terms)
+    """Numbers, monomials, sums of monomials, products with sums and sums of those, and
+    now and then a power (the cases the shortcuts hand back to sympy)."""
+    out = draw(sums())
     kind = draw(st.integers(0, 9))
     if kind == 0:
         out = out * draw(st.sampled_from(SYMS))
     elif kind == 1:
         out = draw(st.sampled_from(SYMS)) ** 2 + out
+    elif kind == 2:
+        out = draw(monomials()) * out
+    elif kind == 3:
+        out = out + draw(monomials()) * draw(sums())
+    elif kind == 4:
+        out = draw(sums()) * out * draw(st.sampled_from(SYMS))
     return out
 
 
@@ -43,7 +53,8 @@ def same(fast, slow):
 
 
 @settings(max_examples=600, deadline=None)
-@given(expressions(), expressions(), st.lists(monomials(), min_size=1, max_size=5))
+@given(expressions(), expressions(), st.lists(st.one_of(monomials(), expressions()),
+                                              min_size=1, max_size=5))
 def test_shortcuts_build_what_sympy_builds(a, b, more):
     same(mul(a, b), a * b)
     same(plus(a, b), a + b)
