@@ -12,7 +12,20 @@ branch-induced sparsity that :mod:`mbs.linalg` factorises without fill-in.
 """
 from __future__ import annotations
 
-from .expressions import ZERO, Recorder, add, cross, dot, matmul, matmul_t, matvec, minus, mul, scale, total
+from .expressions import (
+    ZERO,
+    Recorder,
+    add,
+    cross,
+    dot,
+    matmul,
+    matmul_t,
+    matvec,
+    minus,
+    mul,
+    scale,
+    total,
+)
 from .kinematics import JointFrames, body_in_node, joint_frames, node_id, unit
 from .tree import Tree, identifier
 

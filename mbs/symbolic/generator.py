@@ -2,8 +2,9 @@
 
 Each generated function is built from one algorithm module, a function of the tree and a
 fresh recorder: :mod:`~mbs.symbolic.crba` (mass matrix), :mod:`~mbs.symbolic.rnea`
-(nonlinear terms, inverse dynamics), :mod:`~mbs.symbolic.sensors` (points, links,
-constraints), all over :mod:`~mbs.symbolic.kinematics`; then written by
+(nonlinear terms, inverse dynamics), :mod:`~mbs.symbolic.sensors` (points) and
+:mod:`~mbs.symbolic.constraints` (links, constraints), all over
+:mod:`~mbs.symbolic.kinematics`; then written by
 :mod:`~mbs.symbolic.codegen` (Python) and :mod:`~mbs.symbolic.llvm_writer` (LLVM IR).
 """
 from __future__ import annotations
@@ -15,14 +16,13 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
-import sympy as sp
-
-from ..model import Model
 from ..manifest import MANIFEST, manifest_text
+from ..model import Model
 from .codegen import Function, emit
+from .constraints import constraint_rows, link_rows
 from .crba import mass_matrix_lower
-from .expressions import ZERO, dot, minus, mul, sub, total
-from .kinematics import coordinate_inputs, joint_position, recorder
+from .expressions import ZERO
+from .kinematics import coordinate_inputs, recorder
 from .llvm_writer import WRITER_VERSION, kernel_ir
 from .rnea import rnea
 from .sensors import point_kinematics
@@ -102,38 +102,16 @@ def sensors(tree: Tree, jacobian=True) -> Function:
     return fn
 
 
-def _point_pairs(tree, rec, names):
-    """Point kinematics (with Jacobian) of the given points, by name."""
-    if not names:
-        return []
-    pts = {p["name"]: p for p in point_kinematics(tree, rec, coordinate_inputs(tree, rec))}
-    return [pts[n] for n in names]
-
-
-def _jv(pt, nq):
-    return [[pt["J"].get(c, [ZERO] * 6)[r] for c in range(nq)] for r in range(3)]
-
-
 def link_kinematics(tree: Tree) -> Function:
     rec = recorder(tree)
     fn = Function("link_kinematics", ["q", "qd", "params", "Z", "Zd", "JZ"],
                   "Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2).", rec)
     fn.zero.append("JZ")
-    links = tree.model.links
-    pts = _point_pairs(tree, rec, [n for l in links for n in (l.point1, l.point2)])
-    for k, link in enumerate(links):
-        p1, p2 = pts[2 * k], pts[2 * k + 1]
-        ln = identifier(link.name)
-        dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{ln}")
-        dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{ln}")
-        Z = rec(sp.sqrt(dot(dx, dx)), f"Z_{ln}")
-        inv = rec(1 / Z, f"IZ_{ln}")
-        u = rec.vec([x * inv for x in dx], f"U_{ln}")
+    for k, (ln, Z, zd, jz) in enumerate(link_rows(tree, rec)):
         fn.store(f"Z[{k}]", Z)
-        fn.store(f"Zd[{k}]", rec(dot(u, dv), f"Zd_{ln}"))
-        J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
-        for c in range(tree.nq):
-            e = rec(total(mul(u[r], minus(J2[r][c], J1[r][c])) for r in range(3)), f"JZ_{ln}_{c}")
+        fn.store(f"Zd[{k}]", rec(zd, f"Zd_{ln}"))
+        for c, expr in enumerate(jz):
+            e = rec(expr, f"JZ_{ln}_{c}")
             if e != ZERO:
                 fn.store(f"JZ[{k}, {c}]", e)
     return fn
@@ -147,32 +125,8 @@ def constraints(tree: Tree) -> Function:
     # coupling: h = q_joint - ratio q_master - offset (mbs.model.Constraint); not in the
     # docstring, so that models without couplings keep their generated text
     fn.zero.append("Jh")
-    cons = tree.model.constraints
-    pts = iter(_point_pairs(tree, rec, [n for c in cons for n in c.points]))
-    column = {node.name: node.index for node in tree.nodes}
     row = 0
-    for c, cpar in zip(cons, tree.constraint_params):
-        cn = identifier(c.name)
-        if c.kind == "coupling":
-            i, m = column[c.joint], column[c.master]
-            ratio, offset = cpar
-            jrow = [ZERO] * tree.nq
-            jrow[i], jrow[m] = sp.Integer(1), -ratio
-            rows = [(joint_position(tree, rec, i) - ratio * joint_position(tree, rec, m) - offset, jrow, ZERO)]
-        elif c.kind == "distance":
-            p1, p2 = next(pts), next(pts)
-            dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{cn}")
-            dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{cn}")
-            da = sub(p2["JdQd"][:3], p1["JdQd"][:3])
-            L = cpar[0]
-            J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
-            jrow = [total(mul(dx[r], minus(J2[r][c], J1[r][c])) for r in range(3))
-                    for c in range(tree.nq)]
-            rows = [((dot(dx, dx) - L * L) / 2, jrow, dot(dv, dv) + dot(dx, da))]
-        else:
-            p1 = next(pts)
-            Jv = _jv(p1, tree.nq)
-            rows = [(p1["P"][a] - cpar[a], Jv[a], p1["JdQd"][a]) for a in range(3)]
+    for rows in constraint_rows(tree, rec):
         for h, jrow, jd in rows:
             fn.store(f"h[{row}]", rec(h, f"h_{row}"))
             fn.store(f"jdqd[{row}]", rec(jd, f"jdqd_{row}"))

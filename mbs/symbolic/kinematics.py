@@ -22,7 +22,17 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .expressions import ZERO, Recorder, add, cross, matmul, matmul_t, matvec, mat_t_vec, scale
+from .expressions import (
+    ZERO,
+    Recorder,
+    add,
+    cross,
+    mat_t_vec,
+    matmul,
+    matmul_t,
+    matvec,
+    scale,
+)
 from .tree import BodyAttach, Tree, identifier, rot, smat
 
 
