@@ -1,40 +1,43 @@
-"""Model -> generated Python package of numba functions + metadata.json."""
+"""Model -> generated package: Python source, LLVM kernels and metadata.json.
+
+Each generated function is built from one algorithm module, a function of the tree and a
+fresh recorder: :mod:`~mbs.symbolic.crba` (mass matrix), :mod:`~mbs.symbolic.rnea`
+(nonlinear terms, inverse dynamics), :mod:`~mbs.symbolic.sensors` (points) and
+:mod:`~mbs.symbolic.constraints` (links, constraints), all over
+:mod:`~mbs.symbolic.kinematics`; then written by
+:mod:`~mbs.symbolic.codegen` (Python) and :mod:`~mbs.symbolic.llvm_writer` (LLVM IR).
+"""
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
-import sympy as sp
-
-from ..model import Model
 from ..manifest import MANIFEST, manifest_text
+from ..model import Model
 from .codegen import Function, emit
-from .dynamics import Builder
-from .expressions import ZERO, Recorder, dot, sub
+from .constraints import constraint_rows, link_rows
+from .crba import mass_matrix_lower
+from .expressions import ZERO
+from .kinematics import coordinate_inputs, recorder
 from .llvm_writer import WRITER_VERSION, kernel_ir
+from .rnea import rnea
+from .sensors import point_kinematics
 from .tree import Tree, identifier
 
 FORMAT_VERSION = 1
 XYZ = "xyz"
 
 
-def _builder(tree):
-    rec = Recorder()
-    return Builder(tree, rec), rec
-
-
-def _velocity_inputs(b, tree, array="qd"):
-    return [b.array_input(array, i, f"{array}_{b.nid(i)}") for i in range(tree.nq)]
-
-
 def mass_matrix(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("mass_matrix", ["q", "params", "M"],
                   "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
     fn.zero.append("M")
-    for (i, j), expr in b.crba().items():
+    for (i, j), expr in mass_matrix_lower(tree, rec).items():
         sym = rec(expr, f"M_{i}_{j}")
         if sym != ZERO:
             fn.store(f"M[{i}, {j}]", sym)
@@ -43,20 +46,20 @@ def mass_matrix(tree: Tree) -> Function:
 
 
 def nonlinear_terms(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("nonlinear_terms", ["q", "qd", "frc", "trq", "params", "c"],
                   "Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.\n\n"
                   "    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.", rec)
-    for i, expr in enumerate(b.rnea(_velocity_inputs(b, tree), None)):
+    for i, expr in enumerate(rnea(tree, rec, coordinate_inputs(tree, rec), None)):
         fn.store(f"c[{i}]", rec(expr, f"c_{i}"))
     return fn
 
 
 def inverse_dynamics(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("inverse_dynamics", ["q", "qd", "qdd", "frc", "trq", "params", "Q"],
                   "Inverse dynamics Q = M(q) qdd + c(q, qd, frc, trq, g), recursive Newton-Euler.", rec)
-    Q = b.rnea(_velocity_inputs(b, tree), _velocity_inputs(b, tree, "qdd"))
+    Q = rnea(tree, rec, coordinate_inputs(tree, rec), coordinate_inputs(tree, rec, "qdd"))
     for i, expr in enumerate(Q):
         fn.store(f"Q[{i}]", rec(expr, f"Q_{i}"))
     return fn
@@ -69,7 +72,7 @@ def _store_vec(fn, target, vec):
 
 
 def sensors(tree: Tree, jacobian=True) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     if jacobian:
         fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
                       "Kinematics of every named point, inertial frame.\n\n"
@@ -81,7 +84,8 @@ def sensors(tree: Tree, jacobian=True) -> Function:
         fn = Function("point_kinematics", ["q", "qd", "params", "P", "R", "V", "OM"],
                       "Position, orientation, velocity and angular velocity of every named point\n"
                       "    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.", rec)
-    pts = b.point_kinematics(_velocity_inputs(b, tree), jacobian=jacobian, accelerations=jacobian)
+    pts = point_kinematics(tree, rec, coordinate_inputs(tree, rec), jacobian=jacobian,
+                           accelerations=jacobian)
     for k, pt in enumerate(pts):
         _store_vec(fn, f"P[{k}, ", pt["P"])
         _store_vec(fn, f"V[{k}, ", pt["V"])
@@ -98,77 +102,31 @@ def sensors(tree: Tree, jacobian=True) -> Function:
     return fn
 
 
-def _point_pairs(b, tree, names):
-    """Point kinematics (with Jacobian) of the given points, by name."""
-    if not names:
-        return []
-    pts = {p["name"]: p for p in b.point_kinematics(_velocity_inputs(b, tree))}
-    return [pts[n] for n in names]
-
-
-def _jv(pt, nq):
-    return [[pt["J"].get(c, [ZERO] * 6)[r] for c in range(nq)] for r in range(3)]
-
-
 def link_kinematics(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("link_kinematics", ["q", "qd", "params", "Z", "Zd", "JZ"],
                   "Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2).", rec)
     fn.zero.append("JZ")
-    links = tree.model.links
-    pts = _point_pairs(b, tree, [n for l in links for n in (l.point1, l.point2)])
-    for k, link in enumerate(links):
-        p1, p2 = pts[2 * k], pts[2 * k + 1]
-        ln = identifier(link.name)
-        dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{ln}")
-        dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{ln}")
-        Z = rec(sp.sqrt(dot(dx, dx)), f"Z_{ln}")
-        inv = rec(1 / Z, f"IZ_{ln}")
-        u = rec.vec([x * inv for x in dx], f"U_{ln}")
+    for k, (ln, Z, zd, jz) in enumerate(link_rows(tree, rec)):
         fn.store(f"Z[{k}]", Z)
-        fn.store(f"Zd[{k}]", rec(dot(u, dv), f"Zd_{ln}"))
-        J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
-        for c in range(tree.nq):
-            e = rec(sum((u[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO), f"JZ_{ln}_{c}")
+        fn.store(f"Zd[{k}]", rec(zd, f"Zd_{ln}"))
+        for c, expr in enumerate(jz):
+            e = rec(expr, f"JZ_{ln}_{c}")
             if e != ZERO:
                 fn.store(f"JZ[{k}, {c}]", e)
     return fn
 
 
 def constraints(tree: Tree) -> Function:
-    b, rec = _builder(tree)
+    rec = recorder(tree)
     fn = Function("constraints", ["q", "qd", "params", "h", "Jh", "jdqd"],
                   "Constraint residuals h(q), Jacobian Jh (nh, nq) and Jdot*qd (nh).\n\n"
                   "    distance: h = (|P2 - P1|^2 - length^2) / 2; fixed: h = P1 - position.", rec)
     # coupling: h = q_joint - ratio q_master - offset (mbs.model.Constraint); not in the
     # docstring, so that models without couplings keep their generated text
     fn.zero.append("Jh")
-    cons = tree.model.constraints
-    pts = iter(_point_pairs(b, tree, [n for c in cons for n in c.points]))
-    column = {node.name: node.index for node in tree.nodes}
     row = 0
-    for c, cpar in zip(cons, tree.constraint_params):
-        cn = identifier(c.name)
-        if c.kind == "coupling":
-            i, m = column[c.joint], column[c.master]
-            ratio, offset = cpar
-            jrow = [ZERO] * tree.nq
-            jrow[i], jrow[m] = sp.Integer(1), -ratio
-            rows = [(b.q(i) - ratio * b.q(m) - offset, jrow, ZERO)]
-        elif c.kind == "distance":
-            p1, p2 = next(pts), next(pts)
-            dx = rec.vec(sub(p2["P"], p1["P"]), f"DX_{cn}")
-            dv = rec.vec(sub(p2["V"], p1["V"]), f"DV_{cn}")
-            da = sub(p2["JdQd"][:3], p1["JdQd"][:3])
-            L = cpar[0]
-            J1, J2 = _jv(p1, tree.nq), _jv(p2, tree.nq)
-            jrow = [sum((dx[r] * (J2[r][c] - J1[r][c]) for r in range(3)), ZERO)
-                    for c in range(tree.nq)]
-            rows = [((dot(dx, dx) - L * L) / 2, jrow, dot(dv, dv) + dot(dx, da))]
-        else:
-            p1 = next(pts)
-            Jv = _jv(p1, tree.nq)
-            rows = [(p1["P"][a] - cpar[a], Jv[a], p1["JdQd"][a]) for a in range(3)]
+    for rows in constraint_rows(tree, rec):
         for h, jrow, jd in rows:
             fn.store(f"h[{row}]", rec(h, f"h_{row}"))
             fn.store(f"jdqd[{row}]", rec(jd, f"jdqd_{row}"))
@@ -294,8 +252,28 @@ def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
     return text
 
 
+@contextmanager
+def _cyclic_gc_paused():
+    """Generation makes and drops millions of small objects (sympy expressions, parse
+    trees), all freed by reference counting; the cyclic collector's passes over the
+    growing heap cost about 40 % of the time (measured on a 100-body chain, same peak
+    memory without them). Paused here, restored after."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def generate(model: Model, out_dir, only=None, verbose=False) -> dict:
     """Write the package for `model` into out_dir; return {file name: text}."""
+    with _cyclic_gc_paused():
+        return _generate(model, out_dir, verbose)
+
+
+def _generate(model: Model, out_dir, verbose) -> dict:
     t0 = time.perf_counter()
     tree = Tree(model)
     shapes = array_shapes(tree)
