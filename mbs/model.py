@@ -577,6 +577,11 @@ def _check_fields(obj, fields, where, source):
             raise ModelError(f"{source}: malformed model description: {where}.{key} must be {_EXPECTED[kind]}, got {obj[key]!r}")
 
 
+#: the point and joint fields a constraint kind does not use (they must be null)
+_UNUSED_BY_KIND = {"distance": ("joint", "master"), "fixed": ("point2", "joint", "master"),
+                   "coupling": ("point1", "point2")}
+
+
 def check_description_types(d, source="model description"):
     """Raise ModelError naming the first field of `d` (a Model.to_dict() form, e.g. read
     from JSON) whose JSON type is wrong: "bodies[2] ('thigh').mass must be a number"."""
@@ -586,6 +591,13 @@ def check_description_types(d, source="model description"):
         for i, item in enumerate(d.get(group, [])):
             label = f"{group}[{i}]" + _quoted_name(item)
             _check_fields(item, _schema(cls), label, source)
+            if group == "constraints":
+                unused = _UNUSED_BY_KIND.get(item.get("kind"), ())
+                extra = [k for k in unused if item.get(k) is not None]
+                if extra:
+                    raise ModelError(f"{source}: malformed model description: {label}.{extra[0]}: "
+                                     f"a {item['kind']} constraint takes no {extra[0]} "
+                                     f"(got {item[extra[0]]!r})")
             for k, joint in enumerate(item.get("joints", []) if group == "bodies" else []):
                 _check_fields(joint, _schema(Joint), f"{label}.joints[{k}]" + _quoted_name(joint),
                               source)
