@@ -276,11 +276,15 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
+    if args.dt is not None:
+        problem = walk_time_error(args.dt, args.t_end)
+        if problem:
+            ap.error(problem)
     if not table52:
         only = [f"--{n.replace('_', '-')}" for n in ("model", "start", "initial_speed", "hold", "dt")
                 if getattr(args, n) is not None]
         if only:
-            ap.error(f"{', '.join(only)} apply to --gait table5.2 only (a gait file fixes its walk)")
+            ap.error(f"{', '.join(only)}: only with --gait table5.2 (a gait file fixes its walk)")
         from dataclasses import replace
         from coman_model.optimize.evaluate import build_walk
         from coman_model.optimize.gaitfile import SHIPPED, load_gait

@@ -165,7 +165,10 @@ CHILD = textwrap.dedent("""
         hooks, save_every = Hooks(joint_forces=slow_forces), 1
     else:
         hooks, save_every = sm.hooks(sm.user(K=1.0)), 100
-    simulate(MbsData(eq), hooks, t_end=0.01, dt=1e-3)  # compiles or loads the loop
+    # compiles or loads everything the run below uses (same options, recorded to disk), so
+    # the signal cannot land inside a numba compile, which would swallow it
+    simulate(MbsData(eq), hooks, t_end=0.01, dt=1e-3, save_every=save_every,
+             out={out!r} + "_warmup", chunk_steps=20000)
     print("ready", flush=True)
     simulate(data, hooks, t_end=1e4, dt=1e-3, save_every=save_every, out={out!r},
              chunk_steps=20000)
