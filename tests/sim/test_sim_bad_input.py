@@ -166,7 +166,8 @@ CHILD = textwrap.dedent("""
     else:
         hooks, save_every = sm.hooks(sm.user(K=1.0)), 100
     # compiles or loads everything the run below uses (same options, recorded to disk), so
-    # the signal cannot land inside a numba compile, which would swallow it
+    # the signal lands in the run (under load the run's first compile could still be going
+    # when the signal came, and the child then ran on past the test's timeout)
     simulate(MbsData(eq), hooks, t_end=0.01, dt=1e-3, save_every=save_every,
              out={out!r} + "_warmup", chunk_steps=20000)
     print("ready", flush=True)
