@@ -185,8 +185,13 @@ def test_signal_during_a_run_keeps_the_record(load, model_dir, tmp_path, sig, py
     out = tmp_path / "run"
     script = CHILD.format(here=str(HERE), root=str(HERE.parents[1]), models=str(model_dir),
                           python=python, out=str(out))
+    # the child gets SIGINT's default disposition: were it ignored in the test process, the
+    # child would inherit that across exec and Python would install no KeyboardInterrupt
+    # handler (the full suite once hung here; the message below tells if this was why)
+    inherited = signal.getsignal(signal.SIGINT)
     child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
+                             stderr=subprocess.PIPE, text=True,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert child.stdout.readline() == "ready\n", child.stderr.read()  # after the warm-up run
     deadline = time.time() + 240
     while not (out / "meta.json").exists():  # written before the first step
@@ -196,7 +201,12 @@ def test_signal_during_a_run_keeps_the_record(load, model_dir, tmp_path, sig, py
     assert strict_load(out / "meta.json")["stop_reason"] == RUNNING
     time.sleep(1.5)
     child.send_signal(sig)
-    _, err = child.communicate(timeout=120)
+    try:
+        _, err = child.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        raise AssertionError(f"the child ignored {signal.Signals(sig).name} (test process "
+                             f"SIGINT disposition: {inherited})") from None
     assert child.returncode != 0
     name = signal.Signals(sig).name
     assert f"interrupted ({name})" in err and "rows recorded up to" in err
