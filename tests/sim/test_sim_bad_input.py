@@ -187,7 +187,7 @@ def test_signal_during_a_run_keeps_the_record(load, model_dir, tmp_path, sig, py
                           python=python, out=str(out))
     # the child gets SIGINT's default disposition: were it ignored in the test process, the
     # child would inherit that across exec and Python would install no KeyboardInterrupt
-    # handler (the full suite once hung here; the message below tells if this was why)
+    # handler (the full suite hung here so: its children had SIGINT in their ignored mask)
     inherited = signal.getsignal(signal.SIGINT)
     child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True,
