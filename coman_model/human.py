@@ -298,6 +298,8 @@ def walk_human(reflex=None, config=None, seed=0, noise=False, speed=INITIAL_SPEE
 # ---- the bridge from the human to the CoMan (issue: what the human teaches) ----------------
 #: dynamic scaling ratios of the report (s.6.1): leg length 0.427, mass 0.354
 LAMBDA_L, LAMBDA_M = 0.427, 0.354
+#: GH2010's 1.3 m/s start dynamically scaled to the CoMan: 1.3 sqrt(0.427) = 0.85 m/s
+SCALED_SPEED = INITIAL_SPEED * math.sqrt(LAMBDA_L)
 
 
 def scaled_segments(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
@@ -317,26 +319,22 @@ def scaled_segments(lambda_L=LAMBDA_L, lambda_M=LAMBDA_M):
     return out
 
 
-def coman_segments():
-    """The CoMan GroundWalker's segments on the human's topology: thigh (HipMot,
-    ThighUpLeg, ThighLowLeg), shank (LowLeg, Footmot: the ankle's lateral motor housing,
-    held to the shank by the GroundWalker's locked AnkLat joint), foot (Foot: the only
-    body turned by AnkSag) composites about their
-    joints in the zero pose, and the HAT = everything above the hips (a point on the
-    hip axis; its CoM from the model). Lengths are the CoMan's joint spacings (thigh
-    0.2258 m, shank 0.201 m); the foot keeps Geyer's proportions scaled by the CoMan's
-    leg length (its own, larger foot is the next bridge step)."""
+#: the CoMan GroundWalker's right-leg bodies, by the joint that turns them: the thigh
+#: (HipSag), the shank (KneeSag; with RFootmot, the ankle's lateral motor housing, held to
+#: the shank by the GroundWalker's locked AnkLat joint) and the foot (AnkSag: RFoot alone)
+COMAN_LEG_GROUPS = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"),
+                        shank=("RLowLeg", "RFootmot"), foot=("RFoot",))
+
+
+def _coman_composites():
+    """(zero-pose body origins, {part: (mass [kg], CoM [m], pitch inertia about the CoM
+    [kg m^2])}) of the CoMan GroundWalker's description: the three right-leg groups of
+    COMAN_LEG_GROUPS and "hat", everything above the hips."""
     from .variants import coman_groundwalker
     from .description import zero_pose_frames
     m = coman_groundwalker()
     origin, rot = zero_pose_frames(m)
     bodies = {b.name: b for b in m.bodies}
-    groups = dict(thigh=("RHipMot", "RThighUpLeg", "RThighLowLeg"),
-                  shank=("RLowLeg", "RFootmot"), foot=("RFoot",))
-    leg_bodies = {n for g in groups.values() for n in g} | {
-        n.replace("R", "L", 1) for g in groups.values() for n in g}
-    joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
-                   foot=origin["RFoot"][2])
 
     def composite(names):
         ms = np.array([bodies[n].mass for n in names])
@@ -346,21 +344,38 @@ def coman_segments():
         iyy = sum(bodies[n].mass * ((c[0] - com[0]) ** 2 + (c[2] - com[2]) ** 2)
                   + (rot[n] @ bodies[n].inertia @ rot[n].T)[1, 1] for n, c in zip(names, cs))
         return mass, com, iyy
+    leg = {n for g in COMAN_LEG_GROUPS.values() for n in g}
+    leg |= {n.replace("R", "L", 1) for n in leg}
+    parts = {k: composite(names) for k, names in COMAN_LEG_GROUPS.items()}
+    parts["hat"] = composite([b.name for b in m.bodies if b.name not in leg])
+    return origin, parts
+
+
+def coman_segments():
+    """The CoMan GroundWalker's segments on the human's topology: the thigh, shank and
+    foot composites of COMAN_LEG_GROUPS about their joints in the zero pose, and the HAT
+    = everything above the hips (a point on the hip axis; its CoM from the model).
+    Lengths are the CoMan's joint spacings (thigh 0.2258 m, shank 0.201 m); the foot
+    keeps Geyer's proportions scaled by the CoMan's leg length (its own, larger foot is
+    the next bridge step)."""
+    origin, parts = _coman_composites()
+    joint_z = dict(thigh=origin["RHipMot"][2], shank=origin["RLowLeg"][2],
+                   foot=origin["RFoot"][2])
     out = {}
     thigh_len = joint_z["thigh"] - joint_z["shank"]
     shank_len = joint_z["shank"] - joint_z["foot"]
     for key, length in (("thigh", thigh_len), ("shank", shank_len)):
-        mass, com, iyy = composite(groups[key])
+        mass, com, iyy = parts[key]
         lower = joint_z[key] - length
         out[key] = dict(length=length, mass=mass, com_from_lower=com[2] - lower, inertia=iyy)
-    mass, com, iyy = composite(groups["foot"])
+    mass, com, iyy = parts["foot"]
     s = (thigh_len + shank_len)  # the CoMan's leg length, Geyer's foot scaled by it
     out["foot"] = dict(length=FOOT["length"] * s, ball_to_com=FOOT["ball_to_com"] * s,
                        ball_to_ankle=FOOT["ball_to_ankle"] * s, mass=mass, inertia=iyy)
-    upper = [b.name for b in m.bodies if b.name not in leg_bodies]
-    mass, com, iyy = composite(upper)
-    # the HAT's CoM height above the hip axis (its 1.6 cm horizontal offset, the report's
-    # 3.77 deg virtual-trunk correction, belongs to the CoMan step of the bridge)
+    mass, com, iyy = parts["hat"]
+    # the HAT's CoM height above the hip axis (its small horizontal offset,
+    # upper_body_com_offset, and the report's 3.77 deg virtual-trunk correction belong to
+    # the CoMan step of the bridge, coman_morph_params)
     out["hat"] = dict(length=HAT["length"] * s, mass=mass,
                       com_from_hip=float(com[2] - origin["RHipMot"][2]), inertia=iyy)
     return out
@@ -488,7 +503,7 @@ def scaled_walk(toward_coman=None, reflex=None, seed=0, noise=False, scale_time=
     cfg = bridge_config(scale_time, segments=seg, **(config_changes or {}))
     eq = mbs.load("human_walker")
     data, hooks, meta = walk_human(reflex=reflex, config=cfg, seed=seed, noise=noise,
-                                   speed=INITIAL_SPEED * math.sqrt(LAMBDA_L),
+                                   speed=SCALED_SPEED,
                                    ground_overrides=froude_ground(), model=eq,
                                    fall_z=FALL_Z * LAMBDA_L, params=model_params(eq, seg),
                                    dt=SCALED_DT, foot=seg["foot"])
@@ -503,8 +518,6 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
     controller's time constants are scaled (B1a: no, B1b: yes); coman_parts: for B2,
     which segments are the CoMan's (SEGMENTS, all by default; the others stay the
     scaled human's)."""
-    import mbs
-    from . import walking
     if step not in BRIDGE_STEPS:
         raise ValueError(f"unknown bridge step {step!r} (have {sorted(BRIDGE_STEPS)})")
     reflex = walk_params() if reflex is None else reflex
@@ -517,21 +530,9 @@ def bridge_walk(step, reflex=None, seed=0, noise=False, scale_time=False, coman_
                                             scale_time)
         meta["bridge"].update(step=step, coman_parts=list(parts))
         return data, hooks, meta, dt
-    speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
-    gnd = froude_ground()
-    dt = 2.5e-4
-    eq = mbs.load("coman_groundwalker")
-    gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq))
-    cfg = coman_gh2010_config(scale_time, noise_amp=0.05 if noise else 0.0)
-    limits = plant_soft_limits(cfg) if step == "B3" else []
-    if step == "B3":   # GH2010's limits in the mechanics, like B0-B2
-        cfg = without_controller_limits(cfg)
-    data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
-                                     start="gh2010", initial_speed=speed, config=cfg,
-                                     ground_kind="geyer80", ground_overrides=gnd,
-                                     actuation="ideal" if step == "B3" else "sea")
-    from . import plant
-    plant.set_soft_limits(hooks.user, eq, limits)
+    data, hooks, meta, dt = coman_walk(None, reflex, seed, noise,
+                                       actuation="ideal" if step == "B3" else "sea",
+                                       scale_time=scale_time)
     meta["bridge"] = dict(step=step, scale_time=scale_time)
     return data, hooks, meta, dt
 
@@ -587,21 +588,16 @@ def coman_morph_params(eq, morph):
 def upper_body_com_offset():
     """(mass [kg], horizontal offset [m] of the CoM from the hip axis, + forward) of the
     CoMan GroundWalker above its hips (zero pose, description values)."""
-    from .variants import coman_groundwalker
-    from .description import zero_pose_frames
-    m = coman_groundwalker()
-    origin, rot = zero_pose_frames(m)
-    leg = ("HipMot", "ThighUpLeg", "ThighLowLeg", "LowLeg", "Footmot", "Foot")
-    upper = [b for b in m.bodies if b.name[1:] not in leg]
-    mass = sum(b.mass for b in upper)
-    com = sum(b.mass * (origin[b.name] + rot[b.name] @ b.com) for b in upper) / mass
-    return mass, float(com[0] - origin["RHipMot"][0])
+    origin, parts = _coman_composites()
+    mass, com, _ = parts["hat"]
+    return float(mass), float(com[0] - origin["RHipMot"][0])
 
 
 def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
                tau_max=math.inf, start_blend=0.0, push=None, soft_limits=None,
-               sea_stiffness_scale=1.0, sea_ideal_share=0.0, soft_controller_share=None):
+               sea_stiffness_scale=1.0, sea_ideal_share=0.0, soft_controller_share=None,
+               scale_time=True):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -621,7 +617,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     references (0: the robot's SEAs; walking.walk); soft_controller_share: share w of the
     soft-limit stiffness in the controller (filtered), the rest (1 - w) in the plant;
     overrides soft_limits. The last three are homotopies from Geyer's ideal actuators to
-    the robot's."""
+    the robot's. scale_time: the controller's time constants scaled (the bridge's
+    finding, :func:`coman_gh2010_config`)."""
     import mbs
     from . import plant, walking
     morph = dict(morph or {})
@@ -632,7 +629,7 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq, p))
     changes = dict(theta_offset=float(morph.get("trunk", 1.0)) * COMAN_THETA_OFFSET,
                    noise_amp=0.05 if noise else 0.0, **(config_changes or {}))
-    cfg = coman_gh2010_config(True, **changes)
+    cfg = coman_gh2010_config(scale_time, **changes)
     if soft_limits is None:
         soft_limits = "plant" if actuation == "ideal" else "controller"
     if soft_limits not in ("plant", "controller"):
@@ -644,8 +641,6 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     limits = [row[:5] + (row[5] * (1.0 - w),) + row[6:] for row in plant_soft_limits(cfg)]
     limits = limits if w < 1.0 else []
     cfg = without_controller_limits(cfg) if w == 0.0 else cfg.replace(soft_c_80kg=cfg.soft_c_80kg * w)
-    if start == "gh2010" and initial_speed is None:
-        initial_speed = INITIAL_SPEED * math.sqrt(LAMBDA_L)
     data, hooks, meta = walking.walk(model=eq, reflex=reflex, seed=seed, noise=noise,
                                      start=start, initial_speed=initial_speed, config=cfg,
                                      ground_kind="geyer80", ground_overrides=gnd,

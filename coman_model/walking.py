@@ -178,7 +178,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
     controller.load_reflex_params(path); seed: noise seed (int); noise: stimulation
-    noise on/off; start: 'home' | 'step' | 'hang' | 'gh2010'; initial_speed: forward base speed [m/s]
+    noise on/off; start: 'home' | 'step' | 'hang' | 'gh2010' | 'blend'; initial_speed: forward base speed [m/s]
     (None: 0 for 'home', TARGET_SPEED for 'step'); hold: start-up position hold [s];
     config: a controller.ControllerConfig (default: the CoMan's); fall_z: stop height [m];
     start 'gh2010': Geyer & Herr's mid-stride state (coman_model.human.initial_state:
@@ -239,16 +239,14 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
         q0, qd0 = step_posture(eq, step_angle=step_angle, speed=v0, sink=2 * sink)
     elif start == "gh2010":
         from . import human
-        v0 = (human.INITIAL_SPEED * human.LAMBDA_L ** 0.5 if initial_speed is None
-              else float(initial_speed))
+        v0 = human.SCALED_SPEED if initial_speed is None else float(initial_speed)
         q0, qd0 = human.initial_state(eq, speed=v0, sink=2 * sink, params=model_params)
     else:
         from . import human
         c = float(start_blend)
         if not 0.0 <= c <= 1.0:
             raise ValueError(f"start_blend must be in [0, 1], got {start_blend}")
-        qg, qdg = human.initial_state(eq, speed=human.INITIAL_SPEED * human.LAMBDA_L ** 0.5,
-                                      params=model_params)
+        qg, qdg = human.initial_state(eq, speed=human.SCALED_SPEED, params=model_params)
         qh = eq.q0.copy()
         qdh = np.zeros(eq.nq)
         qdh[eq.joint_index("FB_T1")] = 0.0 if initial_speed is None else float(initial_speed)

@@ -96,24 +96,20 @@ def main(argv=None):
         return ship(args)
     if not args.out:
         build_parser().error("--out DIR is required")
-    from coman_model.optimize.continuation import SCHEDULES, final_gait, run_continuation
+    from dataclasses import replace
+    from coman_model.optimize.continuation import (SCHEDULES, final_gait, ramp_schedule,
+                                                   run_continuation)
     from coman_model.optimize.gaitfile import save_gait
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.space import get_space
     from controller import ParameterError
-    from dataclasses import replace
-    from coman_model.optimize.continuation import STATE, ramp_schedule
-    from coman_model.optimize.evaluate import WalkSettings
-    x0 = None
+    from_reflex = None
     if args.from_:
         try:
-            prev = json.loads((Path(args.from_) / STATE).read_text())
-            last = prev["done"][-1]
-        except (OSError, ValueError, KeyError, IndexError) as exc:
+            from_reflex, base, _ = final_gait(args.from_)
+        except (OSError, ValueError, KeyError) as exc:
             print(f"error: --from {args.from_}: no finished stage ({exc})", file=sys.stderr)
             return 2
-        base = replace(WalkSettings(**prev["base"]), **last["settings"])
-        x0 = last["x"]
     else:
         make_schedule, make_base = SCHEDULES[args.homotopy]
         base = make_base(args.t_end)
@@ -134,8 +130,8 @@ def main(argv=None):
         schedule = make_schedule(args.steps)
     space = get_space(base.space)
     try:
-        if x0 is not None:
-            x0 = space.vector(dict(zip(space.names, x0)))
+        if from_reflex is not None:
+            x0 = space.vector(from_reflex)
         elif args.init:
             x0 = space.load(args.init)
         else:

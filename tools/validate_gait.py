@@ -113,7 +113,6 @@ def main(argv=None):
         doc = json.loads(Path(args.params).read_text())
     except (OSError, json.JSONDecodeError):
         pass  # space.load reports it
-    opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
     if isinstance(doc, dict) and {"reflex", "settings"} <= set(doc):   # a gait file
         from dataclasses import replace
         from coman_model.optimize.gaitfile import load_gait
@@ -126,17 +125,17 @@ def main(argv=None):
             return 2
         base = replace(gsettings, t_end=args.t_end, push=None, noise=True)
         x = get_space(base.space).vector(reflex)
-        opt_settings = None
-    try:
-        if opt_settings is not None:   # a parameter file: the walk from its provenance
+    else:   # a parameter file: the walk from its provenance
+        opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
+        try:
             config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
             base = WalkSettings(t_end=args.t_end, fitness="paced", config=config,
                                 start=args.start or opt_settings.get("start", "home"),
                                 space=opt_settings.get("space", "reflex"))
             x = get_space(base.space).load(args.params)
-    except (ParameterError, ValueError) as exc:
-        print(f"error: {args.params}: {exc}", file=sys.stderr)
-        return 2
+        except (ParameterError, ValueError) as exc:
+            print(f"error: {args.params}: {exc}", file=sys.stderr)
+            return 2
     tasks, groups = [], []
     seeds = [SEED0 + k for k in range(args.seeds)]
     groups.append(("noise seeds", 0.0, len(tasks), len(seeds)))

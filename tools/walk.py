@@ -276,10 +276,10 @@ def main(argv=None):
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --params {args.params}: {exc}", file=sys.stderr)
             return 2
-    if args.dt is not None:
-        problem = walk_time_error(args.dt, args.t_end)
-        if problem:
-            ap.error(problem)
+    dt_arg = 5e-4 if args.dt is None else args.dt
+    problem = walk_time_error(dt_arg, args.t_end)
+    if problem:
+        ap.error(problem)
     if not table52:
         only = [f"--{n.replace('_', '-')}" for n in ("model", "start", "initial_speed", "hold", "dt")
                 if getattr(args, n) is not None]
@@ -287,24 +287,18 @@ def main(argv=None):
             ap.error(f"{', '.join(only)}: only with --gait table5.2 (a gait file fixes its walk)")
         from dataclasses import replace
         from coman_model.optimize.evaluate import build_walk
-        from coman_model.optimize.gaitfile import SHIPPED, load_gait
+        from coman_model.optimize.gaitfile import SHIPPED, load_gait, rules_of
         path = SHIPPED if gait == "shipped" else Path(gait)
         try:
             gait_reflex, settings, _ = load_gait(path)
-            if reflex is not None:
-                reflex = controller.validate_reflex_params(reflex, controller.params.detect_rules(reflex))
-                if controller.params.detect_rules(reflex) != controller.params.detect_rules(gait_reflex):
-                    raise controller.ParameterError(
-                        f"--params {args.params} is for other rules than the gait {path}")
+            if reflex is not None and controller.params.detect_rules(reflex) != rules_of(settings):
+                raise controller.ParameterError(
+                    f"--params {args.params} is for other rules than the gait {path}")
         except (OSError, controller.ParameterError) as exc:
             print(f"error: --gait {exc}", file=sys.stderr)
             return 2
         reflex = gait_reflex if reflex is None else reflex
         settings = replace(settings, noise=not args.no_noise)
-    dt_arg = 5e-4 if args.dt is None else args.dt
-    problem = walk_time_error(dt_arg, args.t_end)
-    if problem:
-        ap.error(problem)
     out = Path(args.out)
     wall = time.perf_counter()
     if table52:

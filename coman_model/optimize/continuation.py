@@ -19,6 +19,7 @@ the stage in progress resumes from its own checkpoint.
 """
 from __future__ import annotations
 
+import copy
 import json
 import zlib
 from dataclasses import dataclass, field, replace
@@ -27,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluate import WalkSettings, run_task
-from .run import RUN_SUMMARY, Optimization, atomic_write, make_optimizer
+from .run import Optimization, atomic_write, make_optimizer, run_summary
 from .space import get_space
 
 STATE = "continuation.json"
@@ -119,7 +120,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
         state["evaluations"] += len(seeds)
         how = "predictor"
         best_x, best_f = x, worst
-        runs = [{k: r.get(k) for k in RUN_SUMMARY if k in r} for r in results]
+        runs = [run_summary(r) for r in results]
         if worst < target:
             how = "corrector"
             if (folder / "checkpoint.pkl").exists():
@@ -137,8 +138,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
                 vf, vres = score(opt.best["x"], settings, vseeds, executor)
                 state["evaluations"] += len(vseeds)
                 opt.best["validated"] = float(vf)
-                opt.best["runs"] = list(opt.best["runs"]) + [
-                    {k: r.get(k) for k in RUN_SUMMARY if k in r} for r in vres]
+                opt.best["runs"] = list(opt.best["runs"]) + [run_summary(r) for r in vres]
                 if vf < target:   # lucky on its seeds: search on
                     opt.best["fitness"] = float(vf)
                 opt.write_best()
@@ -162,14 +162,15 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
             half = midpoint(prev, stage, f"{name.split('_h')[0]}_h{state['halvings']}")
             log(f"stage {name} not reached: halving the step ({half.name})")
             # seed the half step with whichever of the old and the new parameters scores
-            # better there
-            hs = _settings(base, half)
-            hseeds = seeds_of(half.name, evals + validate)
-            f_old, _ = score(x, hs, hseeds, executor)
-            f_new, _ = score(best_x, hs, hseeds, executor)
-            state["evaluations"] += 2 * len(hseeds)
-            if f_new > f_old:
-                x = np.asarray(best_x)
+            # better there (nothing to choose when the corrector found nothing better)
+            if best_x is not x:
+                hs = _settings(base, half)
+                hseeds = seeds_of(half.name, evals + validate)
+                f_old, _ = score(x, hs, hseeds, executor)
+                f_new, _ = score(best_x, hs, hseeds, executor)
+                state["evaluations"] += 2 * len(hseeds)
+                if f_new > f_old:
+                    x = np.asarray(best_x)
             state["todo"][0][2] = splits + 1
             state["todo"].insert(0, [half.name, half.settings, splits + 1])
         else:
@@ -228,7 +229,6 @@ def coman_morph_base(t_end=10.0):
 def set_path(settings: dict, path: str, value) -> dict:
     """Copy of a WalkSettings field dict with the dotted `path` set to value, e.g.
     ``fitness_settings.v_ref`` or ``bridge.morph.foot`` (missing dicts are created)."""
-    import copy
     out = copy.deepcopy(settings)
     keys = path.split(".")
     d = out
@@ -245,7 +245,7 @@ def ramp_schedule(base: WalkSettings, path: str, values, fixed=None):
     of `base` and of the `fixed` {path: value} changes), e.g. the target speed
     ``fitness_settings.v_ref`` from the gait's own speed down to the report's 0.4 m/s.
     The first value should be one where the starting parameters walk."""
-    fields = {k: v for k, v in base.to_dict().items()}
+    fields = base.to_dict()
     for k, v in (fixed or {}).items():
         fields = set_path(fields, k, v)
     leaf = path.split(".")[-1]
@@ -267,7 +267,7 @@ def final_gait(out):
     if not state or not state["done"]:
         raise ValueError(f"{out}: no stage reached yet ({STATE} missing or empty)")
     last = state["done"][-1]
-    settings = replace(WalkSettings(**state["base"]), **last["settings"])
+    settings = _settings(WalkSettings(**state["base"]), Stage(last["name"], last["settings"]))
     space = get_space(settings.space)
     cmd = out / "command.txt"
     prov = dict(folder=out.name, stage=last["name"], how=last["how"],

@@ -25,8 +25,8 @@ from .space import get_space, DEFAULT_SPACE
 #: the walkers an optimisation can tune (WalkSettings.walker): "coman" is
 #: coman_model.walking.walk with the fields of WalkSettings; the others are functions of
 #: coman_model.human (reflex, seed, noise, **WalkSettings.bridge) -> (data, hooks, meta, dt)
-WALKERS = ("coman", "scaled-human", "coman-morph")
 _BRIDGE_WALKERS = {"scaled-human": "scaled_walk", "coman-morph": "coman_walk"}
+WALKERS = ("coman",) + tuple(_BRIDGE_WALKERS)
 
 
 @dataclass

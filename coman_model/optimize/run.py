@@ -52,6 +52,11 @@ RUN_SUMMARY = ("fitness", "stage", "duration", "distance", "mean_speed", "fail_r
 FORMAT = 1
 
 
+def run_summary(result: dict) -> dict:
+    """The RUN_SUMMARY terms of one evaluation's result (those it has)."""
+    return {t: result[t] for t in RUN_SUMMARY if t in result}
+
+
 def make_optimizer(method, dim, population, seed, x0=None, spread=None):
     """PSO or CMA-ES in the unit cube. x0: warm start (unit cube) or None; spread: PSO
     start box width around x0 (default 1, the whole box; ignored without x0), CMA-ES
@@ -193,8 +198,7 @@ class Optimization:
         if self.best is None or worst[j] > self.best["fitness"]:
             self.best = dict(fitness=float(worst[j]), stage=int(stage_j), iteration=self.iteration,
                              candidate=j, x=X[j].tolist(), seeds=[int(s) for s in seeds],
-                             runs=[{t: results[j * K + k].get(t) for t in RUN_SUMMARY
-                                    if t in results[j * K + k]} for k in range(K)])
+                             runs=[run_summary(results[j * K + k]) for k in range(K)])
         self.n_evaluations += len(tasks)
         self.wall_time += time.perf_counter() - wall
         terms = tuple(self.settings.term_names)

@@ -257,7 +257,7 @@ def test_morph_one_is_the_coman_and_trunk_zero_centres_the_upper_body():
     by the upper body's offset (read from the generated mass matrix: M[z, pitch] =
     -sum m_i x_i about the base, an independent route to the CoM)."""
     import mbs
-    from coman_model import human, plant
+    from coman_model import human
     eq = mbs.load("coman_groundwalker")
     np.testing.assert_array_equal(human.coman_morph_params(eq, {}), eq.params)
     p0 = human.coman_morph_params(eq, dict(trunk=0.0))

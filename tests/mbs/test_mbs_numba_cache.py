@@ -9,7 +9,6 @@ check runs in fresh processes with their own NUMBA_CACHE_DIR, as a user's runs d
 import os
 import subprocess
 import sys
-import textwrap
 import types
 from pathlib import Path
 
