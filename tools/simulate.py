@@ -127,9 +127,7 @@ def human_walk(args):
     """The human-walk scenario: run, summary, plots (tools/walk.py's)."""
     import controller
     from coman_model import human
-    from coman_model.walking import run_walk
-    from mbs.dirdyn import SimulationError
-    from walk import walk_time_error, write_walk_plots  # tools/
+    from walk import run_and_report, walk_time_error  # tools/
     dt = human.DT if args.dt is None else args.dt
     problem = walk_time_error(dt, args.t_end)
     if problem:
@@ -150,18 +148,8 @@ def human_walk(args):
     print(f"human-walk: t_end {args.t_end} s, dt {dt}, seed {args.seed}, noise "
           f"{'off' if args.no_noise else 'on'}, params {args.params or 'shipped walking set'} "
           "(the first run compiles for about a minute)", flush=True)
-    try:
-        run, s = run_walk(data, hooks, meta, args.t_end, dt=dt, out=out)
-    except SimulationError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    m = run.meta
-    print(f"{s['outcome']}: distance {s['distance']:.2f} m, mean speed {s['mean_speed']:.3f} m/s, "
-          f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; loop "
-          f"{m['wall_time']:.2f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
-    if not args.no_plots:
-        print("plots: " + ", ".join(str(p) for p in write_walk_plots(run, out, s, data.eq)))
-    return 0
+    return run_and_report(data, hooks, meta, args.t_end, dt, out, plots=not args.no_plots,
+                          wall=wall)
 
 
 def main(argv=None):

@@ -257,9 +257,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     import controller
-    from coman_model.walking import walk, run_walk
-    from mbs.dirdyn import SimulationError
-    from mbs.results import RunFolderError
+    from coman_model.walking import walk
 
     gait = args.gait or ("table5.2" if args.params else "shipped")
     if gait == "shipped":
@@ -314,8 +312,21 @@ def main(argv=None):
         what = f"gait {path.name if gait == 'shipped' else path}"
     print(f"walk: {what}, t_end {args.t_end} s, dt {dt}, seed {args.seed}, "
           f"noise {'off' if args.no_noise else 'on'} (first run compiles for 1-3 min)", flush=True)
+    return run_and_report(data, hooks, meta, args.t_end, dt, out, plots=not args.no_plots,
+                          wall=wall)
+
+
+def run_and_report(data, hooks, meta, t_end, dt, out, plots=True, wall=None):
+    """Simulate a walk into run folder `out` (coman_model.walking.run_walk), print its
+    outcome and write its plots; the exit status: 0 (walked or fell), 2 (no record: the
+    folder cannot be written or the run diverged at once), 130 (interrupted, record
+    kept). wall: perf_counter at the start of the set-up (default now)."""
+    from coman_model.walking import run_walk
+    from mbs.dirdyn import SimulationError
+    from mbs.results import RunFolderError
+    wall = time.perf_counter() if wall is None else wall
     try:
-        run, s = run_walk(data, hooks, meta, args.t_end, dt=dt, out=out)
+        run, s = run_walk(data, hooks, meta, t_end, dt=dt, out=out)
     except RunFolderError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -326,11 +337,10 @@ def main(argv=None):
         print(f"error: {exc}", file=sys.stderr)
         return 2
     m = run.meta
-    outcome = s["outcome"]
-    print(f"{outcome}: distance {s['distance']:.3f} m, mean speed {s['mean_speed']:.3f} m/s, "
+    print(f"{s['outcome']}: distance {s['distance']:.3f} m, mean speed {s['mean_speed']:.3f} m/s, "
           f"{s['n_strikes']} foot strikes, step length {s['step_length']:.3f} m; "
           f"loop {m['wall_time']:.1f} s, total {time.perf_counter() - wall:.1f} s -> {out}")
-    if not args.no_plots:
+    if plots:
         print("plots: " + ", ".join(str(p) for p in write_walk_plots(run, out, s, data.eq)))
     return 0
 
