@@ -136,20 +136,22 @@ def step_posture(eq, step_angle=0.2, knee=0.05, heel_clearance=0.005, speed=TARG
 
 
 def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.0,
-             fall_z=plant.FALL_Z, controller_dt=1e-3, push=None):
+             fall_z=plant.FALL_Z, controller_dt=1e-3, push=None, hand=None):
     """(data, hooks) of a reflex-controlled walk of any planar walker model: the plant
     (actuators ``acts`` as for :func:`plant.make_user`, ground contact ``contacts`` with
     ``ground_params``), the controller (flat ``params`` of controller.build_params) wired
     through :mod:`coman_model.interface`, initial state (q0, qd0), motors (if any) at
     their joints and moving with them; push: optional horizontal push on the trunk, a
     dict of :func:`coman_model.perturb.push_spec` arguments (force [N], t_start [s],
-    duration [s])."""
-    extra = interface.WALK_EXTRA + (perturb.PUSH_W if push is not None else 0)
+    duration [s]); hand: optional helping hand on the trunk that starts the walk, a dict
+    of :func:`coman_model.perturb.hand_spec` arguments."""
+    forced = push is not None or hand is not None
+    extra = interface.WALK_EXTRA + (perturb.PUSH_W if forced else 0)
     user, n_ux = plant.make_user(eq, acts, contacts, ground_params, fall_z=fall_z,
                                  extra=extra)
     interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
-    if push is not None:
-        perturb.setup_push(user, eq, push)
+    if forced:
+        perturb.setup_push(user, eq, push, hand)
     data = MbsData(eq, n_ux)
     data.q[:] = q0
     data.qd[:] = qd0
@@ -161,7 +163,7 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
             ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
     data.ux = ux
     hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces if push is None else perturb.push_ext_forces,
+                  ext_forces=perturb.push_ext_forces if forced else plant.plant_ext_forces,
                   step_update=plant.plant_step_update,
                   controller=interface.walk_controller, record=interface.record_walk,
                   stop=interface.walk_stop, controller_period=controller_dt,
@@ -173,7 +175,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
          push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0,
-         sea_stiffness_scale=1.0, sea_ideal_share=0.0):
+         sea_stiffness_scale=1.0, sea_ideal_share=0.0, hand=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -199,7 +201,10 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     sea_stiffness_scale: the sagittal SEAs' spring stiffness times this factor (their
     torque loops are designed for the stiffness they get; 1: the robot's);
     sea_ideal_share: share of each sagittal SEA's joint torque applied as an ideal source
-    of its (clipped) reference instead of by its spring (0: the robot; a homotopy).
+    of its (clipped) reference instead of by its spring (0: the robot; a homotopy);
+    hand: a helping hand on the trunk that starts the walk and lets go
+    (:func:`coman_model.perturb.hand_spec` arguments; its ``share`` is the homotopy from
+    an assisted to an unassisted home start).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
@@ -257,7 +262,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     acts = _actuators(eq, q0, hold > 0.0, actuation, ideal_tau_max, sea_stiffness_scale,
                       sea_ideal_share)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
-                           fall_z=fall_z, controller_dt=cfg.dt, push=push)
+                           fall_z=fall_z, controller_dt=cfg.dt, push=push, hand=hand)
     if model_params is not None:
         data.params[:] = model_params
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
@@ -268,6 +273,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                 walk=dict(start=start, initial_speed=v0, seed=int(seed), noise=bool(noise),
                           actuation=actuation,
                           push=None if push is None else perturb.push_spec(**push),
+                          hand=None if hand is None else perturb.hand_spec(**hand),
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
                           start_blend=float(start_blend) if start == "blend" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),

@@ -46,7 +46,7 @@ from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S
                      P_KNEE_UP, P_HIP_LOW, P_HIP_UP, P_TORQUE_LIMIT, P_PHI_KNEE_OFF,
                      P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
                      N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params,
-                     P_RULES, RULES_GH2010, P_DS_RULE, DS_LATCHED, P_LOAD_TAU,
+                     P_RULES, RULES_GH2010, P_DS_RULE, DS_LATCHED, DS_LATCHED_START, P_LOAD_TAU,
                      P_STANCE_DELAY, P_LMTU_INTERP)
 from .muscles import (ACT_MIN, f_se, fused_euler, activation_step, clip_stim,
                       equilibrium_l_ce)
@@ -54,7 +54,8 @@ from .geometry import leg_lengths, leg_torques
 from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA, D_F_VAS,
                        D_PHIK, D_DPHIK, D_F_HAM, D_F_GLU, D_L_HFL, D_L_HAM, D_GRF, D_THETA,
                        D_DTHETA, D_STANCE, delay_push, delay_read, delay_fill,
-                       double_support_latched, double_support_lower_force,
+                       double_support_latched, double_support_latched_start,
+                       double_support_lower_force,
                        knee_overextension, leg_stimulation, leg_stimulation_gh2010)
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
@@ -290,7 +291,8 @@ def _stance_flags(inputs, state, params, k, dt):
 
     Stance: foot force above f_stance, delayed by stance_delay (GH2010 [NMC]: 10 ms;
     0: undelayed, the report). Double support (both flags set): ``ds_rule`` selects the
-    report's lower-force rule or GH2010's latched trailing-leg flag."""
+    report's lower-force rule, GH2010's latched trailing-leg flag, or the latched flag
+    with the report's start rule (DS_RULES)."""
     f_st = params[P_F_STANCE]
     n = delay_samples(params[P_STANCE_DELAY], dt)
     prev_r = state[S_STANCE]
@@ -302,9 +304,14 @@ def _stance_flags(inputs, state, params, k, dt):
         state[S_STANCE + leg] = delay_read(state, S_DELAY, sig, k, n)
     st_r = state[S_STANCE]
     st_l = state[S_STANCE + 1]
-    if int(params[P_DS_RULE]) == DS_LATCHED:
+    rule = int(params[P_DS_RULE])
+    if rule == DS_LATCHED:
         ds_r, ds_l = double_support_latched(st_r, st_l, prev_r, prev_l,
                                             state[S_DS], state[S_DS + 1])
+    elif rule == DS_LATCHED_START:
+        ds_r, ds_l = double_support_latched_start(st_r, st_l, prev_r, prev_l,
+                                                  state[S_DS], state[S_DS + 1],
+                                                  inputs[IN_GRF_R], inputs[IN_GRF_L])
     else:
         ds_r, ds_l = double_support_lower_force(st_r, st_l, inputs[IN_GRF_R],
                                                 inputs[IN_GRF_L])

@@ -185,8 +185,8 @@ RULES_COMAN2013, RULES_GH2010 = 0, 1
 #: double-support flag: "lower_force" (report s.3.2.2: the leg with the lower foot
 #: force is finishing its stance) or "latched" (GH2010 [NMC FootSensor]: set on the
 #: trailing leg at the contralateral touch-down, held until double support ends)
-DS_RULES = {"lower_force": 0, "latched": 1}
-DS_LOWER_FORCE, DS_LATCHED = 0, 1
+DS_RULES = {"lower_force": 0, "latched": 1, "latched_start": 2}
+DS_LOWER_FORCE, DS_LATCHED, DS_LATCHED_START = 0, 1, 2
 
 REFLEX_PARAM_NAMES = RULE_SETS["coman2013"].names
 N_REFLEX = len(REFLEX_PARAM_NAMES)
@@ -355,7 +355,9 @@ class ControllerConfig:
     # "gh2010" Geyer & Herr's (controller.reflexes.leg_stimulation_gh2010).
     rules: str = "coman2013"
     # Double-support flag (DS_RULES): "lower_force" is the report's literal rule (s.3.2.2);
-    # "latched" is GH2010's [NMC FootSensor] (trailing leg, held until double support ends).
+    # "latched" is GH2010's [NMC FootSensor] (trailing leg, held until double support ends);
+    # "latched_start": latched, and where that flags neither leg in double support (a
+    # home start on both feet) the lower-force leg is flagged and held (report s.3.2.1).
     double_support: str = "lower_force"
     # GH2010 [NMC]: the load signal is low-pass filtered (20 ms) before its short delay,
     # and the stance flag is delayed by 10 ms. 0 = the report's unfiltered/undelayed use.

@@ -159,6 +159,23 @@ def double_support_latched(st_r, st_l, prev_r, prev_l, ds_r, ds_l):
 
 
 @_jit
+def double_support_latched_start(st_r, st_l, prev_r, prev_l, ds_r, ds_l, grf_r, grf_l):
+    """GH2010's latched flags (:func:`double_support_latched`), and where they flag
+    neither leg in double support (both feet on the ground from the start, or both
+    landing in the same period) the report's start rule: the leg with the lower foot
+    force is flagged and the flag then holds like a latched one. Report s.3.2.1 and
+    s.7.2.1: from home position "the leg with the biggest force will stay on the ground
+    and initiate the stance phase while the other will start the swing phase". Without
+    it, GH2010's rule never flags a leg of a robot standing on both feet, so neither
+    hip gets the swing-initiation boost and a home start cannot take its first step.
+    Returns (ds_r, ds_l)."""
+    ds_r, ds_l = double_support_latched(st_r, st_l, prev_r, prev_l, ds_r, ds_l)
+    if st_r > 0.0 and st_l > 0.0 and ds_r == 0.0 and ds_l == 0.0:
+        return double_support_lower_force(st_r, st_l, grf_r, grf_l)
+    return ds_r, ds_l
+
+
+@_jit
 def double_support_lower_force(st_r, st_l, grf_r, grf_l):
     """The report's rule (s.3.2.2): in double support, the leg with the lower foot
     force is finishing its stance; an exact tie flags neither. Returns (ds_r, ds_l)."""
