@@ -111,6 +111,44 @@ def test_latched_double_support_flags_the_trailing_leg_until_lift_off():
     assert rf.double_support_lower_force(1.0, 1.0, 500.0, 100.0) == (0.0, 1.0)
 
 
+def test_latched_start_flags_the_lower_force_leg_of_a_standing_robot_and_holds_it():
+    f = rf.double_support_latched_start
+    # standing on both feet from the start, no rising edge: GH2010's latch flags neither,
+    # the start rule flags the lower-force leg (report s.3.2.1)
+    assert rf.double_support_latched(1.0, 1.0, 1.0, 1.0, 0.0, 0.0) == (0.0, 0.0)
+    assert f(1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 300.0, 310.0) == (1.0, 0.0)
+    assert f(1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 310.0, 300.0) == (0.0, 1.0)
+    # once flagged it holds like a latched flag, even when the forces swap
+    assert f(1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 400.0, 100.0) == (1.0, 0.0)
+    # exact tie: neither (the noise breaks it)
+    assert f(1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 300.0, 300.0) == (0.0, 0.0)
+    # walking: the rising edge decides as in GH2010, whatever the forces
+    assert f(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 700.0, 50.0) == (1.0, 0.0)
+    assert f(1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 50.0, 700.0) == (0.0, 1.0)
+    # single support: no flag
+    assert f(0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 700.0) == (0.0, 0.0)
+
+
+def test_latched_start_rule_through_the_controller_period():
+    """Both feet loaded from t0 (a home start): the latched rule never flags a leg, the
+    latched_start rule flags the lower-force one once the stance flags are on and holds
+    it after the forces swap, until that leg lifts off."""
+    n = 80
+    grf_r = np.where(np.arange(n) < 40, 380.0, 420.0)
+    grf_r[70:] = 0.0                                      # right lifts off at period 70
+    x = _inputs(n, grf_r, 400.0)
+    latched = _run(x, P)
+    assert not latched["ds"].any()
+    start = _run(x, cp.build_params(R, CFG.replace(double_support="latched_start")))
+    ds_r = start["ds"][:, 0]
+    on = np.flatnonzero(ds_r)
+    # flagged from the first period with both stance flags on, up to the right's
+    # delayed lift-off; the left never
+    first = np.flatnonzero(start["stance"].all(axis=1))[0]
+    assert on[0] == first and np.all(ds_r[first:70 + N_STANCE] == 1.0)
+    assert np.all(ds_r[70 + N_STANCE:] == 0.0) and not start["ds"][:, 1].any()
+
+
 N_S = 5       # short delay, periods
 N_STANCE = 10  # stance delay, periods
 

@@ -138,6 +138,43 @@ def test_push_hook_adds_the_force_in_its_window():
         walk(push=dict(force=1.0, point="nose"))
 
 
+def test_helping_hand_servoes_speed_and_pitch_and_lets_go():
+    """The hand's force and torque against a separate computation of its law
+    (perturb module docstring) at points of its ramp, hold, fade and after."""
+    import math
+    import mbs
+    eq = mbs.load("coman_groundwalker")
+    from coman_model.walking import walk
+    hand = dict(share=0.5, gain=100.0, speed=0.8, t_accel=1.0, t_release=2.0, fade=0.5,
+                k_pitch=120.0, d_pitch=12.0, pitch=0.2)
+    data, hooks, meta = walk(hand=hand)
+    assert hooks.ext_forces is perturb.push_ext_forces
+    assert meta["walk"]["hand"]["share"] == 0.5 and meta["walk"]["push"] is None
+    user, k = hooks.user, eq.point_index("trunk_com")
+    P = np.zeros((eq.npt, 3))
+    P[:, 2] = 1.0                                   # all points in the air: no ground force
+    theta, om, vx = 0.35, -0.4, 0.3
+    R = np.zeros((eq.npt, 3, 3))
+    R[k] = [[math.cos(theta), 0.0, math.sin(theta)], [0.0, 1.0, 0.0],
+            [-math.sin(theta), 0.0, math.cos(theta)]]   # a forward lean of theta about +y
+    V, OM = np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3))
+    V[k, 0], OM[k, 1] = vx, om
+    for t, grip, v_ref in ((0.25, 1.0, 0.2), (1.5, 1.0, 0.8), (2.2, 0.6, 0.8), (2.5, 0.0, 0.8),
+                           (3.0, 0.0, 0.8)):
+        F = np.zeros((eq.npt, 6))
+        perturb.push_ext_forces(t, P, R, V, OM, data.ux, user, F)
+        w = 0.5 * grip
+        assert F[k, 0] == pytest.approx(w * 100.0 * (v_ref - vx), rel=1e-12, abs=1e-12)
+        assert F[k, 4] == pytest.approx(-w * (120.0 * (theta - 0.2) + 12.0 * om), rel=1e-12,
+                                        abs=1e-12)
+        F[k, 0] = F[k, 4] = 0.0
+        assert not F.any()
+    for bad, msg in ((dict(share=1.5), "share"), (dict(gain=-1.0), "gain"),
+                     (dict(t_accel=3.0, t_release=2.0), "t_release")):
+        with pytest.raises(ValueError, match=msg):
+            walk(hand=bad)
+
+
 @pytest.mark.slow
 def test_validate_gait_tool(tmp_path):
     out = tmp_path / "val"
