@@ -221,6 +221,28 @@ def write_walk_plots(run, out, summary, eq=None):
     return pngs
 
 
+def apply_sets(settings, sets):
+    """WalkSettings `settings` with each 'PATH=JSON' of `sets` applied (ValueError names
+    the bad one)."""
+    import json
+    from coman_model.optimize.continuation import set_path
+    from coman_model.optimize.evaluate import WalkSettings
+    fields = settings.to_dict()
+    for item in sets:
+        path, sep, value = item.partition("=")
+        if not sep or not path:
+            raise ValueError(f"{item!r} is not PATH=VALUE")
+        try:
+            fields = set_path(fields, path, json.loads(value))
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"{item!r}: the value is not JSON ({exc}); quote strings "
+                             "as '\"home\"'") from None
+    try:
+        return WalkSettings(**fields)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{' '.join(sets)}: {exc}") from None
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description="Simulate the CoMan walking (GroundWalker, Hill-Geyer "
                                  "reflex controller) and write plots.",
@@ -253,6 +275,10 @@ def main(argv=None):
     ap.add_argument("--hold", type=float, default=None,
                     help="table5.2 only: start-up position hold of the sagittal joints [s] "
                          "(report 3.2.1; default 0)")
+    ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
+                    help="gait files only: change the walk the file describes, a WalkSettings "
+                         "field by dotted path with a JSON value, e.g. 'bridge.start=\"home\"' "
+                         "bridge.initial_speed=0 (coman_model.optimize.continuation.set_path)")
     ap.add_argument("--no-plots", action="store_true", help="write the run folder only")
     args = ap.parse_args(argv)
 
@@ -278,11 +304,14 @@ def main(argv=None):
     problem = walk_time_error(dt_arg, args.t_end)
     if problem:
         ap.error(problem)
+    if table52 and args.set:
+        ap.error("--set: only with a gait file (--gait FILE or the shipped one)")
     if not table52:
         only = [f"--{n.replace('_', '-')}" for n in ("model", "start", "initial_speed", "hold", "dt")
                 if getattr(args, n) is not None]
         if only:
-            ap.error(f"{', '.join(only)}: only with --gait table5.2 (a gait file fixes its walk)")
+            ap.error(f"{', '.join(only)}: only with --gait table5.2 (a gait file fixes its walk; "
+                     "--set changes it)")
         from dataclasses import replace
         from coman_model.optimize.evaluate import build_walk
         from coman_model.optimize.gaitfile import SHIPPED, load_gait, rules_of
@@ -297,6 +326,10 @@ def main(argv=None):
             return 2
         reflex = gait_reflex if reflex is None else reflex
         settings = replace(settings, noise=not args.no_noise)
+        try:
+            settings = apply_sets(settings, args.set)
+        except ValueError as exc:
+            ap.error(f"--set: {exc}")
     out = Path(args.out)
     wall = time.perf_counter()
     if table52:
@@ -307,8 +340,14 @@ def main(argv=None):
         dt = dt_arg
         what = f"{model}, report rules, params {args.params or 'Table 5.2'}"
     else:
-        data, hooks, meta, dt = build_walk(reflex, settings, args.seed)
+        try:
+            data, hooks, meta, dt = build_walk(reflex, settings, args.seed)
+        except (TypeError, ValueError) as exc:
+            print(f"error: the walk of {path}{' with --set ' + ' '.join(args.set) if args.set else ''}: "
+                  f"{exc}", file=sys.stderr)
+            return 2
         meta["gait_file"] = str(path)
+        meta["gait_changes"] = list(args.set)
         what = f"gait {path.name if gait == 'shipped' else path}"
     print(f"walk: {what}, t_end {args.t_end} s, dt {dt}, seed {args.seed}, "
           f"noise {'off' if args.no_noise else 'on'} (first run compiles for 1-3 min)", flush=True)
