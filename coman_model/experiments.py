@@ -34,17 +34,10 @@ right leg first, muscles SOL TA GAS VAS HAM GLU HFL), linear between knots and h
 before the first and after the last. :func:`profile` builds the knots of a list of
 trapezoids (:func:`trapezoid`).
 
-``user`` block appended after the walk's (``interface.WALK_EXTRA``), offsets from EXP0:
-
-==============  ===============================================================
-E_NKNOT         number of knots in use (<= MAX_KNOTS)
-E_NPUSH         number of pushes in use (<= MAX_PUSHES)
-E_STIM          14 floats: the profile at the last controller period
-E_HELD + j      1: robot joint j (controller.io.ROBOT_JOINTS order) is held at home by
-                its motor position loop, the controller's torque is not applied
-KNOT0 + k KW    knot k: time [s], then the 14 stimulations [-]
-PUSHES0 + k PW  push k: point index, t_start [s], t_stop [s], force x [N], force y [N]
-==============  ===============================================================
+``user`` blocks appended after the walk's (:data:`LAYOUT`, extending
+``interface.WALK``): the knot and push counts, the profile's stimulations at the last
+period, the held-joint flags, the knots (time [s], then the 14 stimulations [-]) and the
+pushes (:data:`coman_model.perturb.PUSH` fields).
 """
 from __future__ import annotations
 
@@ -61,7 +54,10 @@ from controller.params import MUSCLE_NAMES, N_MUSCLES, N_MUSCLES_LEG
 
 from controller.io import ROBOT_JOINTS
 
+from mbs.layout import Layout
+
 from . import interface, plant, sea
+from .perturb import PUSH, add_push, fill_push
 
 MODEL = "coman_skywalker"
 LEGS = ("right", "left")
@@ -77,17 +73,23 @@ PUSH_HOLD = 25.0
 
 MAX_KNOTS = 64
 MAX_PUSHES = 16
-EXP0 = plant.EXTRA0 + interface.WALK_EXTRA
-E_NKNOT = EXP0
-E_NPUSH = EXP0 + 1
-E_STIM = EXP0 + 2
-KW = 1 + N_MUSCLES
-E_HELD = E_STIM + N_MUSCLES
-KNOT0 = E_HELD + 6
-(PU_POINT, PU_T0, PU_T1, PU_FX, PU_FY) = range(5)
-PW = 5
-PUSHES0 = KNOT0 + MAX_KNOTS * KW
-EXP_W = PUSHES0 + MAX_PUSHES * PW - EXP0
+#: one knot of the stimulation profile: its fields (offsets from the knot's start)
+KNOT = Layout("profile knot")
+K_TIME = KNOT.field("time", "[s]")
+K_STIM = KNOT.block("stim", N_MUSCLES, doc="the 14 stimulations [-]").offset
+KW = KNOT.size
+PW = PUSH.size
+LAYOUT = interface.WALK.extend("SkyWalker muscle experiment")
+E_NKNOT = LAYOUT.field("n_knots", f"number of knots in use (<= {MAX_KNOTS})")
+E_NPUSH = LAYOUT.field("n_pushes", f"number of pushes in use (<= {MAX_PUSHES})")
+E_STIM = LAYOUT.block("stim", N_MUSCLES, doc="the profile at the last controller period").offset
+E_HELD = LAYOUT.block("held", 6, doc="1: robot joint j (controller.io.ROBOT_JOINTS order) "
+                      "held at home by its motor position loop, the controller's torque "
+                      "not applied").offset
+KNOT0 = LAYOUT.block("knots", KW, MAX_KNOTS, doc="knot k (KNOT fields)").offset
+PUSHES0 = LAYOUT.block("pushes", PW, MAX_PUSHES, doc="push k (perturb.PUSH fields)").offset
+EXP0 = LAYOUT.base
+EXP_W = LAYOUT.width
 
 _S0 = interface.S0
 _I0 = interface.I0
@@ -193,22 +195,22 @@ def profile_at(user, t, stim):
     """The stimulation profile of the user block at time t into stim (14)."""
     n = int(user[E_NKNOT])
     last = KNOT0 + (n - 1) * KW
-    if t <= user[KNOT0] or n == 1:
+    if t <= user[KNOT0 + K_TIME] or n == 1:
         for i in range(N_MUSCLES):
-            stim[i] = user[KNOT0 + 1 + i]
+            stim[i] = user[KNOT0 + K_STIM + i]
         return
-    if t >= user[last]:
+    if t >= user[last + K_TIME]:
         for i in range(N_MUSCLES):
-            stim[i] = user[last + 1 + i]
+            stim[i] = user[last + K_STIM + i]
         return
     k = 0
-    while user[KNOT0 + (k + 1) * KW] <= t:
+    while user[KNOT0 + (k + 1) * KW + K_TIME] <= t:
         k += 1
     a = KNOT0 + k * KW
     b = a + KW
-    w = (t - user[a]) / (user[b] - user[a])
+    w = (t - user[a + K_TIME]) / (user[b + K_TIME] - user[a + K_TIME])
     for i in range(N_MUSCLES):
-        stim[i] = (1.0 - w) * user[a + 1 + i] + w * user[b + 1 + i]
+        stim[i] = (1.0 - w) * user[a + K_STIM + i] + w * user[b + K_STIM + i]
 
 
 @njit(cache=True)
@@ -236,11 +238,7 @@ def pushes_ext_forces(t, P, R, V, OM, ux, user, F):
     """Ground contact forces (plant_ext_forces), plus every push on at t."""
     plant.plant_ext_forces(t, P, R, V, OM, ux, user, F)
     for k in range(int(user[E_NPUSH])):
-        b = PUSHES0 + k * PW
-        if user[b + PU_T0] <= t < user[b + PU_T1]:
-            i = int(user[b + PU_POINT])
-            F[i, 0] += user[b + PU_FX]
-            F[i, 1] += user[b + PU_FY]
+        add_push(t, user, PUSHES0 + k * PW, F)
 
 
 # ---- set-up --------------------------------------------------------------------------
@@ -259,19 +257,12 @@ def fill_block(user, eq, times, stim, pushes):
     user[EXP0:EXP0 + EXP_W] = 0.0
     user[E_NKNOT] = times.size
     for k in range(times.size):
-        user[KNOT0 + k * KW] = times[k]
-        user[KNOT0 + k * KW + 1:KNOT0 + (k + 1) * KW] = stim[k]
+        knot = KNOT0 + k * KW
+        user[knot + K_TIME] = times[k]
+        user[knot + K_STIM:knot + K_STIM + N_MUSCLES] = stim[k]
     user[E_NPUSH] = len(pushes)
     for k, p in enumerate(pushes):
-        if p["point"] not in eq.points:
-            raise ValueError(f"push: model {eq.name} has no point {p['point']!r} "
-                             f"(points: {', '.join(eq.points)})")
-        b = PUSHES0 + k * PW
-        user[b + PU_POINT] = eq.point_index(p["point"])
-        user[b + PU_T0] = p["t_start"]
-        user[b + PU_T1] = p["t_start"] + p["duration"]
-        user[b + PU_FX] = p["force"]
-        user[b + PU_FY] = p["lateral"]
+        fill_push(user, PUSHES0 + k * PW, eq, p)
 
 
 def config_for(controller_dt=1e-3, muscle_dt=5e-5, noise=False, config=None):
@@ -332,8 +323,7 @@ def skywalker_muscles(name, trapezoids, pushes=(), seed=0, noise=False, controll
     channels = hooks.channels
     if not ground:  # no contact points: the record has no contact_slide columns either
         user[plant.U_NCONT] = 0
-        channels = {k: w for k, w in interface.channels(int(user[plant.U_NACT]), 0).items()
-                    if w > 0}
+        channels = {k: w for k, w in interface.set_record_columns(user).items() if w > 0}
     hooks = replace(hooks, user=user, controller=scripted_controller,
                     ext_forces=pushes_ext_forces, channels=channels)
     end = max([p.t_stop for p in trapezoids] + [p["t_start"] + p["duration"] for p in pushes]

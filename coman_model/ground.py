@@ -60,31 +60,37 @@ import math
 import numpy as np
 from numba import njit
 
-# ---- parameter block (field offsets) -------------------------------------------------------
-G_KZ = 0       # k_gz [N/m], vertical stiffness per point
-G_VZ = 1       # v_gz,max [m/s]
-G_KX = 2       # k_gx [N/m], horizontal stiction stiffness per point
-G_VX = 3       # v_gx,max [m/s]
-G_MU_STICK = 4
-G_MU_SLIDE = 5
-G_VLIM = 6     # slide -> stick velocity limit [m/s]
-G_3D = 7       # 1: tangential force along x and y; 0: x only (2D)
-G_CZ_MAX = 8   # cap of the vertical damping coefficient k_gz |z| / v_gz,max [N s/m]
-GROUND_W = 10
+from mbs.layout import Layout
 
-# ---- per contact point block (field offsets) ---------------------------------------------
-C_PT = 0       # point index (generated order)
-C_FOOT = 1     # 0 right, 1 left
-C_MODE = 2     # STICK or SLIDE
-C_CONTACT = 3  # 1 while z <= 0 (at the last accepted step)
-C_AX = 4       # anchor x, y [m]
-C_AY = 5
-C_FX = 6       # force at the last accepted step (what the sensor reads)
-C_FY = 7
-C_FZ = 8
-C_VX = 9       # tangential velocity at the last accepted step (slide -> stick on reversal)
-C_VY = 10
-CONTACT_W = 12
+# ---- parameter block: its fields (offsets from the block's start) -------------------------
+GROUND = Layout("ground parameter block")
+G_KZ = GROUND.field("k_gz", "vertical stiffness per point [N/m]")
+G_VZ = GROUND.field("v_gz_max", "[m/s]")
+G_KX = GROUND.field("k_gx", "horizontal stiction stiffness per point [N/m]")
+G_VX = GROUND.field("v_gx_max", "[m/s]")
+G_MU_STICK = GROUND.field("mu_stick")
+G_MU_SLIDE = GROUND.field("mu_slide")
+G_VLIM = GROUND.field("v_limit", "slide -> stick velocity limit [m/s]")
+G_3D = GROUND.field("three_d", "1: tangential force along x and y; 0: x only (2D)")
+G_CZ_MAX = GROUND.field("c_gz_max", "cap of the vertical damping coefficient "
+                        "k_gz |z| / v_gz,max [N s/m]")
+GROUND_W = GROUND.size
+
+# ---- per contact point block: its fields (offsets from the block's start) -----------------
+CONTACT = Layout("contact point block")
+C_PT = CONTACT.field("point", "point index (generated order)")
+C_FOOT = CONTACT.field("foot", "0 right, 1 left")
+C_MODE = CONTACT.field("mode", "STICK or SLIDE")
+C_CONTACT = CONTACT.field("contact", "1 while z <= 0 (at the last accepted step)")
+C_AX = CONTACT.field("anchor_x", "anchor x [m]")
+C_AY = CONTACT.field("anchor_y", "anchor y [m]")
+C_FX = CONTACT.field("force_x", "force at the last accepted step (what the sensor reads) [N]")
+C_FY = CONTACT.field("force_y", "[N]")
+C_FZ = CONTACT.field("force_z", "[N]")
+C_VX = CONTACT.field("speed_x", "tangential velocity at the last accepted step (slide -> "
+                     "stick on reversal) [m/s]")
+C_VY = CONTACT.field("speed_y", "[m/s]")
+CONTACT_W = CONTACT.size
 STICK, SLIDE = 0.0, 1.0
 
 #: report Table 4.1, "Value in the CoMan model"

@@ -35,28 +35,12 @@ Compiled hooks (module-level ``@njit(cache=True)``, mbs.hooks signatures):
 * :func:`record_walk`: the plant channels (``plant_record``) followed by the controller
   channels of :func:`channels`.
 
-``user`` layout added to the plant's (offsets are module constants, so the compiled
-hooks take no extra argument):
-
-=================  ==============================================================
-U_CTRL0 + ...      (plant's free controller block, 64 floats)
-  C_ON             1: the hook drives the actuators
-  C_RESET          0 until the first call has reset the controller
-  C_SEED           noise seed (integer stored as float)
-  C_HOLD_T         end of the start-up position hold [s] (<= t0: none)
-  C_IPITCH         q index of FB_R2; C_IWAIST: q index of WaistSag (-1: absent)
-  C_IQ + j         q index of robot joint j (controller.io.ROBOT_JOINTS order)
-  C_IACT + j       actuator block number of robot joint j
-  C_TAU + j        last torque references, robot convention [N m]
-P0 = EXTRA0        controller params (controller.params.N_PARAMS floats)
-S0                 controller state (controller.N_STATE floats)
-I0                 last controller inputs (N_IN floats, controller.io layout)
-O0                 last controller outputs (N_OUT floats, paper convention)
-SEN0               robot sensors of the period (controller.io.N_SEN floats, SEN_*)
-GRF_OFF0           foot force sensor offsets (2 floats, zero: the simulated sensors
-                   have none)
-WALK_EXTRA         number of floats appended to the plant's user array
-=================  ==============================================================
+``user`` layout: the controller's flags and joint tables inside the plant's free
+controller area (:data:`CTRL`, nested in ``plant.CTRL``), then the controller's
+parameters, state, inputs, outputs, sensors and the record columns of the controller
+channels appended after the plant's layout (:data:`WALK`; ``print(WALK.describe())``
+lists the whole walk array). The offsets are module constants derived from the layouts,
+so the compiled hooks take no extra argument.
 """
 from __future__ import annotations
 
@@ -71,32 +55,45 @@ from controller.io import (N_SEN, SEN_GRF, SEN_PITCH, SEN_PITCH_RATE, SEN_Q, SEN
 from controller.params import N_PARAMS, N_MUSCLES
 
 from . import plant, sea
-from .plant import ACT0, EXTRA0, U_CTRL0, U_GRF
+from .plant import ACT0, U_GRF
 from .sea import ACT_W, A_DP, A_KP, A_MODE, A_TFF, MODE_TORQUE, MODE_POSITION
 
 N_STATE = _ctrl.N_STATE
 
-# ---- controller block inside the plant's U_CTRL0 area -----------------------------------
-C_ON = U_CTRL0 + 0
-C_RESET = U_CTRL0 + 1
-C_SEED = U_CTRL0 + 2
-C_HOLD_T = U_CTRL0 + 3
-C_IPITCH = U_CTRL0 + 4
-C_IWAIST = U_CTRL0 + 5
-C_HOLDING = U_CTRL0 + 6
-C_IQ = U_CTRL0 + 8
-C_IACT = C_IQ + 6
-C_TAU = C_IACT + 6
-assert C_TAU + 6 <= U_CTRL0 + plant.CTRL_W
+# ---- controller block inside the plant's free controller area ---------------------------
+CTRL = plant.LAYOUT.within(plant.CTRL, "walk controller flags and tables")
+C_ON = CTRL.field("on", "1: the hook drives the actuators")
+C_RESET = CTRL.field("reset_done", "0 until the first call has reset the controller")
+C_SEED = CTRL.field("seed", "noise seed (integer stored as float)")
+C_HOLD_T = CTRL.field("hold_t", "end of the start-up position hold [s] (<= t0: none)")
+C_IPITCH = CTRL.field("q_pitch", "q index of FB_R2 (-1: absent)")
+C_IWAIST = CTRL.field("q_waist", "q index of WaistSag (-1: absent)")
+C_HOLDING = CTRL.field("holding", "1 while the start-up hold lasts")
+C_IQ = CTRL.block("q_index", 6, doc="q index of robot joint j "
+                  "(controller.io.ROBOT_JOINTS order)").offset
+C_IACT = CTRL.block("actuator", 6, doc="actuator block number of robot joint j").offset
+C_TAU = CTRL.block("tau_ref", 6, doc="last torque references, robot convention [N m]").offset
 
-# ---- extra blocks appended after the plant layout ---------------------------------------
-P0 = EXTRA0
-S0 = P0 + N_PARAMS
-I0 = S0 + N_STATE
-O0 = I0 + N_IN
-SEN0 = O0 + N_OUT
-GRF_OFF0 = SEN0 + N_SEN
-WALK_EXTRA = GRF_OFF0 + 2 - EXTRA0
+#: the controller's recorded channels after the plant's, in order (widths: :func:`channels`)
+CHANNELS = ("tau_ref_robot", "stim", "act", "f_mtu", "stance", "ds", "ctrl_in", "ctrl_out",
+            "stimulation", "activation", "l_ce", "muscle_force", "trunk_angle")
+
+# ---- blocks appended after the plant layout ---------------------------------------------
+WALK = plant.LAYOUT.extend("CoMan walk (controller) blocks")
+P0 = WALK.block("params", N_PARAMS, doc="controller params (controller.params)").offset
+S0 = WALK.block("state", N_STATE, doc="controller state (controller.hg_main S_*)").offset
+I0 = WALK.block("inputs", N_IN, doc="last controller inputs (controller.io IN_*)").offset
+O0 = WALK.block("outputs", N_OUT, doc="last controller outputs (paper convention)").offset
+SEN0 = WALK.block("sensors", N_SEN, doc="robot sensors of the period "
+                  "(controller.io SEN_*)").offset
+GRF_OFF0 = WALK.block("grf_offset", 2, doc="foot force sensor offsets (zero: the simulated "
+                      "sensors have none)").offset
+RECORD = WALK.block("record_columns", fields=CHANNELS,
+                    doc="first record column of each controller channel of record_walk")
+(R_TAU_REF_ROBOT, R_STIM, R_ACT, R_F_MTU, R_STANCE, R_DS, R_CTRL_IN, R_CTRL_OUT,
+ R_STIMULATION, R_ACTIVATION, R_L_CE, R_MUSCLE_FORCE, R_TRUNK_ANGLE) = (RECORD[n] for n in CHANNELS)
+#: number of floats appended to the plant's user array
+WALK_EXTRA = WALK.width
 
 # state offsets of the recorded controller quantities
 _S_STIM = _hg.S_STIM
@@ -119,17 +116,25 @@ def channels(n_act, n_cont):
     force F_se, same values as ``f_mtu``), and ``trunk_angle`` (1, trunk pitch
     q[FB_R2] (+ q[WaistSag]) [rad], forward +, the controller's sensor)."""
     ch = dict(plant.channels(n_act, n_cont))
-    ch.update(tau_ref_robot=6, stim=N_MUSCLES, act=N_MUSCLES, f_mtu=N_MUSCLES, stance=2, ds=2,
-              ctrl_in=N_IN, ctrl_out=N_OUT)
-    ch.update(stimulation=N_MUSCLES, activation=N_MUSCLES, l_ce=N_MUSCLES,
-              muscle_force=N_MUSCLES, trunk_angle=1)
+    ch.update(zip(CHANNELS, (6, N_MUSCLES, N_MUSCLES, N_MUSCLES, 2, 2, N_IN, N_OUT,
+                             N_MUSCLES, N_MUSCLES, N_MUSCLES, N_MUSCLES, 1)))
+    return ch
+
+
+def set_record_columns(user):
+    """Write the record columns of the plant's and the controller's channels for the
+    actuator and contact counts in `user` (after a change of those counts too); returns
+    the channel widths {name: width}."""
+    ch = channels(int(user[plant.U_NACT]), int(user[plant.U_NCONT]))
+    cols = plant.set_record_columns(user, ch)
+    RECORD.fill(user, {name: cols[name] for name in CHANNELS})
     return ch
 
 
 def setup_user(user, eq, params, seed=0, hold_t=-1.0):
     """Fill the controller blocks of a plant ``user`` array made with
     ``plant.make_user(..., extra=WALK_EXTRA)`` (or more)."""
-    if user.size < EXTRA0 + WALK_EXTRA:
+    if user.size < WALK.size:
         raise ValueError("user array too small: make it with extra=interface.WALK_EXTRA")
     params = np.asarray(params, dtype=float)
     if params.shape != (N_PARAMS,):
@@ -152,6 +157,7 @@ def setup_user(user, eq, params, seed=0, hold_t=-1.0):
     user[O0:O0 + N_OUT] = 0.0
     user[SEN0:SEN0 + N_SEN] = 0.0
     user[GRF_OFF0:GRF_OFF0 + 2] = 0.0
+    set_record_columns(user)
 
 
 @njit(cache=True)
@@ -233,34 +239,35 @@ def walk_controller(t, q, qd, ux, user):
 
 @njit(cache=True)
 def record_walk(t, q, qd, ux, user, row):
-    """plant_record, then the controller channels (see :func:`channels`)."""
+    """plant_record, then the controller channels (see :func:`channels`) at the columns
+    of :data:`RECORD`."""
     plant.plant_record(t, q, qd, ux, user, row)
-    b = 5 + 3 * int(user[plant.U_NACT]) + int(user[plant.U_NCONT])
+    c = int(user[R_TAU_REF_ROBOT])
     for j in range(6):
-        row[b + j] = user[C_TAU + j]
-    b += 6
+        row[c + j] = user[C_TAU + j]
+    c_stim, c_act, c_f = int(user[R_STIM]), int(user[R_ACT]), int(user[R_F_MTU])
     for i in range(N_MUSCLES):
-        row[b + i] = user[S0 + _S_STIM + i]
-        row[b + N_MUSCLES + i] = user[S0 + _S_ACT + i]
-        row[b + 2 * N_MUSCLES + i] = user[S0 + _S_F_MTU + i]
-    b += 3 * N_MUSCLES
+        row[c_stim + i] = user[S0 + _S_STIM + i]
+        row[c_act + i] = user[S0 + _S_ACT + i]
+        row[c_f + i] = user[S0 + _S_F_MTU + i]
+    c_st, c_ds = int(user[R_STANCE]), int(user[R_DS])
     for leg in range(2):
-        row[b + leg] = user[S0 + _S_STANCE + leg]
-        row[b + 2 + leg] = user[S0 + _S_DS + leg]
-    b += 4
+        row[c_st + leg] = user[S0 + _S_STANCE + leg]
+        row[c_ds + leg] = user[S0 + _S_DS + leg]
+    c = int(user[R_CTRL_IN])
     for i in range(N_IN):
-        row[b + i] = user[I0 + i]
-    b += N_IN
+        row[c + i] = user[I0 + i]
+    c = int(user[R_CTRL_OUT])
     for i in range(N_OUT):
-        row[b + i] = user[O0 + i]
-    b += N_OUT
+        row[c + i] = user[O0 + i]
+    c_stim, c_act = int(user[R_STIMULATION]), int(user[R_ACTIVATION])
+    c_l, c_f = int(user[R_L_CE]), int(user[R_MUSCLE_FORCE])
     for i in range(N_MUSCLES):
-        row[b + i] = user[S0 + _S_STIM + i]
-        row[b + N_MUSCLES + i] = user[S0 + _S_ACT + i]
-        row[b + 2 * N_MUSCLES + i] = user[S0 + _S_L_CE + i]
-        row[b + 3 * N_MUSCLES + i] = user[S0 + _S_F_MTU + i]
-    b += 4 * N_MUSCLES
-    row[b] = trunk_pitch(q, qd, user)[0]
+        row[c_stim + i] = user[S0 + _S_STIM + i]
+        row[c_act + i] = user[S0 + _S_ACT + i]
+        row[c_l + i] = user[S0 + _S_L_CE + i]
+        row[c_f + i] = user[S0 + _S_F_MTU + i]
+    row[int(user[R_TRUNK_ANGLE])] = trunk_pitch(q, qd, user)[0]
 
 
 @njit(cache=True)

@@ -14,15 +14,9 @@ model point (default ``trunk_com``, the trunk's centre of mass):
   it holds until ``t_release`` and then lets go linearly over ``fade``. ``share`` = 1 is the full hand, 0 no hand: a home start that
   the controller must manage alone.
 
-Both settings sit in one small block appended to the walking ``user`` array (offsets
-below), so the compiled hook takes no extra argument.
-
-======  ==========================================================
-PUSH0   q-independent settings: point index, push t_start [s], push t_stop [s],
-        push force along x [N] (forward +), push force along y [N],
-        hand share [-], gain [N s/m], speed [m/s], t_accel [s], t_release [s], fade [s],
-        k_pitch [N m/rad], d_pitch [N m s/rad], pitch [rad] (forward +)
-======  ==========================================================
+Both settings sit in one block appended to the walking ``user`` array (:data:`LAYOUT`;
+its fields: :data:`FORCES`, the push's first, :data:`PUSH`), so the compiled hook takes
+no extra argument.
 """
 from __future__ import annotations
 
@@ -30,12 +24,33 @@ import math
 
 from numba import njit
 
+from mbs.layout import Layout
+
 from . import interface, plant
 
-PUSH0 = plant.EXTRA0 + interface.WALK_EXTRA
-(PU_POINT, PU_T0, PU_T1, PU_FX, PU_FY,
- HA_SHARE, HA_GAIN, HA_SPEED, HA_TACC, HA_TREL, HA_FADE, HA_KP, HA_KD, HA_PITCH) = range(14)
-PUSH_W = 14
+#: one push: its fields (offsets from the block's start)
+PUSH = Layout("push block")
+PU_POINT = PUSH.field("point", "model point index (the hand's too)")
+PU_T0 = PUSH.field("t_start", "[s]")
+PU_T1 = PUSH.field("t_stop", "[s]")
+PU_FX = PUSH.field("force_x", "forward + [N]")
+PU_FY = PUSH.field("force_y", "[N]")
+#: the walk's block: a push, then the helping hand (offsets from the block's start)
+FORCES = Layout("push and helping hand block")
+FORCES.block("push", PUSH.size, doc="the push (PUSH fields)")
+HA_SHARE = FORCES.field("hand_share", "[-]")
+HA_GAIN = FORCES.field("hand_gain", "[N s/m]")
+HA_SPEED = FORCES.field("hand_speed", "[m/s]")
+HA_TACC = FORCES.field("hand_t_accel", "[s]")
+HA_TREL = FORCES.field("hand_t_release", "[s]")
+HA_FADE = FORCES.field("hand_fade", "[s]")
+HA_KP = FORCES.field("hand_k_pitch", "[N m/rad]")
+HA_KD = FORCES.field("hand_d_pitch", "[N m s/rad]")
+HA_PITCH = FORCES.field("hand_pitch", "[rad] (forward +)")
+PUSH_W = FORCES.size
+
+LAYOUT = interface.WALK.extend("push and helping hand on the walk")
+PUSH0 = LAYOUT.block("forces", PUSH_W, doc="push and helping hand (FORCES fields)").offset
 
 
 def push_spec(force=0.0, t_start=5.0, duration=0.1, point="trunk_com", lateral=0.0):
@@ -89,19 +104,36 @@ def setup_push(user, eq, push: dict | None, hand: dict | None = None) -> None:
     point = h["point"] if push is None and h is not None else p["point"]
     if point not in eq.points:
         raise ValueError(f"push: model {eq.name} has no point {point!r}")
-    if user.size < PUSH0 + PUSH_W:
+    if user.size < LAYOUT.size:
         raise ValueError("user array too small for the push block")
     user[PUSH0:PUSH0 + PUSH_W] = 0.0
-    user[PUSH0 + PU_POINT] = eq.point_index(point)
-    user[PUSH0 + PU_T0] = p["t_start"]
-    user[PUSH0 + PU_T1] = p["t_start"] + p["duration"]
-    user[PUSH0 + PU_FX] = p["force"]
-    user[PUSH0 + PU_FY] = p["lateral"]
+    fill_push(user, PUSH0, eq, dict(p, point=point))
     if h is not None:
         for k, key in ((HA_SHARE, "share"), (HA_GAIN, "gain"), (HA_SPEED, "speed"),
                        (HA_TACC, "t_accel"), (HA_TREL, "t_release"), (HA_FADE, "fade"),
                        (HA_KP, "k_pitch"), (HA_KD, "d_pitch"), (HA_PITCH, "pitch")):
             user[PUSH0 + k] = h[key]
+
+
+def fill_push(user, base, eq, p: dict) -> None:
+    """Write push `p` (push_spec keys) as a PUSH block at user[base:]."""
+    if p["point"] not in eq.points:
+        raise ValueError(f"push: model {eq.name} has no point {p['point']!r} "
+                         f"(points: {', '.join(eq.points)})")
+    user[base + PU_POINT] = eq.point_index(p["point"])
+    user[base + PU_T0] = p["t_start"]
+    user[base + PU_T1] = p["t_start"] + p["duration"]
+    user[base + PU_FX] = p["force"]
+    user[base + PU_FY] = p["lateral"]
+
+
+@njit(cache=True)
+def add_push(t, user, base, F):
+    """Add the force of the PUSH block at user[base:] to F while it is on at t."""
+    if user[base + PU_T0] <= t < user[base + PU_T1]:
+        i = int(user[base + PU_POINT])
+        F[i, 0] += user[base + PU_FX]
+        F[i, 1] += user[base + PU_FY]
 
 
 @njit(cache=True)
@@ -127,10 +159,8 @@ def push_ext_forces(t, P, R, V, OM, ux, user, F):
     """Ground contact forces (plant_ext_forces), plus the push while it lasts and the
     helping hand while it holds."""
     plant.plant_ext_forces(t, P, R, V, OM, ux, user, F)
+    add_push(t, user, PUSH0, F)
     i = int(user[PUSH0 + PU_POINT])
-    if user[PUSH0 + PU_T0] <= t < user[PUSH0 + PU_T1]:
-        F[i, 0] += user[PUSH0 + PU_FX]
-        F[i, 1] += user[PUSH0 + PU_FY]
     share = user[PUSH0 + HA_SHARE]
     if share > 0.0:
         w = share * hand_weight(t, user[PUSH0 + HA_TREL], user[PUSH0 + HA_FADE])

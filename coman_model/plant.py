@@ -1,39 +1,17 @@
 """The CoMan plant: the composed physics hooks (SEA, ground, ropes) and the `user` layout.
 
-All hooks share one float64 array ``user`` (mbs.hooks). Its layout, with module-level
-integer offsets so the compiled hooks read it without arguments:
-
-==============  =========================================================================
-offset          content
-==============  =========================================================================
-U_NQ            number of coordinates (check)
-U_NACT          number of actuator blocks in use (<= MAX_ACT)
-U_NCONT         number of contact point blocks in use (<= MAX_CONT)
-U_FALL_Z        stop when the waist (base) height is below this [m] (-1e9: never)
-U_IT1..U_IT3    q index of the base translations FB_T1, FB_T2, FB_T3 (-1: absent)
-U_ROPE_K/D/L    tension-only rope model (links): stiffness [N/m], damping [N s/m],
-                rest length [m]
-U_GRF, +1       measured vertical ground force per foot [N], right, left (F/T sensor:
-                sum over the foot's contact points), at the last accepted step
-U_FOOT_PT, +1   point index of each foot's wrench point (r_sole, l_sole): the contact
-                forces of a foot are applied there as one force + torque
-U_CTRL0         CTRL_W floats free for a controller (torque references, flags, ...):
-                the plant never touches them
-GROUND0         ground parameter block (:mod:`coman_model.ground` G_* fields)
-ACT0 + k ACT_W  actuator k (:mod:`coman_model.sea` A_* fields: q index, ux index,
-                K_s, D_s, J_m, D_m, tau_max, torque-loop gains, mode, K_p, D_p, q_ref,
-                tau_ff). A controller sets the torque reference of actuator k with
-                ``user[ACT0 + k * ACT_W + A_TFF] = tau`` (or q_ref at A_QREF).
-CONT0 + c CONTACT_W  contact point c (:mod:`coman_model.ground` C_* fields: point index,
-                foot, stick/slide mode, contact flag, anchor x y, last force)
-U_NLIM          number of joint soft-limit blocks in use (<= MAX_LIM)
-LIM0 + k LIM_W  joint soft limit k (GH2010's, in the mechanics: :func:`soft_limits`):
-                q index, sign and offset of the Geyer angle (phi = offset + sign q),
-                lower and upper limit [rad], stiffness c [N m/rad], relaxation speed
-                omega [rad/s]
-USER_SIZE       end of the plant's layout; :func:`make_user` may append ``extra`` floats
-                (EXTRA0 = USER_SIZE) for a controller's own state
-==============  =========================================================================
+All hooks share one float64 array ``user`` (mbs.hooks), laid out by :data:`LAYOUT`
+(:mod:`mbs.layout`; ``print(plant.LAYOUT.describe())`` lists it): counts, base
+coordinate indices, rope model, measured ground forces, a free controller area
+(:data:`CTRL`, laid out by :mod:`coman_model.interface`), the ground parameters
+(:data:`coman_model.ground.GROUND` fields), the actuator blocks
+(:data:`coman_model.sea.ACTUATOR` fields; a controller sets the torque reference of
+actuator k with ``user[ACT0 + k * ACT_W + A_TFF] = tau``), the contact point blocks
+(:data:`coman_model.ground.CONTACT`), the joint soft limits (:data:`LIMIT`) and the
+first column of each recorded channel (:data:`RECORD`). The compiled hooks read it
+through the module-level integer offsets derived from the layout (``U_*``, ``ACT0``,
+...). :func:`make_user` may append ``extra`` floats (from EXTRA0 = USER_SIZE, laid out
+by ``LAYOUT.extend``) for a controller's own state.
 
 ux holds (theta_m, omega_m) of every motor-driven actuator, in actuator order.
 
@@ -50,35 +28,61 @@ from numba import njit
 
 from controller.hg_main import soft_limit_torque
 
+from mbs.layout import Layout, columns
+
 from . import ground, sea
 from .sea import A_KS, A_Q, A_UX, ACT_W
 
 MAX_ACT = 32
 MAX_CONT = 8
-
-U_NQ = 0
-U_NACT = 1
-U_NCONT = 2
-U_FALL_Z = 3
-U_IT1 = 4
-U_IT2 = 5
-U_IT3 = 6
-U_ROPE_K = 8
-U_ROPE_D = 9
-U_ROPE_L = 10
-U_GRF = 12
-U_FOOT_PT = 14
-U_CTRL0 = 16
-CTRL_W = 64
-GROUND0 = U_CTRL0 + CTRL_W
-ACT0 = GROUND0 + ground.GROUND_W
-CONT0 = ACT0 + MAX_ACT * ACT_W
-U_NLIM = 7
 MAX_LIM = 6
-LIM0 = CONT0 + MAX_CONT * ground.CONTACT_W
-(L_Q, L_SIGN, L_OFFSET, L_LOW, L_UP, L_C, L_OMEGA) = range(7)
-LIM_W = 8
-USER_SIZE = LIM0 + MAX_LIM * LIM_W
+#: floats of the free controller area
+CTRL_W = 64
+#: the recorded channels of :func:`plant_record`, in order (widths: :func:`channels`)
+CHANNELS = ("waist_pos", "grf", "joint_torque", "torque_ref", "motor_torque", "contact_slide")
+
+# ---- one joint soft limit: its fields (offsets from the block's start) -------------------
+LIMIT = Layout("soft limit block")
+L_Q = LIMIT.field("q_index")
+L_SIGN = LIMIT.field("sign", "phi = offset + sign q (the Geyer angle)")
+L_OFFSET = LIMIT.field("offset", "[rad]")
+L_LOW = LIMIT.field("low", "lower limit of phi [rad]")
+L_UP = LIMIT.field("up", "upper limit of phi [rad]")
+L_C = LIMIT.field("c", "stiffness [N m/rad]")
+L_OMEGA = LIMIT.field("omega", "relaxation speed [rad/s]")
+LIM_W = LIMIT.size
+
+# ---- the plant's user layout -------------------------------------------------------------
+LAYOUT = Layout("CoMan plant user array")
+U_NQ = LAYOUT.field("nq", "number of coordinates (check)")
+U_NACT = LAYOUT.field("n_act", f"number of actuator blocks in use (<= {MAX_ACT})")
+U_NCONT = LAYOUT.field("n_cont", f"number of contact point blocks in use (<= {MAX_CONT})")
+U_NLIM = LAYOUT.field("n_lim", f"number of joint soft-limit blocks in use (<= {MAX_LIM})")
+U_FALL_Z = LAYOUT.field("fall_z", "stop when the waist (base) height is below this [m] "
+                        "(-1e9: never)")
+BASE_Q = LAYOUT.block("base_q", fields=("FB_T1", "FB_T2", "FB_T3"),
+                      doc="q index of the base translations (-1: absent)")
+U_IT1, U_IT2, U_IT3 = (BASE_Q[n] for n in BASE_Q.fields)
+ROPE = LAYOUT.block("rope", fields=("k", "d", "rest_length"),
+                    doc="tension-only rope (links): [N/m], [N s/m], [m]")
+U_ROPE_K, U_ROPE_D, U_ROPE_L = (ROPE[n] for n in ROPE.fields)
+U_GRF = LAYOUT.block("grf", 2, doc="measured vertical ground force per foot, right, left "
+                     "[N] (F/T sensor: sum over the foot's points), last accepted step").offset
+U_FOOT_PT = LAYOUT.block("foot_point", 2, doc="point index of each foot's wrench point "
+                         "(r_sole, l_sole): a foot's contact forces act there").offset
+CTRL = LAYOUT.block("controller", CTRL_W, doc="free for a controller (torque references, "
+                    "flags, ...): the plant never touches it")
+U_CTRL0 = CTRL.offset
+GROUND0 = LAYOUT.block("ground", ground.GROUND_W, doc="ground parameters (ground.GROUND)").offset
+ACT0 = LAYOUT.block("actuators", ACT_W, MAX_ACT, doc="actuator k (sea.ACTUATOR)").offset
+CONT0 = LAYOUT.block("contacts", ground.CONTACT_W, MAX_CONT,
+                     doc="contact point c (ground.CONTACT)").offset
+LIM0 = LAYOUT.block("soft_limits", LIM_W, MAX_LIM, doc="joint soft limit k (LIMIT)").offset
+RECORD = LAYOUT.block("record_columns", fields=CHANNELS,
+                      doc="first record column of each channel of plant_record")
+(R_WAIST, R_GRF, R_JOINT_TORQUE, R_TORQUE_REF, R_MOTOR_TORQUE,
+ R_CONTACT_SLIDE) = (RECORD[n] for n in CHANNELS)
+USER_SIZE = LAYOUT.size
 EXTRA0 = USER_SIZE
 NEVER = -1e9
 
@@ -117,8 +121,7 @@ def make_user(eq, actuators, contacts, ground_params, three_d=None, fall_z=FALL_
     user[U_NACT] = len(actuators)
     user[U_NCONT] = len(contacts)
     user[U_FALL_Z] = NEVER if fall_z is None else fall_z
-    for off, name in ((U_IT1, "FB_T1"), (U_IT2, "FB_T2"), (U_IT3, "FB_T3")):
-        user[off] = eq.joint_index(name) if name in eq.joints else -1
+    BASE_Q.fill(user, {n: eq.joint_index(n) if n in eq.joints else -1 for n in BASE_Q.fields})
     k, d, length = rope
     if length is None:
         from .variants import ROPE_LENGTH
@@ -132,7 +135,16 @@ def make_user(eq, actuators, contacts, ground_params, three_d=None, fall_z=FALL_
         if ux_index >= 0:
             n_ux += 2
     ground.fill_contacts(user, CONT0, eq, contacts, foot_pts=U_FOOT_PT)
+    set_record_columns(user, channels(len(actuators), len(contacts)))
     return user, n_ux
+
+
+def set_record_columns(user, channels_):
+    """Write the first record column of each plant channel (:data:`RECORD`) for a
+    record row laid out as `channels_` ({name: width}, the plant's first, in order)."""
+    cols = columns(channels_)
+    RECORD.fill(user, {name: cols[name] for name in CHANNELS})
+    return cols
 
 
 def set_soft_limits(user, eq, limits):
@@ -167,8 +179,8 @@ def initial_motor_states(user, q, n_ux, tau0=None):
 
 
 def channels(n_act, n_cont):
-    return {"waist_pos": 3, "grf": 2, "joint_torque": n_act, "torque_ref": n_act,
-            "motor_torque": n_act, "contact_slide": n_cont}
+    """{name: width} of the plant's record channels (:data:`CHANNELS` order)."""
+    return dict(zip(CHANNELS, (3, 2, n_act, n_act, n_act, n_cont)))
 
 
 # ---- the hooks ---------------------------------------------------------------------------
@@ -217,27 +229,30 @@ def _q_or_zero(q, user, off):
 
 @njit(cache=True)
 def plant_record(t, q, qd, ux, user, row):
-    row[0] = _q_or_zero(q, user, U_IT1)
-    row[1] = _q_or_zero(q, user, U_IT2)
-    row[2] = _q_or_zero(q, user, U_IT3)
-    row[3] = user[U_GRF]
-    row[4] = user[U_GRF + 1]
-    n = int(user[U_NACT])
-    for k in range(n):
+    """The plant channels (:func:`channels`) at the columns of :data:`RECORD`."""
+    c = int(user[R_WAIST])
+    row[c] = _q_or_zero(q, user, U_IT1)
+    row[c + 1] = _q_or_zero(q, user, U_IT2)
+    row[c + 2] = _q_or_zero(q, user, U_IT3)
+    c = int(user[R_GRF])
+    row[c] = user[U_GRF]
+    row[c + 1] = user[U_GRF + 1]
+    c_tau, c_ref, c_tm = int(user[R_JOINT_TORQUE]), int(user[R_TORQUE_REF]), int(user[R_MOTOR_TORQUE])
+    for k in range(int(user[U_NACT])):
         a = ACT0 + k * ACT_W
         u = int(user[a + A_UX])
         if u >= 0:
             th, om = ux[u], ux[u + 1]
             ref, tm = sea.command(user, a, q, qd, th, om)
-            row[5 + k] = sea.measured_torque(user, a, q, ux)
+            row[c_tau + k] = sea.measured_torque(user, a, q, ux)
         else:
             ref, tm = sea.command(user, a, q, qd, 0.0, 0.0)
-            row[5 + k] = tm
-        row[5 + n + k] = ref
-        row[5 + 2 * n + k] = tm
-    base = 5 + 3 * n
-    for c in range(int(user[U_NCONT])):
-        row[base + c] = user[CONT0 + c * ground.CONTACT_W + ground.C_MODE]
+            row[c_tau + k] = tm
+        row[c_ref + k] = ref
+        row[c_tm + k] = tm
+    c = int(user[R_CONTACT_SLIDE])
+    for k in range(int(user[U_NCONT])):
+        row[c + k] = user[CONT0 + k * ground.CONTACT_W + ground.C_MODE]
 
 
 @njit(cache=True)

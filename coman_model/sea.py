@@ -52,9 +52,9 @@ continuous (the DSP boards run them at >= 1 kHz; spec 11):
 * ``MODE_IDEAL``: no motor, ``tau = clip(tau_ff + K_p (q_ref - q) - D_p qd)`` straight into
   Qq (ideal torque source with a joint PD).
 
-Every block of parameters lives in the shared ``user`` array (layout: the ``A_*``
-field offsets below, one block of ``ACT_W`` floats per actuator starting at an offset
-the plant chooses, see :mod:`coman_model.plant`). The njit functions here take that
+Every block of parameters lives in the shared ``user`` array (layout: the fields of
+:data:`ACTUATOR`, the ``A_*`` offsets below, one block of ``ACT_W`` floats per actuator
+starting at an offset the plant chooses, see :mod:`coman_model.plant`). The njit functions here take that
 offset; they allocate nothing.
 """
 from __future__ import annotations
@@ -63,6 +63,8 @@ import math
 
 import numpy as np
 from numba import njit
+
+from mbs.layout import Layout
 
 # ---- drive train (spec 10.1) -----------------------------------------------------------
 GEAR_RATIO = 100.0
@@ -86,26 +88,32 @@ for _side in ("R", "L"):
 SEA_JOINTS["WaistSag"] = (395.46, 0.198)
 SEA_JOINTS["WaistYaw"] = (395.46, 0.198)
 
-# ---- per-actuator block in `user` (field offsets) --------------------------------------
-A_Q = 0        # q index of the joint
-A_UX = 1       # ux index of theta_m (omega_m at +1); -1: no motor state (MODE_IDEAL)
-A_KS = 2       # series stiffness [N m/rad]
-A_DS = 3       # series damping [N m s/rad]
-A_JM = 4       # motor inertia, load side [kg m^2]
-A_DM = 5       # motor viscous friction, load side [N m s/rad]
-A_TMAX = 6     # motor torque saturation [N m]
-A_KPT = 7      # torque loop proportional gain [-]
-A_KDT = 8      # torque loop derivative gain [s] (on the measured torque rate)
-A_MODE = 9     # MODE_TORQUE, MODE_POSITION, MODE_IDEAL
-A_KP = 10      # outer gain: joint impedance (torque mode) or motor position (position mode)
-A_DP = 11      # outer damping
-A_QREF = 12    # position reference [rad]
-A_TFF = 13     # feed-forward torque / torque reference [N m] (controller output)
-A_KIND = 14    # 1: SEA, 2: Harmonic-Drive-stiff joint, 3: ideal source (information)
-A_IDEAL = 15   # SEA/HD blocks: share of the joint torque taken from the torque reference
-#               directly (an ideal source) instead of the spring: 0 (the robot) .. 1; a
-#               homotopy from ideal sources to the SEAs (gait continuation, issue 12)
-ACT_W = 16
+# ---- per-actuator block in `user`: the fields of one record (offsets from its start) ----
+ACTUATOR = Layout("actuator block")
+A_Q = ACTUATOR.field("q_index", "q index of the joint")
+A_UX = ACTUATOR.field("ux_index", "ux index of theta_m (omega_m at +1); -1: no motor state "
+                      "(MODE_IDEAL)")
+A_KS = ACTUATOR.field("K_s", "series stiffness [N m/rad]")
+A_DS = ACTUATOR.field("D_s", "series damping [N m s/rad]")
+A_JM = ACTUATOR.field("J_m", "motor inertia, load side [kg m^2]")
+A_DM = ACTUATOR.field("D_m", "motor viscous friction, load side [N m s/rad]")
+A_TMAX = ACTUATOR.field("tau_max", "motor torque saturation [N m]")
+A_KPT = ACTUATOR.field("K_pt", "torque loop proportional gain [-]")
+A_KDT = ACTUATOR.field("K_dt", "torque loop derivative gain [s] (on the measured torque rate)")
+A_MODE = ACTUATOR.field("mode", "MODE_TORQUE, MODE_POSITION, MODE_IDEAL")
+A_KP = ACTUATOR.field("K_p", "outer gain: joint impedance (torque mode) or motor position "
+                      "(position mode)")
+A_DP = ACTUATOR.field("D_p", "outer damping")
+A_QREF = ACTUATOR.field("q_ref", "position reference [rad]")
+A_TFF = ACTUATOR.field("tau_ff", "feed-forward torque / torque reference [N m] (controller "
+                       "output)")
+A_KIND = ACTUATOR.field("kind", "1: SEA, 2: Harmonic-Drive-stiff joint, 3: ideal source "
+                        "(information)")
+A_IDEAL = ACTUATOR.field("ideal_share", "SEA/HD blocks: share of the joint torque taken from "
+                         "the torque reference directly (an ideal source) instead of the "
+                         "spring: 0 (the robot) .. 1; a homotopy from ideal sources to the "
+                         "SEAs (gait continuation, issue 12)")
+ACT_W = ACTUATOR.size
 
 MODE_TORQUE, MODE_POSITION, MODE_IDEAL = 0, 1, 2
 KIND_SEA, KIND_HD, KIND_IDEAL = 1, 2, 3

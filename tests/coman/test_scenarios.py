@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import mbs
-from coman_model import plant, scenarios, sea
+from coman_model import ground, plant, scenarios, sea
 from mbs.dirdyn import simulate
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -60,7 +60,7 @@ def test_3d_setup_without_running():
     assert len(meta["actuated_joints"]) == 23 and len(meta["sea_joints"]) == 14
     assert len(meta["contact_points"]) == 8 and hooks.n_ux == 46
     assert meta["actuator_kind"]["RAnkLat"] == "harmonic_drive"
-    assert hooks.user[plant.GROUND0 + 7] == 1.0  # 3D tangential forces
+    assert hooks.user[plant.GROUND0 + ground.G_3D] == 1.0  # 3D tangential forces
 
 
 @pytest.mark.slow

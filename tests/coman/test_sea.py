@@ -68,11 +68,22 @@ def test_position_loop_static_stiffness():
 
 
 def test_layout_offsets_disjoint():
-    assert plant.U_GRF + 2 <= plant.U_FOOT_PT < plant.U_CTRL0
-    assert plant.U_CTRL0 + plant.CTRL_W <= plant.GROUND0
-    assert plant.ACT0 >= plant.GROUND0 + 10
-    assert plant.CONT0 == plant.ACT0 + plant.MAX_ACT * sea.ACT_W
-    assert sea.A_KIND < sea.ACT_W
+    """Every block of the walk's user array (plant, controller, experiment) lies inside
+    the array and overlaps no other; the nested controller flags lie inside the plant's
+    controller area; the hooks' constants are the blocks' offsets."""
+    from coman_model import experiments, interface
+    lay = experiments.LAYOUT
+    spans = sorted((b.offset, b.end, b.name) for part in lay.chain() for b in part.blocks.values())
+    for (a0, a1, na), (b0, b1, nb) in zip(spans, spans[1:]):
+        assert a1 <= b0, (na, nb)
+    assert spans[0][0] == 0 and spans[-1][1] == lay.size
+    inner = [(b.offset, b.end) for b in interface.CTRL.blocks.values()]
+    assert plant.CTRL.offset <= min(inner)[0] and max(e for _, e in inner) <= plant.CTRL.end
+    blocks = plant.LAYOUT.blocks
+    assert (plant.ACT0, plant.CONT0, plant.GROUND0) == tuple(
+        blocks[n].offset for n in ("actuators", "contacts", "ground"))
+    assert blocks["actuators"].width == sea.ACT_W and blocks["actuators"].count == plant.MAX_ACT
+    assert max(sea.A_KIND, sea.A_IDEAL, sea.A_TFF) < sea.ACT_W
 
 
 def test_sea_in_groundwalker_torque_tracking(stand_run):
