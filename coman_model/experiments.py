@@ -287,7 +287,7 @@ def hold_joints(user, eq, joints):
     (home) and flag them (E_HELD): the controller still runs, its torque is not applied.
     The real CoMan's ankle, held by friction when the muscle torques are small (report
     s.7.1.1), is one use."""
-    table = {j: (K, D) for j, _, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd")}
+    table = {j: (K, D) for j, _, K, D in plant.actuator_table(eq, "hd")}
     for name in joints:
         if name not in ROBOT_JOINTS:
             raise ValueError(f"held joint {name!r} is not a sagittal leg joint "

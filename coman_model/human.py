@@ -273,7 +273,7 @@ def walk_human(reflex=None, config=None, seed=0, noise=False, speed=INITIAL_SPEE
                                               **(ground_overrides or {})})
     contacts = ground.contact_points(eq, three_d=False)
     mass = plant.total_mass(eq, params)
-    sink = mass * GRAVITY / (2 * gp["k_gz"])  # one foot on two points carries the body
+    sink = plant.ground_sink(eq, 2, gp, params)  # one foot on two points carries the body
     q0, qd0 = initial_state(eq, speed=speed, sink=sink, params=params)
     acts = actuators(eq)
     data, hooks = walking.assemble(eq, acts, contacts, gp, cparams, q0, qd0, seed=seed,

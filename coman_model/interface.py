@@ -131,6 +131,17 @@ def set_record_columns(user):
     return ch
 
 
+def controller_hooks(eq, params, seed=0, hold_t=-1.0, period=1e-3) -> plant.ControllerHooks:
+    """The reflex controller as :func:`coman_model.plant.make_hooks` takes it: the hooks
+    of this module, its channels, its WALK_EXTRA floats and their set-up
+    (:func:`setup_user` with the flat controller ``params``, noise ``seed`` and start-up
+    hold end ``hold_t`` [s]); period: the controller period [s]."""
+    return plant.ControllerHooks(
+        controller=walk_controller, record=record_walk, stop=walk_stop, channels=channels,
+        period=period, extra=WALK_EXTRA,
+        setup=lambda user: setup_user(user, eq, params, seed=seed, hold_t=hold_t))
+
+
 def setup_user(user, eq, params, seed=0, hold_t=-1.0):
     """Fill the controller blocks of a plant ``user`` array made with
     ``plant.make_user(..., extra=WALK_EXTRA)`` (or more)."""

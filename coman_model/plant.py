@@ -23,11 +23,15 @@ saturated), ``contact_slide`` (n_cont: 1 while sliding).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Callable
+
 import numpy as np
 from numba import njit
 
 from controller.hg_main import soft_limit_torque
 
+from mbs.hooks import Hooks
 from mbs.layout import Layout, columns
 
 from . import ground, sea
@@ -98,9 +102,27 @@ def actuated_joints(eq):
     return [j for j in eq.joints if not j.startswith("FB_")]
 
 
+def actuator_table(eq, stiff="hd"):
+    """[(joint, kind, K_s, D_s)] of every actuated coordinate of `eq`
+    (:func:`coman_model.sea.actuator_table` of :func:`actuated_joints`)."""
+    return sea.actuator_table(actuated_joints(eq), stiff)
+
+
 def total_mass(eq, params=None):
     p = eq.params if params is None else params
     return float(sum(p[i] for i in eq.meta["body_mass_params"]))
+
+
+def gravity(eq, params=None) -> float:
+    """Magnitude of the model's gravity [m/s^2] (its run-time parameter g_z, along -z)."""
+    p = eq.params if params is None else params
+    return float(-p[eq.param_index("g_z")])
+
+
+def ground_sink(eq, n_points, ground_params, params=None) -> float:
+    """Static penetration [m] at which `n_points` contact points of the ground law
+    (stiffness ground_params['k_gz'] [N/m] each) carry the model's weight evenly."""
+    return total_mass(eq, params) * gravity(eq, params) / (n_points * ground_params["k_gz"])
 
 
 def make_user(eq, actuators, contacts, ground_params, three_d=None, fall_z=FALL_Z,
@@ -147,6 +169,55 @@ def set_record_columns(user, channels_):
     return cols
 
 
+@dataclass(frozen=True)
+class ControllerHooks:
+    """What a controller adds to the plant's hooks (:func:`make_hooks`): its
+    ``controller`` hook (called every ``period`` [s]), the ``record`` and ``stop`` hooks
+    that replace the plant's (they call the plant's themselves), ``channels(n_act,
+    n_cont)`` ({name: width} of that record), ``extra`` floats appended to the plant's
+    user layout and ``setup(user)``, which fills them once the plant's blocks are
+    written. :func:`coman_model.interface.controller_hooks` makes the reflex
+    controller's."""
+    controller: object
+    record: object
+    stop: object
+    channels: Callable
+    period: float
+    extra: int
+    setup: Callable
+
+
+def make_hooks(eq, actuators, contacts, ground_params, controller=None, fall_z=FALL_Z,
+               rope=(ROPE_K, ROPE_D, None), links=False, extra=0, ext_forces=None) -> Hooks:
+    """The hooks of a CoMan-style run: the plant (SEA/ideal actuators, ground contact,
+    soft limits, ropes) and optionally a controller, with their user array, motor
+    states count and record channels (``hooks.user``, ``hooks.n_ux``,
+    ``hooks.channels``).
+
+    actuators, contacts, ground_params, fall_z, rope: as for :func:`make_user`;
+    controller: a :class:`ControllerHooks` (None: no controller, the plant's record and
+    stop hooks); links: tension-only ropes through the link_forces hook (models with
+    links); extra: floats appended after the plant's and the controller's blocks (a
+    caller's own, e.g. a push) and ext_forces: a hook replacing the plant's (it calls
+    :func:`plant_ext_forces` itself).
+    """
+    width = extra + (controller.extra if controller is not None else 0)
+    user, n_ux = make_user(eq, actuators, contacts, ground_params, fall_z=fall_z, rope=rope,
+                           extra=width)
+    n_act, n_cont = len(actuators), len(contacts)
+    wiring = dict(record=plant_record, stop=plant_stop, channels=channels(n_act, n_cont))
+    if controller is not None:
+        controller.setup(user)
+        wiring = dict(controller=controller.controller, record=controller.record,
+                      stop=controller.stop, controller_period=controller.period,
+                      channels=controller.channels(n_act, n_cont))
+    return Hooks(joint_forces=plant_joint_forces, derivatives=plant_derivatives,
+                 ext_forces=plant_ext_forces if ext_forces is None else ext_forces,
+                 step_update=plant_step_update,
+                 link_forces=plant_link_forces if links else None,
+                 user=user, n_ux=n_ux, **wiring)
+
+
 def set_soft_limits(user, eq, limits):
     """Write joint soft limits (GH2010's joint limits acting in the mechanics, continuous
     in time, instead of in the 1 ms controller) into the user array.
@@ -165,9 +236,9 @@ def set_soft_limits(user, eq, limits):
         user[b + L_C], user[b + L_OMEGA] = c, omega
 
 
-def initial_motor_states(user, q, n_ux, tau0=None):
+def initial_motor_states(user, q, n_ux, tau0=None, qd=None):
     """ux with every motor at its joint angle plus the deflection of an initial torque
-    tau0 (per actuator, default 0), motor rates 0."""
+    tau0 (per actuator, default 0); motor rates those of their joints in `qd` (None: 0)."""
     ux = np.zeros(n_ux)
     for a in range(int(user[U_NACT])):
         b = ACT0 + a * ACT_W
@@ -175,6 +246,8 @@ def initial_motor_states(user, q, n_ux, tau0=None):
         if u >= 0:
             t0 = 0.0 if tau0 is None else tau0[a]
             ux[u] = q[int(user[b + A_Q])] + t0 / user[b + A_KS]
+            if qd is not None:
+                ux[u + 1] = qd[int(user[b + A_Q])]
     return ux
 
 

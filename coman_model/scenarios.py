@@ -25,12 +25,10 @@ from __future__ import annotations
 
 import mbs
 from mbs.data import MbsData
-from mbs.hooks import Hooks
 
 from . import ground, plant, sea
 from .description import HIP_HEIGHT
 
-GRAVITY = 9.81
 #: weak joint impedance of ``hang(hold="weak")`` [EST]: K_p [N m/rad], D_p [N m s/rad]
 WEAK_HOLD = (5.0, 0.5)
 
@@ -44,11 +42,10 @@ SCENARIOS = {
 def _actuators(eq, mode, stiff, gains=None):
     """[(joint, kind, K, D, fill_block options)] of every actuated coordinate."""
     out = []
-    for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), stiff):
+    for joint, kind, K, D in plant.actuator_table(eq, stiff):
         q_ref = float(eq.q0[eq.joint_index(joint)])
         if mode == "position" and kind != sea.KIND_IDEAL:
-            kp, dp = sea.position_loop_gains(K, Ds=D)
-            opts = dict(mode="position", kp=kp, dp=dp, q_ref=q_ref)
+            opts = sea.position_hold(K, D, q_ref)
         elif mode == "position":  # ideal source: a stiff joint PD
             opts = dict(mode="ideal", kp=300.0, dp=3.0, q_ref=q_ref)
         else:
@@ -71,14 +68,8 @@ def build(model, mode="position", gains=None, ground_kind="coman", stiff="hd",
     gp = ground.ground_params(ground_kind, **(ground_overrides or {}))
     contacts = ground.contact_points(eq)
     acts = _actuators(eq, mode, stiff, gains)
-    user, n_ux = plant.make_user(eq, acts, contacts, gp, fall_z=fall_z)
-    data = MbsData(eq, n_ux)
-    n_act, n_cont = len(acts), len(contacts)
-    hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=plant.plant_ext_forces, step_update=plant.plant_step_update,
-                  record=plant.plant_record, stop=plant.plant_stop,
-                  link_forces=plant.plant_link_forces if ropes == "links" else None,
-                  channels=plant.channels(n_act, n_cont), user=user, n_ux=n_ux)
+    hooks = plant.make_hooks(eq, acts, contacts, gp, fall_z=fall_z, links=ropes == "links")
+    data = MbsData(eq, hooks.n_ux)
     meta = dict(scenario=scenario, model_name=eq.name, total_mass=plant.total_mass(eq),
                 control=mode, ground_set=ground_kind, ground_params=gp, stiff_joints=stiff,
                 actuated_joints=[a[0] for a in acts],
@@ -95,8 +86,7 @@ def _sync_motors(data, hooks):
 
 def static_sink(eq, n_points):
     """Vertical penetration [m] that carries the robot's weight evenly on n points."""
-    k = ground.COMAN["k_gz"]
-    return plant.total_mass(eq) * GRAVITY / (n_points * k)
+    return plant.ground_sink(eq, n_points, ground.COMAN)
 
 
 def stand(model="coman_groundwalker", ground_kind="coman", stiff="hd", sink=True):
@@ -108,9 +98,7 @@ def stand(model="coman_groundwalker", ground_kind="coman", stiff="hd", sink=True
     data, hooks, meta = build(model, "position", ground_kind=ground_kind, stiff=stiff,
                               scenario="stand")
     if sink:
-        gp = meta["ground_params"]
-        n = len(meta["contact_points"])
-        dz = meta["total_mass"] * GRAVITY / (n * gp["k_gz"])
+        dz = plant.ground_sink(data.eq, len(meta["contact_points"]), meta["ground_params"])
         data.set(FB_T3=HIP_HEIGHT - dz)
         meta["initial_sink"] = dz
     _sync_motors(data, hooks)
@@ -145,7 +133,7 @@ def hang(ropes="constraints", hold="zero", ground_kind="coman"):
                               scenario="hang")
     meta["hold"] = hold
     if ropes == "links":
-        stretch = meta["total_mass"] * GRAVITY / (2 * plant.ROPE_K)
+        stretch = meta["total_mass"] * plant.gravity(data.eq) / (2 * plant.ROPE_K)
         i = data.eq.joint_index("FB_T3")
         data.q[i] -= stretch
         meta["initial_rope_stretch"] = stretch

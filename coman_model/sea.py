@@ -138,6 +138,13 @@ def position_loop_gains(K, J=J_MOTOR, Dm=D_MOTOR, Ds=0.198, kp=POSITION_KP, zeta
     return kp, max(2.0 * zeta * wn * J - Dm - Ds, 0.0)
 
 
+def position_hold(K, D, q_ref):
+    """fill_block options of a joint held at q_ref [rad] by its motor position loop
+    (:func:`position_loop_gains` for series stiffness K, damping D)."""
+    kp, dp = position_loop_gains(K, Ds=D)
+    return dict(mode="position", kp=kp, dp=dp, q_ref=q_ref)
+
+
 def actuator_table(joints, stiff="hd"):
     """[(joint, kind, K_s, D_s)] for the given actuated joint names (in that order).
 

@@ -48,13 +48,11 @@ import numpy as np
 import mbs
 import controller as ctrl
 from mbs.data import MbsData
-from mbs.hooks import Hooks
 
 from . import ground, interface, perturb, plant, sea
 from .description import HIP_HEIGHT
 from controller.io import ROBOT_JOINTS
 
-GRAVITY = 9.81
 #: the report's target walking speed [m/s] (Table 5.1), default of start="step"
 TARGET_SPEED = 0.4
 STARTS = ("home", "step", "gh2010", "hang", "blend")
@@ -67,19 +65,18 @@ def _actuators(eq, q0, hold, actuation="sea", tau_max=np.inf, sea_stiffness_scal
                ideal_share=0.0):
     out = []
     sag = set(ROBOT_JOINTS)
-    for joint, kind, K, D in sea.actuator_table(plant.actuated_joints(eq), "hd"):
+    for joint, kind, K, D in plant.actuator_table(eq, "hd"):
         if kind == sea.KIND_SEA and joint in sag:
             K *= sea_stiffness_scale
         if actuation == "ideal" and joint in sag:
             out.append((joint, sea.KIND_IDEAL, 0.0, 0.0, dict(mode="ideal", tau_max=tau_max)))
             continue
         q_ref = float(q0[eq.joint_index(joint)])
-        kp, dp = sea.position_loop_gains(K, Ds=D)
         if joint in sag and not hold:
             opts = dict(mode="torque", kp=0.0, dp=0.0, q_ref=q_ref,
                         ideal_share=ideal_share if kind == sea.KIND_SEA else 0.0)
         else:
-            opts = dict(mode="position", kp=kp, dp=dp, q_ref=q_ref)
+            opts = sea.position_hold(K, D, q_ref)
         out.append((joint, kind, K, D, opts))
     return out
 
@@ -146,28 +143,18 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
     duration [s]); hand: optional helping hand on the trunk that starts the walk, a dict
     of :func:`coman_model.perturb.hand_spec` arguments."""
     forced = push is not None or hand is not None
-    extra = interface.WALK_EXTRA + (perturb.PUSH_W if forced else 0)
-    user, n_ux = plant.make_user(eq, acts, contacts, ground_params, fall_z=fall_z,
-                                 extra=extra)
-    interface.setup_user(user, eq, params, seed=seed, hold_t=hold if hold > 0 else -1.0)
+    hooks = plant.make_hooks(eq, acts, contacts, ground_params, fall_z=fall_z,
+                             controller=interface.controller_hooks(
+                                 eq, params, seed, hold if hold > 0 else -1.0, controller_dt),
+                             extra=perturb.PUSH_W if forced else 0,
+                             ext_forces=perturb.push_ext_forces if forced else None)
     if forced:
-        perturb.setup_push(user, eq, push, hand)
-    data = MbsData(eq, n_ux)
+        perturb.setup_push(hooks.user, eq, push, hand)
+    data = MbsData(eq, hooks.n_ux)
     data.q[:] = q0
     data.qd[:] = qd0
-    ux = plant.initial_motor_states(user, data.q, n_ux)
-    for a in range(int(user[plant.U_NACT])):  # motors moving with their joints
-        b = plant.ACT0 + a * sea.ACT_W
-        u = int(user[b + sea.A_UX])
-        if u >= 0:
-            ux[u + 1] = data.qd[int(user[b + sea.A_Q])]
-    data.ux = ux
-    hooks = Hooks(joint_forces=plant.plant_joint_forces, derivatives=plant.plant_derivatives,
-                  ext_forces=perturb.push_ext_forces if forced else plant.plant_ext_forces,
-                  step_update=plant.plant_step_update,
-                  controller=interface.walk_controller, record=interface.record_walk,
-                  stop=interface.walk_stop, controller_period=controller_dt,
-                  channels=interface.channels(len(acts), len(contacts)), user=user, n_ux=n_ux)
+    # motors at their joints and moving with them
+    data.ux = plant.initial_motor_states(hooks.user, data.q, hooks.n_ux, qd=data.qd)
     return data, hooks
 
 
@@ -225,7 +212,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     contacts = ground.contact_points(eq)
     n_pts = len(contacts)
     mass = plant.total_mass(eq, model_params)
-    sink = mass * GRAVITY / (n_pts * gp["k_gz"])
+    sink = plant.ground_sink(eq, n_pts, gp, model_params)
     if start == "home":
         q0 = eq.q0.copy()
         if model_params is None:
