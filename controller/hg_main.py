@@ -38,6 +38,7 @@ import numba
 import numpy as np
 
 from . import io as _io
+from .layout import Offsets
 from .io import (IN_TIME, IN_Q, IN_QD, IN_GRF, IN_GRF_R, IN_GRF_L, IN_THETA, IN_DTHETA,
                  N_IN, N_OUT, ControllerInputs, ControllerOutputs)
 from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S,
@@ -63,39 +64,41 @@ from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA
 _jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
 
 # ---- state layout -------------------------------------------------------------------
-S_K = 0            # number of completed periods since reset
-S_TIME = 1         # input time of the last period [s]
-S_RNG = 2          # xorshift32 state (integer in [1, 2^32), exact in float64)
+STATE = Offsets("controller state")
+S_K = STATE.block("k", 1, "number of completed periods since reset")
+S_TIME = STATE.block("time", 1, "input time of the last period [s]")
+S_RNG = STATE.block("rng", 1, "xorshift32 state (integer in [1, 2^32), exact in float64)")
 # Blocks used by the vectorised muscle loop have N_LANES = 16 slots: 14 muscles and 2
 # inert padding lanes (see lower_steps).
 N_LANES = 16
-S_L_CE = 3         # CE lengths [m], index leg*7 + muscle
-S_ACT = S_L_CE + N_LANES          # activations [-]
-S_STIM = S_ACT + N_LANES          # applied stimulations (after noise, clipped) [-]
-S_STIM_RAW = S_STIM + N_LANES     # reflex output before noise and clip [-]
-S_NOISE = S_STIM_RAW + N_MUSCLES  # held relative noise per muscle [-]
-S_F_SENSE = S_NOISE + N_MUSCLES   # MTU forces at the start of the period (sensed) [N]
-S_F_MTU = S_F_SENSE + N_MUSCLES   # MTU forces at the end of the period (torques) [N]
-S_L_MTU = S_F_MTU + N_MUSCLES     # MTU lengths of this period [m]
-S_STANCE = S_L_MTU + N_LANES      # stance flag per leg (0/1)
-S_DS = S_STANCE + 2               # finishing-stance-in-double-support flag per leg
-S_LEAN_TO = S_DS + 2              # held take-off theta - theta_ref per leg [rad]
-S_TAU_MUS = S_LEAN_TO + 2         # muscle torques, OUT layout [N m]
-S_TAU_SOFT = S_TAU_MUS + N_OUT    # raw soft-limit torques [N m]
-S_TAU_SOFT_F = S_TAU_SOFT + N_OUT  # filtered soft-limit torques [N m]
-S_INV_LOPT = S_TAU_SOFT_F + N_OUT  # scratch: 1/l_opt per muscle [1/m]
-S_INV_LSLACK = S_INV_LOPT + N_LANES  # scratch: 1/l_slack [1/m]
-S_VL = S_INV_LSLACK + N_LANES     # scratch: v_max l_opt [m/s]
-S_N_MUS = S_VL + N_LANES          # number of lanes (16), written by reset (see lower_steps)
-S_GRF_F = S_N_MUS + 1             # load signal per leg: foot force low-passed by load_tau [N]
-S_DL_MTU = S_GRF_F + 2            # l_mtu rate over the sub-steps (lmtu_interp) [m/s]
+S_L_CE = STATE.block("l_ce", N_LANES, "CE lengths [m], index leg*7 + muscle")
+S_ACT = STATE.block("act", N_LANES, "activations [-]")
+S_STIM = STATE.block("stim", N_LANES, "applied stimulations (after noise, clipped) [-]")
+S_STIM_RAW = STATE.block("stim_raw", N_MUSCLES, "reflex output before noise and clip [-]")
+S_NOISE = STATE.block("noise", N_MUSCLES, "held relative noise per muscle [-]")
+S_F_SENSE = STATE.block("f_sense", N_MUSCLES, "MTU forces at the start of the period "
+                        "(sensed) [N]")
+S_F_MTU = STATE.block("f_mtu", N_MUSCLES, "MTU forces at the end of the period (torques) [N]")
+S_L_MTU = STATE.block("l_mtu", N_LANES, "MTU lengths of this period [m]")
+S_STANCE = STATE.block("stance", 2, "stance flag per leg (0/1)")
+S_DS = STATE.block("ds", 2, "finishing-stance-in-double-support flag per leg")
+S_LEAN_TO = STATE.block("lean_to", 2, "held take-off theta - theta_ref per leg [rad]")
+S_TAU_MUS = STATE.block("tau_mus", N_OUT, "muscle torques, OUT layout [N m]")
+S_TAU_SOFT = STATE.block("tau_soft", N_OUT, "raw soft-limit torques [N m]")
+S_TAU_SOFT_F = STATE.block("tau_soft_f", N_OUT, "filtered soft-limit torques [N m]")
+S_INV_LOPT = STATE.block("inv_lopt", N_LANES, "scratch: 1/l_opt per muscle [1/m]")
+S_INV_LSLACK = STATE.block("inv_lslack", N_LANES, "scratch: 1/l_slack [1/m]")
+S_VL = STATE.block("vl", N_LANES, "scratch: v_max l_opt [m/s]")
+S_N_MUS = STATE.block("n_mus", 1, "number of lanes (16), written by reset (see lower_steps)")
+S_GRF_F = STATE.block("grf_f", 2, "load signal per leg: foot force low-passed by load_tau [N]")
+S_DL_MTU = STATE.block("dl_mtu", N_LANES, "l_mtu rate over the sub-steps (lmtu_interp) [m/s]")
 # 0 (after reset): stimulations from the reflex rules; 1: the reflex rules are skipped
 # and the raw stimulations state[S_STIM_RAW + i] set by the caller are applied (muscles
 # running without reflexes: the report's Hill-muscle tests, s.7.1, and the start of the
 # walk-initiation test before "we start Hartmut Geyer's muscle-reflex model", s.7.2.1)
-S_OPEN_LOOP = S_DL_MTU + N_LANES
-S_DELAY = S_OPEN_LOOP + 1         # delay lines: N_DSIG x N_DELAY_BUF
-N_STATE = S_DELAY + N_DSIG * N_DELAY_BUF
+S_OPEN_LOOP = STATE.block("open_loop", 1, "0: reflex rules; 1: caller's raw stimulations")
+S_DELAY = STATE.block("delay", N_DSIG * N_DELAY_BUF, "delay lines: N_DSIG x N_DELAY_BUF")
+N_STATE = STATE.size
 
 _U32 = 4294967296  # 2^32
 

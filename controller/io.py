@@ -40,31 +40,34 @@ from dataclasses import dataclass, fields
 import numba
 import numpy as np
 
+from .layout import Offsets
+
 # ---- input layout -------------------------------------------------------------------
-IN_TIME = 0
-IN_Q = 1          # angles: IN_Q + 3*leg + joint   (joint 0 hip, 1 knee, 2 ankle)
-IN_Q_HIP_R, IN_Q_KNEE_R, IN_Q_ANK_R, IN_Q_HIP_L, IN_Q_KNEE_L, IN_Q_ANK_L = range(1, 7)
-IN_QD = 7         # rates:  IN_QD + 3*leg + joint
-IN_QD_HIP_R, IN_QD_KNEE_R, IN_QD_ANK_R, IN_QD_HIP_L, IN_QD_KNEE_L, IN_QD_ANK_L = range(7, 13)
-IN_GRF_R = 13     # vertical foot force [N]
-IN_GRF_L = 14
-IN_GRF = 13       # IN_GRF + leg
-IN_THETA = 15     # trunk pitch [rad], forward positive
-IN_DTHETA = 16    # trunk pitch rate [rad/s]
-N_IN = 17
+INPUTS = Offsets("controller inputs")
+IN_TIME = INPUTS.block("time", 1, "input time [s]")
+IN_Q = INPUTS.block("q", 6, "angles: IN_Q + 3*leg + joint (joint 0 hip, 1 knee, 2 ankle) [rad]")
+IN_Q_HIP_R, IN_Q_KNEE_R, IN_Q_ANK_R, IN_Q_HIP_L, IN_Q_KNEE_L, IN_Q_ANK_L = range(IN_Q, IN_Q + 6)
+IN_QD = INPUTS.block("qd", 6, "rates: IN_QD + 3*leg + joint [rad/s]")
+IN_QD_HIP_R, IN_QD_KNEE_R, IN_QD_ANK_R, IN_QD_HIP_L, IN_QD_KNEE_L, IN_QD_ANK_L = range(IN_QD, IN_QD + 6)
+IN_GRF = INPUTS.block("grf", 2, "vertical foot force, IN_GRF + leg [N]")
+IN_GRF_R, IN_GRF_L = IN_GRF, IN_GRF + 1
+IN_THETA = INPUTS.block("theta", 1, "trunk pitch [rad], forward positive")
+IN_DTHETA = INPUTS.block("dtheta", 1, "trunk pitch rate [rad/s]")
+N_IN = INPUTS.size
 
 # ---- output layout: torque references [N m], paper convention ----------------------
 OUT_HIP_R, OUT_KNEE_R, OUT_ANK_R, OUT_HIP_L, OUT_KNEE_L, OUT_ANK_L = range(6)
 N_OUT = 6         # OUT index = 3*leg + joint
 
 # ---- robot sensor layout (robot convention, see the module docstring) ----------------
-SEN_Q = 0         # joint angles [rad], ROBOT_JOINTS order (6)
-SEN_QD = 6        # joint rates [rad/s] (6)
-SEN_TAU = 12      # measured joint torques [N m] (6; logged, not a controller input)
-SEN_GRF = 18      # raw vertical foot force sensors [N], right, left (2)
-SEN_PITCH = 20    # IMU trunk pitch w.r.t. gravity [rad], forward lean positive
-SEN_PITCH_RATE = 21  # its rate [rad/s]
-N_SEN = 22
+SENSORS = Offsets("robot sensors")
+SEN_Q = SENSORS.block("q", 6, "joint angles [rad], ROBOT_JOINTS order")
+SEN_QD = SENSORS.block("qd", 6, "joint rates [rad/s]")
+SEN_TAU = SENSORS.block("tau", 6, "measured joint torques [N m] (logged, not a controller input)")
+SEN_GRF = SENSORS.block("grf", 2, "raw vertical foot force sensors [N], right, left")
+SEN_PITCH = SENSORS.block("pitch", 1, "IMU trunk pitch w.r.t. gravity [rad], forward lean positive")
+SEN_PITCH_RATE = SENSORS.block("pitch_rate", 1, "its rate [rad/s]")
+N_SEN = SENSORS.size
 
 # robot joint order used by the mapping helpers
 ROBOT_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")

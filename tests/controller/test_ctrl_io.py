@@ -50,3 +50,19 @@ def test_dataclass_array_round_trip_and_layout():
     assert o.to_array()[io.OUT_KNEE_L] == 5
     with pytest.raises(ValueError):
         io.ControllerInputs.from_array(np.zeros(3))
+
+
+def test_offsets_are_consecutive_and_checked():
+    """controller.layout.Offsets: blocks one after the other, bad ones named; the
+    sensor layout covers SENSOR_NAMES exactly."""
+    from controller.layout import Offsets
+    lay = Offsets("x")
+    assert (lay.block("a", 3), lay.block("b"), lay.size) == (0, 3, 4)
+    with pytest.raises(ValueError, match="x: block 'a' is defined twice"):
+        lay.block("a")
+    with pytest.raises(ValueError, match="x: block 'c' needs a width >= 1"):
+        lay.block("c", 0)
+    assert "    3     1  b" in lay.describe()
+    widths = [w for _, w, _ in io.SENSORS.blocks.values()]
+    assert sum(widths) == io.N_SEN == len(io.SENSOR_NAMES)
+    assert io.INPUTS.size == io.N_IN
