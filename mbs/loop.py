@@ -87,8 +87,11 @@ T_END, STOP, LOOP_CLOSURE, SINGULAR_MASS = 0, 1, 2, 3
 FAULT_STATE, FAULT_QDD, FAULT_QQ, FAULT_UXD, FAULT_F, FAULT_FL, FAULT_DRIVEN = 10, 11, 12, 13, 14, 15, 16
 
 # workspace flags (w.flags[...]): ext_forces set, link_forces set (and links exist),
-# point kinematics needed in evaluations, step_update set
-F_EXT, F_LINK, F_KIN, F_STEP = 0, 1, 2, 3
+# point kinematics needed in evaluations, step_update set; F_KIN_FRESH: the point
+# kinematics in w are those of the state the next evaluation loads (set by _post_step,
+# used and cleared by that evaluation, see _evaluate)
+F_EXT, F_LINK, F_KIN, F_STEP, F_KIN_FRESH = 0, 1, 2, 3, 4
+N_FLAGS = 5
 NR_MAX_ITER = 20
 
 # The model's functions and the hooks, rebound in each specialised copy of this module
@@ -484,7 +487,10 @@ def _evaluate(t, y, ydot, w):
     if _close_loops(w) < 0:
         return LOOP_CLOSURE
     _clear_forces(w)
-    _point_kinematics(w)
+    if w.flags[F_KIN_FRESH]:  # the first stage of a step: _post_step computed them
+        w.flags[F_KIN_FRESH] = 0
+    else:
+        _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
         _apply_point_forces(w)
@@ -514,6 +520,9 @@ def _post_step(t, y, w):
         return LOOP_CLOSURE
     if w.flags[F_STEP]:  # the point kinematics are for step_update only
         _point_kinematics(w)
+        # the next evaluation (the next step's first stage, or the final record) is at
+        # this very state (same t, y, hence q, qd): it reuses these kinematics
+        w.flags[F_KIN_FRESH] = 1
         hook_step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
     return 0
 
@@ -547,6 +556,9 @@ def _run_steps(t0, dt, step0, n_steps, method, save_every, ctrl_every, start, fi
     """
     n_stages = 4 if method == 0 else 1
     s = -1 if start else 0  # s = -1: only the discrete update at step0
+    # kinematics left in w by an earlier call are not trusted (between calls a caller
+    # may change the workspace, e.g. mbs.dirdyn.Stepper's): recomputed once
+    w.flags[F_KIN_FRESH] = 0
     while True:
         if s >= 0:
             step = step0 + s

@@ -29,7 +29,7 @@ import numpy as np
 from .data import MbsData
 from .hooks import Hooks
 from .linalg import reduced_parent
-from .loop import F_EXT, F_KIN, F_LINK, F_STEP
+from .loop import F_EXT, F_KIN, F_LINK, F_STEP, N_FLAGS
 from .model import ModelError
 
 Workspace = namedtuple("Workspace", [
@@ -92,7 +92,7 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
         data.uxd = np.zeros(hooks.n_ux)
     pidx = {p: i for i, p in enumerate(eq.points)}
     link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
-    flags = np.zeros(4, dtype=np.int64)
+    flags = np.zeros(N_FLAGS, dtype=np.int64)
     flags[F_EXT] = hooks.is_set("ext_forces")
     flags[F_LINK] = hooks.is_set("link_forces") and nl > 0
     flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
