@@ -113,11 +113,13 @@ MODEL_FUNCTIONS = ("mass_matrix", "nonlinear_terms", "point_kinematics", "link_k
 #: hook set, which then compiles only what calls hooks. GENERIC_PIECES call no model
 #: function either: compiled once (in this module itself) for every model.
 #: MODEL_PIECES call the model's functions: compiled once per model (its copy of this
-#: module, mbs.dirdyn.model_loop).
-GENERIC_PIECES = ("_set_driven", "_clear_forces", "_apply_point_forces", "_apply_link_forces",
-                  "_load_state", "_store_derivative", "_stage_input", "_combine",
-                  "_nonfinite_index", "_check_dynamics", "_check_output", "_first_nonfinite",
-                  "_solve_accelerations")
+#: module, mbs.dirdyn.model_loop). A call passes its arguments one machine word at a
+#: time, and the workspace w is some 400 of them (49 arrays): the pieces called in every
+#: evaluation take the few arrays they use (_apply_point_forces, _solve_tree), the
+#: smallest are inlined (inline="always"), and those with nothing to do for a model
+#: (driven joints, loop closure) are not called at all.
+GENERIC_PIECES = ("_set_driven", "_apply_point_forces", "_apply_link_forces", "_stage_input",
+                  "_combine", "_nonfinite_index", "_solve_accelerations", "_solve_tree")
 MODEL_PIECES = ("_close_loops",)
 
 
@@ -135,30 +137,32 @@ def _set_driven(w):
 
 
 @njit(cache=True, inline="always")
-def _add_point_wrench(w, k, fx, fy, fz, mx, my, mz):
-    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM)."""
-    b = w.point_body[k]
+def _add_point_wrench(k, fx, fy, fz, mx, my, mz, Rs, params, point_body, point_dpt, body_com,
+                      frc, trq):
+    """Add an inertial force/torque at point k to its body's frc/trq (body frame, CoM);
+    Rs, params, point_body, point_dpt, body_com: the workspace's R, params and tables."""
+    b = point_body[k]
     if b < 0:
         return
-    R = w.R[k]
+    R = Rs[k]
     f0 = R[0, 0] * fx + R[1, 0] * fy + R[2, 0] * fz
     f1 = R[0, 1] * fx + R[1, 1] * fy + R[2, 1] * fz
     f2 = R[0, 2] * fx + R[1, 2] * fy + R[2, 2] * fz
     m0 = R[0, 0] * mx + R[1, 0] * my + R[2, 0] * mz
     m1 = R[0, 1] * mx + R[1, 1] * my + R[2, 1] * mz
     m2 = R[0, 2] * mx + R[1, 2] * my + R[2, 2] * mz
-    d0 = w.params[w.point_dpt[k, 0]] - w.params[w.body_com[b, 0]]
-    d1 = w.params[w.point_dpt[k, 1]] - w.params[w.body_com[b, 1]]
-    d2 = w.params[w.point_dpt[k, 2]] - w.params[w.body_com[b, 2]]
-    w.frc[b, 0] += f0
-    w.frc[b, 1] += f1
-    w.frc[b, 2] += f2
-    w.trq[b, 0] += m0 + d1 * f2 - d2 * f1
-    w.trq[b, 1] += m1 + d2 * f0 - d0 * f2
-    w.trq[b, 2] += m2 + d0 * f1 - d1 * f0
+    d0 = params[point_dpt[k, 0]] - params[body_com[b, 0]]
+    d1 = params[point_dpt[k, 1]] - params[body_com[b, 1]]
+    d2 = params[point_dpt[k, 2]] - params[body_com[b, 2]]
+    frc[b, 0] += f0
+    frc[b, 1] += f1
+    frc[b, 2] += f2
+    trq[b, 0] += m0 + d1 * f2 - d2 * f1
+    trq[b, 1] += m1 + d2 * f0 - d0 * f2
+    trq[b, 2] += m2 + d0 * f1 - d1 * f0
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _clear_forces(w):
     w.Qq[:] = 0.0
     w.frc[:, :] = 0.0
@@ -168,28 +172,33 @@ def _clear_forces(w):
 
 
 @njit(cache=True, _nrt=False)
-def _apply_point_forces(w):
-    for k in range(w.F.shape[0]):
-        F = w.F[k]
-        if F[0] != 0.0 or F[1] != 0.0 or F[2] != 0.0 or F[3] != 0.0 or F[4] != 0.0 or F[5] != 0.0:
-            _add_point_wrench(w, k, F[0], F[1], F[2], F[3], F[4], F[5])
+def _apply_point_forces(F, R, params, point_body, point_dpt, body_com, frc, trq):
+    """The point forces F (the workspace's, inertial frame) onto the bodies' frc, trq."""
+    for k in range(F.shape[0]):
+        f = F[k]
+        if f[0] != 0.0 or f[1] != 0.0 or f[2] != 0.0 or f[3] != 0.0 or f[4] != 0.0 or f[5] != 0.0:
+            _add_point_wrench(k, f[0], f[1], f[2], f[3], f[4], f[5], R, params, point_body,
+                              point_dpt, body_com, frc, trq)
 
 
 @njit(cache=True, _nrt=False)
-def _apply_link_forces(w):
+def _apply_link_forces(Fl, Z, P, link_pts, R, params, point_body, point_dpt, body_com, frc,
+                       trq):
     """Tension Fl pulls point1 toward point2 and point2 toward point1."""
-    for k in range(w.Fl.shape[0]):
-        a, b = w.link_pts[k, 0], w.link_pts[k, 1]
-        inv = 1.0 / w.Z[k]
-        ux = (w.P[b, 0] - w.P[a, 0]) * inv
-        uy = (w.P[b, 1] - w.P[a, 1]) * inv
-        uz = (w.P[b, 2] - w.P[a, 2]) * inv
-        f = w.Fl[k]
-        _add_point_wrench(w, a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0)
-        _add_point_wrench(w, b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0)
+    for k in range(Fl.shape[0]):
+        a, b = link_pts[k, 0], link_pts[k, 1]
+        inv = 1.0 / Z[k]
+        ux = (P[b, 0] - P[a, 0]) * inv
+        uy = (P[b, 1] - P[a, 1]) * inv
+        uz = (P[b, 2] - P[a, 2]) * inv
+        f = Fl[k]
+        _add_point_wrench(a, f * ux, f * uy, f * uz, 0.0, 0.0, 0.0, R, params, point_body,
+                          point_dpt, body_com, frc, trq)
+        _add_point_wrench(b, -f * ux, -f * uy, -f * uz, 0.0, 0.0, 0.0, R, params, point_body,
+                          point_dpt, body_com, frc, trq)
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _load_state(w, y):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -199,7 +208,7 @@ def _load_state(w, y):
         w.ux[k] = y[2 * nu + k]
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _store_derivative(w, ydot):
     nu = w.iu.shape[0]
     for k in range(nu):
@@ -269,7 +278,7 @@ def _nonfinite_index(a):
     return -1  # every entry finite, only the sum overflowed
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _check_dynamics(w, t):
     """0, or FAULT_QDD (noted in w.fault) if an acceleration qdd or a reaction Qc at a
     locked/driven coordinate is not finite (index: joint, + nq for Qc)."""
@@ -291,7 +300,7 @@ def _check_dynamics(w, t):
     return 0
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _check_output(w, code, a, t):
     """0, or `code` (noted in w.fault) if the 1-D hook output a has a non-finite entry."""
     k = _nonfinite_index(a)
@@ -300,7 +309,7 @@ def _check_output(w, code, a, t):
     return _fault(w, code, k, t, a[k])
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, inline="always", _nrt=False)
 def _first_nonfinite(w, y, t):
     """0 if the integrated state y = [q_u, qd_u, ux] is finite, else FAULT_STATE (noted)."""
     k = _nonfinite_index(y)
@@ -352,6 +361,19 @@ def _close_loops(w):
         w.qd[w.iv[a]] = w.tmp[a]
     constraints(w.q, w.qd, w.params, w.h, w.Jh, w.jdqd)  # jdqd at the closed state
     return it
+
+
+@njit(cache=True, inline="always", _nrt=False)
+def _driven_and_closed(t, w):
+    """The driven joints' motion at t into q, qd, then the loop closure (the calls only
+    where the model has driven joints or loops). Returns _close_loops' iterations
+    (negative: not converged; 0 without loops)."""
+    hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
+    if w.idrv.shape[0] > 0:
+        _set_driven(w)
+    if w.iv.shape[0] == 0:
+        return 0
+    return _close_loops(w)
 
 
 @njit(cache=True, inline="always", _nrt=False)
@@ -463,12 +485,37 @@ def _solve_accelerations(w):
     return True
 
 
+@njit(cache=True, _nrt=False)
+def _solve_tree(M, c, Qq, iu, parent_u, L, x, qdd):
+    """qdd = M^-1 (Qq - c) by the tree LTL factorisation (mbs.linalg), when every
+    coordinate is independent (no loops, nothing locked or driven: iu holds them all):
+    the same operations in the same order as :func:`_solve_accelerations` then does.
+    L, x: scratch. False if M is not positive definite."""
+    nu = iu.shape[0]
+    for a in range(nu):
+        ia = iu[a]
+        for b in range(a + 1):
+            L[a, b] = M[ia, iu[b]]
+        x[a] = Qq[ia] - c[ia]
+    if not ltl_factor(L, parent_u, nu):
+        for a in range(nu):  # as _solve_accelerations leaves it
+            qdd[iu[a]] = 0.0
+        return False
+    ltl_solve(L, parent_u, nu, x)
+    for a in range(nu):
+        qdd[iu[a]] = x[a]
+    return True
+
+
 @njit(cache=True, inline="always", _nrt=False)
 def _accelerations(w):
     """M(q) and c(q, qd, forces) from the model's functions, then the accelerations
-    (:func:`_solve_accelerations`). False if M is singular."""
+    (:func:`_solve_tree` for a tree of independent coordinates, else
+    :func:`_solve_accelerations`). False if M is singular."""
     mass_matrix(w.q, w.params, w.M)
     nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
+    if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
+        return _solve_tree(w.M, w.c, w.Qq, w.iu, w.parent_u, w.L, w.tmp, w.qdd)
     return _solve_accelerations(w)
 
 
@@ -482,9 +529,7 @@ def _evaluate(t, y, ydot, w):
     mbs.dirdyn.fault_detail to name the hook and the entry. One sum per array: see
     mbs.dirdyn._nonfinite_index."""
     _load_state(w, y)
-    hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    _set_driven(w)
-    if _close_loops(w) < 0:
+    if _driven_and_closed(t, w) < 0:
         return LOOP_CLOSURE
     _clear_forces(w)
     if w.flags[F_KIN_FRESH]:  # the first stage of a step: _post_step computed them
@@ -493,11 +538,13 @@ def _evaluate(t, y, ydot, w):
         _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
-        _apply_point_forces(w)
+        _apply_point_forces(w.F, w.R, w.params, w.point_body, w.point_dpt, w.body_com, w.frc,
+                            w.trq)
     if w.flags[F_LINK]:
         _link_kinematics(w)
         hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
-        _apply_link_forces(w)
+        _apply_link_forces(w.Fl, w.Z, w.P, w.link_pts, w.R, w.params, w.point_body,
+                           w.point_dpt, w.body_com, w.frc, w.trq)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
     if not _accelerations(w):
         return SINGULAR_MASS
@@ -514,9 +561,7 @@ def _evaluate(t, y, ydot, w):
 def _post_step(t, y, w):
     """Kinematics at the accepted state (no dynamics), then the discrete hooks."""
     _load_state(w, y)
-    hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    _set_driven(w)
-    if _close_loops(w) < 0:
+    if _driven_and_closed(t, w) < 0:
         return LOOP_CLOSURE
     if w.flags[F_STEP]:  # the point kinematics are for step_update only
         _point_kinematics(w)

@@ -9,7 +9,8 @@ RK4 step (4 evaluations, one post-step update, the controller every controller p
 a record every save_every steps):
 
 * generated kernels: point kinematics, M (mass_matrix), c (nonlinear_terms), and the
-  solve of the reduced equations (mbs.loop._solve_accelerations: LTL factor + solve);
+  solve for the accelerations (mbs.loop._solve_tree or _solve_accelerations: LTL
+  factor + solve);
 * loop bookkeeping: state load/store, clears, force transfer to the bodies, NaN checks,
   RK4 stage inputs and combination;
 * plant hooks (coman_model.plant, sea, ground): contact law, SEA/ideal torques and
@@ -144,12 +145,17 @@ def profile(args):
     add("kernels", "M (mass_matrix)", timed(m.mass_matrix, w.q, w.params, w.M), ev)
     add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms, w.q, w.qd, w.frc, w.trq,
                                                  w.params, w.c), ev)
-    add("kernels", "reduced solve (LTL factor + solve)", timed(lp["_solve_accelerations"], w), ev)
+    if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
+        solve = timed(lp["_solve_tree"], w.M, w.c, w.Qq, w.iu, w.parent_u, w.L, w.tmp, w.qdd)
+    else:
+        solve = timed(lp["_solve_accelerations"], w)
+    add("kernels", "solve for qdd (LTL factor + solve)", solve, ev)
     add("loop", "load state", timed(lp["_load_state"], w, y), ev + 1)
-    add("loop", "driven joints + loop closure (none here)",
-        timed(lp["_set_driven"], w) + timed(lp["_close_loops"], w), ev + 1)
+    add("loop", "driven joints + loop closure", timed(lp["_driven_and_closed"], t, w), ev + 1)
     add("loop", "clear forces", timed(lp["_clear_forces"], w), ev)
-    add("loop", "point forces -> bodies", timed(lp["_apply_point_forces"], w), ev)
+    add("loop", "point forces -> bodies", timed(lp["_apply_point_forces"], w.F, w.R, w.params,
+                                                w.point_body, w.point_dpt, w.body_com, w.frc,
+                                                w.trq), ev)
     add("loop", "NaN checks", timed(lp["_check_dynamics"], w, t)
         + timed(lp["_check_output"], w, 13, w.uxd, t), ev)
     add("loop", "NaN check of y", timed(lp["_first_nonfinite"], w, y, t), 1)
