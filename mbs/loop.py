@@ -173,10 +173,12 @@ def _clear_forces(w):
 
 @njit(cache=True, _nrt=False)
 def _apply_point_forces(F, R, params, point_body, point_dpt, body_com, frc, trq):
-    """The point forces F (the workspace's, inertial frame) onto the bodies' frc, trq."""
+    """The point forces F (the workspace's, inertial frame) onto the bodies' frc, trq:
+    the rows with a non-zero (or NaN) entry, found without a branch per entry (a sum of
+    non-negative numbers is 0 only if each is; NaN and inf propagate)."""
     for k in range(F.shape[0]):
         f = F[k]
-        if f[0] != 0.0 or f[1] != 0.0 or f[2] != 0.0 or f[3] != 0.0 or f[4] != 0.0 or f[5] != 0.0:
+        if abs(f[0]) + abs(f[1]) + abs(f[2]) + abs(f[3]) + abs(f[4]) + abs(f[5]) != 0.0:
             _add_point_wrench(k, f[0], f[1], f[2], f[3], f[4], f[5], R, params, point_body,
                               point_dpt, body_com, frc, trq)
 

@@ -44,21 +44,45 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from mbs.dirdyn import loop_module, make_workspace, simulate  # noqa: E402
 
 
-@njit
-def _calls(fn, n, *args):
-    """n calls of fn(*args) (fn a compiled function, passed by value)."""
-    for _ in range(n):
-        fn(*args)
+_RUNNERS = {}
 
 
-@njit
-def _calls_restoring(fn, n, keep, saved, *args):
-    """n calls of fn(*args), copying `saved` back into `keep` before each call (the
-    hooks that change a discrete state: each call then starts from the same state)."""
-    for _ in range(n):
-        for i in range(keep.shape[0]):
-            keep[i] = saved[i]
-        fn(*args)
+def _calls(fn, n_args):
+    """A compiled loop (n, keep, saved, *args) of n calls of fn(*args), copying `saved`
+    back into `keep` before each call (for the hooks that change a discrete state: each
+    call then starts from the same one). fn is a constant of the loop, so that it is
+    called, or inlined (mbs.loop's inline="always" pieces), as in mbs.loop. numba
+    inlines no call with *args: pieces of up to 4 arguments get a loop of their own."""
+    key = (fn, n_args)
+    if key in _RUNNERS:
+        return _RUNNERS[key]
+    if n_args == 1:
+        def call(a):
+            fn(a[0])
+    elif n_args == 2:
+        def call(a):
+            fn(a[0], a[1])
+    elif n_args == 3:
+        def call(a):
+            fn(a[0], a[1], a[2])
+    elif n_args == 4:
+        def call(a):
+            fn(a[0], a[1], a[2], a[3])
+    else:  # (not an inline="always" piece)
+        def call(a):
+            fn(*a)
+    call = njit(inline="always" if n_args <= 4 else "never", _nrt=False)(call)
+
+    # _nrt=False as mbs.loop's: with reference counting, numba increfs and decrefs each
+    # of the workspace's 49 arrays around an inlined piece that takes it (~0.5 µs)
+    @njit(_nrt=False)
+    def run(n, keep, saved, *args):
+        for _ in range(n):
+            for i in range(keep.shape[0]):
+                keep[i] = saved[i]
+            call(args)
+    _RUNNERS[key] = run
+    return run
 
 
 @njit
@@ -119,12 +143,14 @@ def profile(args):
     hk = hooks.resolved()
     n, r = args.calls, args.repeat
 
+    empty = np.zeros(0)
+
     def timed(fn, *a):
-        return _best(lambda c: _calls(fn, c, *a), n, r)
+        return _best(lambda c: _calls(fn, len(a))(c, empty, empty, *a), n, r)
 
     def timed_restoring(fn, *a):
         saved = w.user.copy()
-        cost = _best(lambda c: _calls_restoring(fn, c, w.user, saved, *a), n, r)
+        cost = _best(lambda c: _calls(fn, len(a))(c, w.user, saved, *a), n, r)
         copy = _best(lambda c: _copy_only(c, w.user, saved), n, r)
         w.user[:] = saved
         return max(cost - copy, 0.0)
@@ -140,8 +166,11 @@ def profile(args):
             np.zeros((1, nq)), np.zeros((1, w.ux.shape[0])),
             np.zeros((1, int(sum(hooks.channels.values())))))
     ev = 4.0
+    # 4 per step: with a step_update hook, the 4 evaluations and the post-step update
+    # less the first evaluation's (it reuses the post-step kinematics); without, the 4
+    n_pk = ev
     add("kernels", "point kinematics", timed(m.point_kinematics, w.q, w.qd, w.params, w.P, w.R,
-                                              w.V, w.OM), ev + 1)
+                                              w.V, w.OM), n_pk)
     add("kernels", "M (mass_matrix)", timed(m.mass_matrix, w.q, w.params, w.M), ev)
     add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms, w.q, w.qd, w.frc, w.trq,
                                                  w.params, w.c), ev)
@@ -172,7 +201,8 @@ def profile(args):
         timed_restoring(hk["step_update"], t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user), 1)
     add("controller", "controller (1 period: sensors, reflexes, 20 muscle sub-steps)",
         timed_restoring(hk["controller"], t, w.q, w.qd, w.ux, w.user), 1.0 / ctrl_every)
-    add("record", "record row (every 2 ms) + stop", timed(lp["_record"], 0, t, w, *recs)
+    add("record", "record hook (every 2 ms) + stop hook", timed(hk["record"], t, w.q, w.qd, w.ux,
+                                                             w.user, recs[-1][0])
         / save_every + timed(hk["stop"], t, w.q, w.qd, w.ux, w.user), 1)
     one_eval = timed(lp["_evaluate"], t, y, ydot, w)
     # the whole walk: wall time per step
