@@ -22,6 +22,11 @@ the default) and once with the numba-compiled Python functions (MBS_BACKEND=numb
 (coman_model.walking.walk: Table 5.2, seed 0, SEAs; 0.5 ms RK4, 1 ms controller with 20
 muscle sub-steps, records every 2 ms), with the fall stop disabled so that every run
 simulates the whole time; best of --repeat runs after a compiling warm-up.
+--walk --gait FILE: the same for a gait file's walk, what a gait optimisation evaluates
+(coman_model.optimize.evaluate.build_walk, noise seed --seed; its own RK4 step: the
+shipped coman_model/params/walk.json runs at 0.25 ms, 60,000 steps in 15 s).
+
+    python tools/bench_sim.py --walk --gait coman_model/params/walk.json
 """
 from __future__ import annotations
 
@@ -170,25 +175,41 @@ def main_cold(args):
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
 
+def walk_case(args):
+    """(data, hooks, dt, label) of the walk to time, its fall stop disabled."""
+    if args.gait is None:
+        from coman_model import walking
+        data, hooks, _ = walking.walk(fall_z=-1e9)
+        return data, hooks, args.dt, "GroundWalker, reflex controller"
+    from coman_model import plant
+    from coman_model.optimize.evaluate import build_walk
+    from coman_model.optimize.gaitfile import load_gait
+    reflex, settings, _ = load_gait(args.gait)
+    data, hooks, _, dt = build_walk(reflex, settings, seed=args.seed)
+    hooks.user[plant.U_FALL_Z] = plant.NEVER
+    return data, hooks, dt, f"{Path(args.gait).name} ({settings.walker}, seed {args.seed})"
+
+
 def main_walk(args):
-    from coman_model import walking
-    data, hooks, _ = walking.walk(fall_z=-1e9)
+    data, hooks, dt, label = walk_case(args)
     t = time.perf_counter()
-    simulate(data, hooks, t_end=10 * args.dt, dt=args.dt, progress=False)  # compile / warm up
+    simulate(data, hooks, t_end=10 * dt, dt=dt, progress=False)  # compile / warm up
     first = time.perf_counter() - t
     walls = []
+    save_every = max(1, int(round(2e-3 / dt)))
     for _ in range(args.repeat):
-        data, hooks, _ = walking.walk(fall_z=-1e9)
-        run = simulate(data, hooks, t_end=args.t_end, dt=args.dt, save_every=4, progress=False)
+        data, hooks, dt, _ = walk_case(args)
+        run = simulate(data, hooks, t_end=args.t_end, dt=dt, save_every=save_every,
+                       progress=False)
         walls.append(run.meta["wall_time"])
     best = min(walls)
-    row = dict(case="walk", t_end=args.t_end, dt=args.dt, first_simulate_s=first,
-               walls_s=walls, best_s=best, rtf=args.t_end / best,
+    row = dict(case="walk", gait=args.gait, t_end=args.t_end, dt=dt, first_simulate_s=first,
+               walls_s=walls, best_s=best, rtf=args.t_end / best, steps=run.meta["steps"],
                step_us=best / run.meta["steps"] * 1e6, stop_reason=run.meta["stop_reason"])
-    print("| walk | simulated [s] | first simulate() [s] | best wall [s] | real-time factor | "
-          "per step [us] |")
-    print("|---|---:|---:|---:|---:|---:|")
-    print(f"| GroundWalker, reflex controller | {args.t_end:g} | {first:.1f} | {best:.3f} | "
+    print("| walk | simulated [s] | RK4 step [ms] | first simulate() [s] | best wall [s] | "
+          "real-time factor | per step [us] |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    print(f"| {label} | {args.t_end:g} | {dt * 1e3:g} | {first:.1f} | {best:.3f} | "
           f"{row['rtf']:.0f} | {row['step_us']:.2f} |")
     if args.json:
         Path(args.json).write_text(json.dumps(row, indent=1))
@@ -209,6 +230,9 @@ def main(argv=None):
     ap.add_argument("--walk", action="store_true",
                     help="time the 15 s GroundWalker walk with the reflex controller")
     ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept (default 3)")
+    ap.add_argument("--gait", metavar="FILE", help="--walk: a gait file's walk (e.g. "
+                    "coman_model/params/walk.json) instead of walking.walk()")
+    ap.add_argument("--seed", type=int, default=3, help="--walk --gait: noise seed (default 3)")
     ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.cold_worker:
