@@ -488,24 +488,21 @@ def _solve_accelerations(w):
 
 
 @njit(cache=True, _nrt=False)
-def _solve_tree(M, c, Qq, iu, parent_u, L, x, qdd):
+def _solve_tree(M, c, Qq, parent, qdd):
     """qdd = M^-1 (Qq - c) by the tree LTL factorisation (mbs.linalg), when every
-    coordinate is independent (no loops, nothing locked or driven: iu holds them all):
-    the same operations in the same order as :func:`_solve_accelerations` then does.
-    L, x: scratch. False if M is not positive definite."""
-    nu = iu.shape[0]
-    for a in range(nu):
-        ia = iu[a]
-        for b in range(a + 1):
-            L[a, b] = M[ia, iu[b]]
-        x[a] = Qq[ia] - c[ia]
-    if not ltl_factor(L, parent_u, nu):
-        for a in range(nu):  # as _solve_accelerations leaves it
-            qdd[iu[a]] = 0.0
+    coordinate is independent (no loops, nothing locked or driven): the same operations
+    in the same order as :func:`_solve_accelerations` then does, without its copy of M
+    (M's lower triangle becomes the factor: the factorisation and the solve read nothing
+    else, and the evaluation needs M no more). False if M is not positive definite
+    (qdd then 0, as _solve_accelerations leaves it)."""
+    n = M.shape[0]
+    for i in range(n):
+        qdd[i] = Qq[i] - c[i]
+    if not ltl_factor(M, parent, n):
+        for i in range(n):
+            qdd[i] = 0.0
         return False
-    ltl_solve(L, parent_u, nu, x)
-    for a in range(nu):
-        qdd[iu[a]] = x[a]
+    ltl_solve(M, parent, n, qdd)
     return True
 
 
@@ -517,7 +514,7 @@ def _accelerations(w):
     mass_matrix(w.q, w.params, w.M)
     nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
     if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
-        return _solve_tree(w.M, w.c, w.Qq, w.iu, w.parent_u, w.L, w.tmp, w.qdd)
+        return _solve_tree(w.M, w.c, w.Qq, w.parent_u, w.qdd)
     return _solve_accelerations(w)
 
 

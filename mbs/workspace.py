@@ -5,7 +5,9 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
 
 - state and its derivatives: q, qd, qdd (n) [m, rad and their rates]; ux, uxd (user
   states of the hooks); Qq (joint forces from the hooks), Qc (forces needed at locked and
-  driven coordinates), c (nonlinear terms), M (n, n) and its factor L;
+  driven coordinates), c (nonlinear terms), M (n, n) and its factor L (when every
+  coordinate is independent, M's lower triangle becomes the factor instead:
+  mbs.loop._solve_tree);
 - forces on the bodies, body frame at the CoM: frc, trq (nb, 3) [N, N m];
 - points: F (npt, 6) force and torque from ext_forces (inertial frame), P, R, V, OM (point
   kinematics: position, rotation, velocity, angular velocity); link lengths Z, rates Zd,

@@ -148,11 +148,12 @@ def profile(args):
     def timed(fn, *a):
         return _best(lambda c: _calls(fn, len(a))(c, empty, empty, *a), n, r)
 
-    def timed_restoring(fn, *a):
-        saved = w.user.copy()
-        cost = _best(lambda c: _calls(fn, len(a))(c, w.user, saved, *a), n, r)
-        copy = _best(lambda c: _copy_only(c, w.user, saved), n, r)
-        w.user[:] = saved
+    def timed_restoring(fn, keep, *a):
+        """timed(fn, *a), `keep` (an array fn changes) restored before each call."""
+        saved = keep.copy()
+        cost = _best(lambda c: _calls(fn, len(a))(c, keep, saved, *a), n, r)
+        copy = _best(lambda c: _copy_only(c, keep, saved), n, r)
+        keep[:] = saved
         return max(cost - copy, 0.0)
 
     rows = []  # (group, piece, seconds per call, calls per step)
@@ -174,8 +175,9 @@ def profile(args):
     add("kernels", "M (mass_matrix)", timed(m.mass_matrix, w.q, w.params, w.M), ev)
     add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms, w.q, w.qd, w.frc, w.trq,
                                                  w.params, w.c), ev)
-    if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
-        solve = timed(lp["_solve_tree"], w.M, w.c, w.Qq, w.iu, w.parent_u, w.L, w.tmp, w.qdd)
+    if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:  # M factorised in place: restored each call
+        solve = timed_restoring(lp["_solve_tree"], w.M.reshape(-1), w.M, w.c, w.Qq, w.parent_u,
+                                w.qdd)
     else:
         solve = timed(lp["_solve_accelerations"], w)
     add("kernels", "solve for qdd (LTL factor + solve)", solve, ev)
@@ -198,9 +200,9 @@ def profile(args):
     add("plant", "derivatives (motor states)", timed(hk["derivatives"], t, w.q, w.qd, w.ux,
                                                       w.user, w.uxd), ev)
     add("plant", "step_update (contact modes, anchors)",
-        timed_restoring(hk["step_update"], t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user), 1)
+        timed_restoring(hk["step_update"], w.user, t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user), 1)
     add("controller", "controller (1 period: sensors, reflexes, 20 muscle sub-steps)",
-        timed_restoring(hk["controller"], t, w.q, w.qd, w.ux, w.user), 1.0 / ctrl_every)
+        timed_restoring(hk["controller"], w.user, t, w.q, w.qd, w.ux, w.user), 1.0 / ctrl_every)
     add("record", "record hook (every 2 ms) + stop hook", timed(hk["record"], t, w.q, w.qd, w.ux,
                                                              w.user, recs[-1][0])
         / save_every + timed(hk["stop"], t, w.q, w.qd, w.ux, w.user), 1)
