@@ -158,13 +158,15 @@ def main(argv=None):
         executor.close()
     done = [d["name"] for d in state["done"]]
     print(f"reached {len(done)} stages: {done}; {state['evaluations']} evaluations")
+    if state["done"]:         # the last stage reached, also when the chain stopped
+        reflex, settings, prov = final_gait(out)
+        path = save_gait(out / "final_params.json", reflex, settings, prov)
+        print(f"-> {path}: the gait of stage {prov['stage']} (a gait file: "
+              f"python tools/walk.py --gait {path} --out runs/x)")
     if state["failed"]:
         print(f"stopped: stage {state['failed']['name']} not reached "
               f"(best {state['failed']['fitness']:.1f})")
         return 1
-    reflex, settings, prov = final_gait(out)
-    path = save_gait(out / "final_params.json", reflex, settings, prov)
-    print(f"-> {path} (a gait file: python tools/walk.py --gait {path} --out runs/x)")
     return 0
 
 
