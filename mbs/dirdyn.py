@@ -66,8 +66,9 @@ def _hook_name(func, role) -> str:
 def _loop_bindings(eq, hooks: Hooks) -> dict:
     """{global of mbs.loop: function}: the model's functions and the hooks to bind."""
     mod = eq.compiled
-    bound = {"mass_matrix": mod.mass_matrix, "nonlinear_terms": mod.nonlinear_terms,
-             "point_kinematics": mod.point_kinematics,
+    bound = {"joint_trig": mod.joint_trig, "mass_matrix_trig": mod.mass_matrix_trig,
+             "nonlinear_terms_trig": mod.nonlinear_terms_trig,
+             "point_kinematics_trig": mod.point_kinematics_trig,
              "link_kinematics": getattr(mod, "link_kinematics", _noop_link),
              "constraints": getattr(mod, "constraints", _noop_cons)}
     bound.update({f"hook_{role}": f for role, f in hooks.resolved().items()})
@@ -148,7 +149,8 @@ def loop_module(eq, hooks: Hooks):
 
 
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
-COMPILED_PIECES = ("_close_loops", "_point_kinematics", "_link_kinematics", "_accelerations")
+COMPILED_PIECES = ("_close_loops", "_joint_trig", "_point_kinematics", "_link_kinematics",
+                   "_accelerations")
 
 
 def python_loop(eq, hooks: Hooks):

@@ -25,6 +25,7 @@ import hashlib
 import importlib
 import importlib.util
 import json
+import math
 import os
 import sys
 import warnings
@@ -100,11 +101,24 @@ def _add_kernel(context, path: str, symbol: str) -> None:
     library.add_llvm_module(module)
 
 
-def declare(module_file, name: str, symbol: str):
+TABLE, TABLE_KERNEL = "trig", "joint_trig"   # mbs.symbolic.generator.TRIG, joint_trig
+
+
+def _call_kernel(context, builder, path: str, symbol: str, pointers: list) -> None:
+    """Call kernel `symbol` (IR in `path`) with these double pointers."""
+    fnty = ir.FunctionType(ir.VoidType(), [ir.DoubleType().as_pointer()] * len(pointers))
+    builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
+    _add_kernel(context, path, symbol)
+
+
+def declare(module_file, name: str, symbol: str, own_table: bool = False):
     """The intrinsic calling kernel `name` of the generated package holding module_file.
 
     Called from njit code as ``kernel((a1, ..., an))`` with the function's arrays in
-    argument order (a tuple: one intrinsic for any number of arrays).
+    argument order (a tuple: one intrinsic for any number of arrays). own_table: the
+    kernel takes the table ``trig`` (sines and cosines of the joint angles); the
+    intrinsic then takes the other arrays, and its call first fills a table on the stack
+    with the kernel joint_trig (from q), then passes it: no allocation.
     """
     folder = Path(module_file).resolve().parent
     spec = _kernel_spec(folder, name)
@@ -112,9 +126,20 @@ def declare(module_file, name: str, symbol: str):
         raise RuntimeError(f"{folder / 'kernels.py'} and metadata.json disagree on kernel "
                            f"'{name}' (edited or stale generated files): run "
                            "`python -m mbs.generate`")
+    kernel_args = spec["args"]
     args, shapes = spec["args"], [tuple(s) for s in spec["shapes"]]
     label = f"{name} of '{spec['model']}'"
     ll_path = str(folder / f"{name}.ll")
+    table = None
+    if own_table:
+        table = _kernel_spec(folder, TABLE_KERNEL)
+        if table["args"] != ["q", TABLE] or TABLE not in args:
+            raise RuntimeError(f"{folder / 'metadata.json'}: kernel '{name}' takes no table "
+                               f"'{TABLE}' of '{TABLE_KERNEL}'(q, {TABLE}): run `python -m mbs.generate`")
+        keep = [k for k, a in enumerate(args) if a != TABLE]
+        args, shapes = [args[k] for k in keep], [shapes[k] for k in keep]
+        table_ll = str(folder / f"{TABLE_KERNEL}.ll")
+        table_size = math.prod(table["shapes"][1])
 
     def typer(typingctx, arrays):
         if not isinstance(arrays, types.BaseTuple) or len(arrays) != len(args):
@@ -138,12 +163,17 @@ def declare(module_file, name: str, symbol: str):
                 context.call_conv.return_user_exc(
                     builder, ValueError, (f"{label}: argument {arg} must have shape {shape}",))
             pointers.append(builder.bitcast(ary.data, ir.DoubleType().as_pointer()))
-        fnty = ir.FunctionType(ir.VoidType(), [ir.DoubleType().as_pointer()] * len(args))
-        builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
-        _add_kernel(context, ll_path, symbol)
+        if table is not None:  # fill the table on the stack, pass it in its place
+            by_name = dict(zip(args, pointers))
+            slot = cgutils.alloca_once(builder, ir.ArrayType(ir.DoubleType(), table_size))
+            by_name[TABLE] = builder.bitcast(slot, ir.DoubleType().as_pointer())
+            _call_kernel(context, builder, table_ll, table["symbol"],
+                         [by_name[a] for a in table["args"]])
+            pointers = [by_name[a] for a in kernel_args]
+        _call_kernel(context, builder, ll_path, symbol, pointers)
         return context.get_dummy_value()
 
-    typer.__name__ = f"kernel_{name}"
+    typer.__name__ = f"kernel_{name}" + ("_own_table" if own_table else "")
     return intrinsic(typer)
 
 

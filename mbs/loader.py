@@ -111,7 +111,9 @@ def _import_interpreted(folder: Path, modname: str):
             continue
         text = path.read_text().replace("from numba import njit", "njit = lambda **kw: (lambda f: f)")
         exec(compile(text, str(path), "exec"), namespace)
-        setattr(module, path.stem, namespace[path.stem])
+        for name in (path.stem, f"{path.stem}_trig"):  # _trig: the variant taking the table
+            if name in namespace:
+                setattr(module, name, namespace[name])
     return module
 
 

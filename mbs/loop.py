@@ -10,8 +10,8 @@ is y = [q_u, qd_u, ux]; discrete states (contact anchors, controller outputs) ch
 only between steps (:func:`_post_step`), never inside RK4 stages.
 
 **Where the model and the hooks come from.** The loop calls the model's functions
-(``mass_matrix``, ``nonlinear_terms``, ``point_kinematics``, ``link_kinematics``,
-``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
+(``joint_trig``, ``mass_matrix_trig``, ``nonlinear_terms_trig``,
+``point_kinematics_trig``, ``link_kinematics``, ``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
 :mod:`mbs.hooks`) as module globals. :func:`mbs.dirdyn.loop_module` executes this file
 once per model and hook set as module ``mbs_loop_<key>``, binds those globals, and gives
 its compiled functions a numba cache entry keyed on that copy (see :mod:`mbs.cache`):
@@ -96,7 +96,8 @@ NR_MAX_ITER = 20
 
 # The model's functions and the hooks, rebound in each specialised copy of this module
 # (mbs.dirdyn.loop_module). The model's are None here: this plain module has no model.
-mass_matrix = nonlinear_terms = point_kinematics = link_kinematics = constraints = None
+joint_trig = mass_matrix_trig = nonlinear_terms_trig = point_kinematics_trig = None
+link_kinematics = constraints = None
 hook_joint_forces = no_joint_forces
 hook_ext_forces = no_ext_forces
 hook_link_forces = no_link_forces
@@ -107,8 +108,10 @@ hook_step_update = no_step_update
 hook_record = no_record
 hook_stop = never_stop
 #: the globals a specialised copy binds: model function names, then hook_<role>
-MODEL_FUNCTIONS = ("mass_matrix", "nonlinear_terms", "point_kinematics", "link_kinematics",
-                   "constraints")
+#: (the _trig variants read the table w.trig of sin q and cos q that joint_trig writes once
+#: per evaluation, instead of each computing them: the same values)
+MODEL_FUNCTIONS = ("joint_trig", "mass_matrix_trig", "nonlinear_terms_trig",
+                   "point_kinematics_trig", "link_kinematics", "constraints")
 #: The larger functions that call no hook are called, not inlined, by the loop of each
 #: hook set, which then compiles only what calls hooks. GENERIC_PIECES call no model
 #: function either: compiled once (in this module itself) for every model.
@@ -379,9 +382,15 @@ def _driven_and_closed(t, w):
 
 
 @njit(cache=True, inline="always", _nrt=False)
+def _joint_trig(w):
+    """The table w.trig of sin q and cos q, read by the kinematics, M and c of the same q."""
+    joint_trig(w.q, w.trig)
+
+
+@njit(cache=True, inline="always", _nrt=False)
 def _point_kinematics(w):
     if w.flags[F_KIN]:
-        point_kinematics(w.q, w.qd, w.params, w.P, w.R, w.V, w.OM)
+        point_kinematics_trig(w.q, w.trig, w.qd, w.params, w.P, w.R, w.V, w.OM)
 
 
 @njit(cache=True, inline="always", _nrt=False)
@@ -510,9 +519,9 @@ def _solve_tree(M, c, Qq, parent, qdd):
 def _accelerations(w):
     """M(q) and c(q, qd, forces) from the model's functions, then the accelerations
     (:func:`_solve_tree` for a tree of independent coordinates, else
-    :func:`_solve_accelerations`). False if M is singular."""
-    mass_matrix(w.q, w.params, w.M)
-    nonlinear_terms(w.q, w.qd, w.frc, w.trq, w.params, w.c)
+    :func:`_solve_accelerations`). False if M is singular. w.trig must be that of w.q."""
+    mass_matrix_trig(w.q, w.trig, w.params, w.M)
+    nonlinear_terms_trig(w.q, w.trig, w.qd, w.frc, w.trq, w.params, w.c)
     if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
         return _solve_tree(w.M, w.c, w.Qq, w.parent_u, w.qdd)
     return _solve_accelerations(w)
@@ -532,8 +541,9 @@ def _evaluate(t, y, ydot, w):
         return LOOP_CLOSURE
     _clear_forces(w)
     if w.flags[F_KIN_FRESH]:  # the first stage of a step: _post_step computed them
-        w.flags[F_KIN_FRESH] = 0
+        w.flags[F_KIN_FRESH] = 0  # (and w.trig)
     else:
+        _joint_trig(w)
         _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
@@ -563,9 +573,10 @@ def _post_step(t, y, w):
     if _driven_and_closed(t, w) < 0:
         return LOOP_CLOSURE
     if w.flags[F_STEP]:  # the point kinematics are for step_update only
+        _joint_trig(w)
         _point_kinematics(w)
         # the next evaluation (the next step's first stage, or the final record) is at
-        # this very state (same t, y, hence q, qd): it reuses these kinematics
+        # this very state (same t, y, hence q, qd): it reuses these kinematics and w.trig
         w.flags[F_KIN_FRESH] = 1
         hook_step_update(t, w.q, w.qd, w.P, w.R, w.V, w.OM, w.ux, w.user)
     return 0

@@ -7,7 +7,8 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
   states of the hooks); Qq (joint forces from the hooks), Qc (forces needed at locked and
   driven coordinates), c (nonlinear terms), M (n, n) and its factor L (when every
   coordinate is independent, M's lower triangle becomes the factor instead:
-  mbs.loop._solve_tree);
+  mbs.loop._solve_tree); trig (2, n) sin q and cos q of the rotation coordinates (the
+  model's joint_trig, read by its point kinematics, M and c);
 - forces on the bodies, body frame at the CoM: frc, trq (nb, 3) [N, N m];
 - points: F (npt, 6) force and torque from ext_forces (inertial frame), P, R, V, OM (point
   kinematics: position, rotation, velocity, angular velocity); link lengths Z, rates Zd,
@@ -35,7 +36,7 @@ from .loop import F_EXT, F_KIN, F_LINK, F_STEP, N_FLAGS
 from .model import ModelError
 
 Workspace = namedtuple("Workspace", [
-    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "frc", "trq",
+    "q", "qd", "qdd", "Qq", "Qc", "c", "M", "L", "trig", "frc", "trq",
     "F", "P", "R", "V", "OM", "Z", "Zd", "JZ", "Fl",
     "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
     "iu", "iv", "ic", "idrv", "parent_u",
@@ -102,7 +103,7 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
     m = max(n, 1)
     return Workspace(
         q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
-        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)),
+        c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)), trig=np.zeros((2, n)),
         frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
         P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
         Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),

@@ -9,25 +9,60 @@ from numba import njit
 
 from mbs.kernels import declare
 
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_b489d098d58b30ff')
-_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_nonlinear_terms_8c6eaaf413563298')
+_joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_joint_trig_fa774f39da8ee513')
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_34248c25c223a547')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_34248c25c223a547', own_table=True)
+_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_nonlinear_terms_6463b8abf5f5ef78')
+_nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_nonlinear_terms_6463b8abf5f5ef78', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_inverse_dynamics_acd7685b07823def')
 _sensors = declare(__file__, 'sensors', 'mbs_coman_sensors_abf495012d1df302')
-_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_point_kinematics_912b4bc5b4627516')
+_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_point_kinematics_88610a3394cf594a')
+_point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_point_kinematics_88610a3394cf594a', own_table=True)
+
+
+@njit(cache=True)
+def joint_trig(q, trig):
+    """Sines and cosines of the rotation coordinates written into trig (2, nq):
+    trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are."""
+    _joint_trig((q, trig,))
+
+
+@njit(cache=True)
+def mass_matrix_trig(q, trig, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _mass_matrix((q, trig, params, M,))
 
 
 @njit(cache=True)
 def mass_matrix(q, params, M):
-    """Joint-space mass matrix M(q) written into M (nq x nq)."""
-    _mass_matrix((q, params, M,))
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    The table trig is computed on the stack (joint_trig)."""
+    _mass_matrix_own_trig((q, params, M,))
+
+
+@njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _nonlinear_terms((q, trig, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
-    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame."""
-    _nonlinear_terms((q, qd, frc, trq, params, c,))
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _nonlinear_terms_own_trig((q, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
@@ -47,7 +82,19 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
 
 
 @njit(cache=True)
+def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
+    """Position, orientation, velocity and angular velocity of every named point
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _point_kinematics((q, trig, qd, params, P, R, V, OM,))
+
+
+@njit(cache=True)
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
-    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian."""
-    _point_kinematics((q, qd, params, P, R, V, OM,))
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _point_kinematics_own_trig((q, qd, params, P, R, V, OM,))

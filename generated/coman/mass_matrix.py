@@ -5,34 +5,35 @@ description sha256 f7b93d47a5fa57390a01cc4edbc876666499b35cd07a17c703190677b3b25
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _mass_matrix_1(q, params, M):
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LElbj = cos(q[28])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_RAnkLat = cos(q[10])
-    C_RAnkSag = cos(q[11])
-    C_RElbj = cos(q[24])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    C_RShLat = cos(q[22])
-    C_RShSag = cos(q[21])
-    C_RShYaw = cos(q[23])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
+def _mass_matrix_1(q, trig, params, M):
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LElbj = trig[1, 28]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_RAnkLat = trig[1, 10]
+    C_RAnkSag = trig[1, 11]
+    C_RElbj = trig[1, 24]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    C_RShLat = trig[1, 22]
+    C_RShSag = trig[1, 21]
+    C_RShYaw = trig[1, 23]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
     In_LFoot_xx = params[163]
     In_LFoot_xy = params[164]
     In_LFoot_xz = params[165]
@@ -107,29 +108,29 @@ def _mass_matrix_1(q, params, M):
     In_RThighUpLeg_yy = params[36]
     In_RThighUpLeg_yz = params[37]
     In_RThighUpLeg_zz = params[38]
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LElbj = sin(q[28])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_RAnkLat = sin(q[10])
-    S_RAnkSag = sin(q[11])
-    S_RElbj = sin(q[24])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
-    S_RShLat = sin(q[22])
-    S_RShSag = sin(q[21])
-    S_RShYaw = sin(q[23])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LElbj = trig[0, 28]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_RAnkLat = trig[0, 10]
+    S_RAnkSag = trig[0, 11]
+    S_RElbj = trig[0, 24]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
+    S_RShLat = trig[0, 22]
+    S_RShSag = trig[0, 21]
+    S_RShYaw = trig[0, 23]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWYTorso_z = params[197]
     d_LElb_x = params[299]
     d_LElb_z = params[301]
@@ -522,28 +523,28 @@ def _mass_matrix_1(q, params, M):
 
 
 @njit(cache=True)
-def _mass_matrix_2(q, params, M, live):
+def _mass_matrix_2(q, trig, params, M, live):
     MC_LElbj, MC_LShYaw, MC_LShLat, MC_LShSag, MC_RElbj, MC_RShYaw, MC_RShLat, MC_RShSag, MC_WaistYaw, MC_WaistLat, MC_LHipLat, MC_LHipSag, MC_RHipLat, MC_RHipSag, HC_RAnkSag_x, HC_RAnkSag_z, HC_RKneeSag_x, HC_RAnkLat_y, HC_RAnkLat_z, HC_RKneeSag_z, JC_RAnkLat_00, JC_RAnkSag_01, JC_RAnkSag_12, JC_RAnkLat_01, JC_RAnkLat_02, JC_RAnkSag_11, JC_RKneeSag_01, JC_RKneeSag_12, JC_RKneeSag_11, JC_RHipLat_00, HC_RHipYaw_x, HC_RHipYaw_y, HC_RHipLat_y, HC_RHipLat_z, RH_RHipLat_y, JC_RHipSag_00, JC_RHipLat_01, RH_RHipYaw_x, JC_RHipYaw_02, JC_RHipYaw_12, JC_RHipLat_02, JC_RHipSag_02, RJ_RHipSag_00, JC_RHipLat_11, JC_RHipLat_12, JC_RHipYaw_22, JC_RHipLat_22, JC_RHipSag_22, RJ_RHipSag_02, HC_LAnkSag_x, HC_LAnkSag_z, HC_LKneeSag_x, HC_LAnkLat_y, HC_LAnkLat_z, HC_LKneeSag_z, JC_LAnkLat_00, JC_LAnkSag_01, JC_LAnkSag_12, JC_LAnkLat_01, JC_LAnkLat_02, JC_LAnkSag_11, JC_LKneeSag_01, JC_LKneeSag_12, JC_LKneeSag_11, JC_LHipLat_00, HC_LHipYaw_x, HC_LHipYaw_y, HC_LHipLat_y, HC_LHipLat_z, RH_LHipLat_y, JC_LHipSag_00, JC_LHipLat_01, RH_LHipYaw_x, JC_LHipYaw_02, JC_LHipYaw_12, JC_LHipLat_02, JC_LHipSag_02, RJ_LHipSag_00, JC_LHipLat_11, JC_LHipLat_12, JC_LHipYaw_22, JC_LHipLat_22, JC_LHipSag_22, RJ_LHipSag_02, c_DWL_x, HC_RElbj_x, c_RForearm_z, HC_RElbj_z, RH_RElbj_x, HC_RShYaw_x, HC_RElbj_y, HC_RShYaw_y, RH_RShYaw_x, HC_RShLat_x, HC_RShSag_x, RH_RShYaw_y, HC_RShLat_y, RH_RElbj_z, HC_RShYaw_z, HC_RShLat_z, RH_RShLat_z, HC_RShSag_z, RH_RShSag_x, HC_LElbj_x, c_LForearm_z, HC_LElbj_z, RH_LElbj_x, HC_LShYaw_x, HC_LElbj_y, HC_LShYaw_y, RH_LShYaw_x, HC_LShLat_x, HC_LShSag_x, RH_LShYaw_y, HC_LShLat_y, RH_LElbj_z, HC_LShYaw_z, HC_LShLat_z, RH_LShLat_z, HC_LShSag_z, RH_LShSag_x, HC_WaistYaw_x, RH_LShLat_y, HC_LShSag_y, RH_RShLat_y, HC_RShSag_y, HC_WaistYaw_y, RH_WaistYaw_x, HC_WaistSag_x, RH_RShSag_z, RH_LShSag_z, HC_WaistYaw_z, HC_WaistSag_z, RH_WaistYaw_y, HC_WaistLat_y, c_DWL_z, HC_WaistLat_z, RH_WaistLat_x, RH_WaistLat_z, JC_RElbj_00, JC_RElbj_02, RJ_RElbj_00, JC_RElbj_22, RJ_RElbj_02, JC_RShYaw_00, JC_RElbj_01, JC_RElbj_12, RJ_RElbj_01 = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LElbj = cos(q[28])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_RElbj = cos(q[24])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    C_RShLat = cos(q[22])
-    C_RShSag = cos(q[21])
-    C_RShYaw = cos(q[23])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LElbj = trig[1, 28]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_RElbj = trig[1, 24]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    C_RShLat = trig[1, 22]
+    C_RShSag = trig[1, 21]
+    C_RShYaw = trig[1, 23]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
     In_DWL_xx = params[176]
     In_DWL_xy = params[177]
     In_DWL_xz = params[178]
@@ -623,26 +624,26 @@ def _mass_matrix_2(q, params, M, live):
     In_imu_link_xx = params[319]
     In_imu_link_yy = params[322]
     In_imu_link_zz = params[324]
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LElbj = sin(q[28])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_RElbj = sin(q[24])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
-    S_RShLat = sin(q[22])
-    S_RShSag = sin(q[21])
-    S_RShYaw = sin(q[23])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LElbj = trig[0, 28]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_RElbj = trig[0, 24]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
+    S_RShLat = trig[0, 22]
+    S_RShSag = trig[0, 21]
+    S_RShYaw = trig[0, 23]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -1036,42 +1037,42 @@ def _mass_matrix_2(q, params, M, live):
 
 
 @njit(cache=True)
-def _mass_matrix_3(q, params, M, live):
+def _mass_matrix_3(q, trig, params, M, live):
     HC_RAnkSag_x, HC_RAnkSag_z, HC_RKneeSag_x, HC_RAnkLat_y, HC_RAnkLat_z, HC_RKneeSag_z, JC_RAnkLat_00, JC_RAnkSag_01, JC_RAnkSag_12, JC_RAnkLat_01, JC_RAnkLat_02, JC_RAnkSag_11, HC_LAnkSag_x, HC_LAnkSag_z, HC_LKneeSag_x, HC_LAnkLat_y, HC_LAnkLat_z, HC_LKneeSag_z, JC_LAnkLat_00, JC_LAnkSag_01, JC_LAnkSag_12, JC_LAnkLat_01, JC_LAnkLat_02, JC_LAnkSag_11, JC_LKneeSag_01, JC_LKneeSag_12, JC_LKneeSag_11, JC_LHipLat_00, HC_LHipYaw_x, HC_LHipYaw_y, HC_LHipLat_y, HC_LHipLat_z, JC_LHipLat_01, JC_LHipYaw_02, JC_LHipYaw_12, JC_LHipLat_02, JC_LHipYaw_22, HC_RElbj_x, HC_RElbj_z, HC_RShYaw_x, HC_RShYaw_y, HC_RShSag_x, HC_RShLat_y, HC_RShLat_z, HC_RShSag_z, HC_LElbj_x, HC_LElbj_z, HC_LShYaw_x, HC_LShYaw_y, HC_LShSag_x, HC_LShLat_y, HC_LShLat_z, HC_LShSag_z, HC_WaistYaw_x, HC_WaistYaw_y, HC_WaistSag_x, HC_WaistSag_z, HC_WaistLat_y, HC_WaistLat_z, JC_RElbj_01, JC_RElbj_12, JC_RElbj_11, JC_RShLat_00, JC_RShLat_01, JC_RShYaw_02, JC_RShYaw_12, JC_RShLat_02, JC_RShYaw_22, JC_LElbj_01, JC_LElbj_12, JC_LElbj_11, JC_LShLat_00, JC_LShLat_01, JC_LShYaw_02, JC_LShYaw_12, JC_LShLat_02, JC_LShYaw_22, JC_RShSag_01, JC_RShSag_12, JC_LShSag_01, JC_LShSag_12, JC_LShSag_11, JC_RShSag_11, JC_WaistYaw_02, JC_WaistYaw_12, JC_WaistYaw_22, JC_WaistLat_00, JC_WaistSag_01, JC_WaistSag_12, JC_WaistLat_01, JC_WaistLat_02, JC_WaistSag_11, JC_LHipSag_01, JC_LHipSag_12, HC_LHipSag_x, HC_LHipSag_z, JC_LHipSag_11, LF_RKneeSag_RKneeSag_z, PF_RKneeSag_RHipYaw_y, LF_RKneeSag_RHipYaw_x, PF_RKneeSag_RHipYaw_x, LF_RKneeSag_RHipYaw_y, LF_RKneeSag_RHipLat_y = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_RAnkLat = cos(q[10])
-    C_RAnkSag = cos(q[11])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_RAnkLat = sin(q[10])
-    S_RAnkSag = sin(q[11])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_RAnkLat = trig[1, 10]
+    C_RAnkSag = trig[1, 11]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_RAnkLat = trig[0, 10]
+    S_RAnkSag = trig[0, 11]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_LFootmot_z = params[145]
@@ -1423,34 +1424,34 @@ def _mass_matrix_3(q, params, M, live):
 
 
 @njit(cache=True)
-def _mass_matrix_4(q, params, M, live):
+def _mass_matrix_4(q, trig, params, M, live):
     HC_RElbj_x, HC_RElbj_z, HC_RShYaw_x, HC_RShYaw_y, HC_RShSag_x, HC_RShLat_y, HC_RShLat_z, HC_RShSag_z, HC_LElbj_x, HC_LElbj_z, HC_LShYaw_x, HC_LShYaw_y, HC_LShSag_x, HC_LShLat_y, HC_LShLat_z, HC_LShSag_z, HC_WaistYaw_x, HC_WaistYaw_y, HC_WaistSag_x, HC_WaistSag_z, JC_RElbj_01, JC_RElbj_12, JC_RElbj_11, JC_RShLat_00, JC_RShLat_01, JC_RShYaw_02, JC_RShYaw_12, JC_RShLat_02, JC_RShYaw_22, JC_LElbj_01, JC_LElbj_12, JC_LElbj_11, JC_LShLat_00, JC_LShLat_01, JC_LShYaw_02, JC_LShYaw_12, JC_LShLat_02, JC_LShYaw_22, JC_RShSag_01, JC_RShSag_12, JC_LShSag_01, JC_LShSag_12, JC_LShSag_11, JC_RShSag_11, JC_WaistYaw_02, JC_WaistYaw_12, JC_WaistYaw_22, JC_WaistSag_01, JC_WaistSag_12, JC_WaistSag_11, LF_WaistSag_WaistSag_x = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_RElbj = cos(q[24])
-    C_RShLat = cos(q[22])
-    C_RShSag = cos(q[21])
-    C_RShYaw = cos(q[23])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_RElbj = sin(q[24])
-    S_RShLat = sin(q[22])
-    S_RShSag = sin(q[21])
-    S_RShYaw = sin(q[23])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_RElbj = trig[1, 24]
+    C_RShLat = trig[1, 22]
+    C_RShSag = trig[1, 21]
+    C_RShYaw = trig[1, 23]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_RElbj = trig[0, 24]
+    S_RShLat = trig[0, 22]
+    S_RShSag = trig[0, 21]
+    S_RShYaw = trig[0, 23]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -1797,28 +1798,28 @@ def _mass_matrix_4(q, params, M, live):
 
 
 @njit(cache=True)
-def _mass_matrix_5(q, params, M, live):
+def _mass_matrix_5(q, trig, params, M, live):
     HC_LElbj_x, HC_LElbj_z, JC_LElbj_01, JC_LElbj_12, JC_LElbj_11, JC_LShYaw_22, PF_LShYaw_LShYaw_x, LF_LShYaw_LShYaw_y, LF_LShYaw_LShLat_y, PF_LShYaw_LShLat_y, PF_LShYaw_LShLat_z, LF_LShYaw_LShLat_x = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LElbj = cos(q[28])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LElbj = sin(q[28])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LElbj = trig[1, 28]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LElbj = trig[0, 28]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -1924,17 +1925,134 @@ def _mass_matrix_5(q, params, M, live):
 
 
 @njit(cache=True)
-def mass_matrix(q, params, M):
+def mass_matrix_trig(q, trig, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
-    Operations: 3088 multiplications, 1889 additions, 52 function calls.
+    trig: (2, 29) table written by joint_trig(q, trig).
+
+    Operations: 3088 multiplications, 1889 additions, 0 function calls.
     """
     M[:, :] = 0.0
-    live = _mass_matrix_1(q, params, M)
-    live = _mass_matrix_2(q, params, M, live)
-    live = _mass_matrix_3(q, params, M, live)
-    live = _mass_matrix_4(q, params, M, live)
-    _mass_matrix_5(q, params, M, live)
+    live = _mass_matrix_1(q, trig, params, M)
+    live = _mass_matrix_2(q, trig, params, M, live)
+    live = _mass_matrix_3(q, trig, params, M, live)
+    live = _mass_matrix_4(q, trig, params, M, live)
+    _mass_matrix_5(q, trig, params, M, live)
     for i in range(M.shape[0]):
         for j in range(i):
             M[j, i] = M[i, j]
+
+
+@njit(cache=True)
+def mass_matrix(q, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls mass_matrix_trig.
+    """
+    trig = np.zeros((2, 29))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkLat = cos(q[16])
+    C_LAnkSag = cos(q[17])
+    C_LElbj = cos(q[28])
+    C_LHipLat = cos(q[13])
+    C_LHipSag = cos(q[12])
+    C_LHipYaw = cos(q[14])
+    C_LKneeSag = cos(q[15])
+    C_LShLat = cos(q[26])
+    C_LShSag = cos(q[25])
+    C_LShYaw = cos(q[27])
+    C_RAnkLat = cos(q[10])
+    C_RAnkSag = cos(q[11])
+    C_RElbj = cos(q[24])
+    C_RHipLat = cos(q[7])
+    C_RHipSag = cos(q[6])
+    C_RHipYaw = cos(q[8])
+    C_RKneeSag = cos(q[9])
+    C_RShLat = cos(q[22])
+    C_RShSag = cos(q[21])
+    C_RShYaw = cos(q[23])
+    C_WaistLat = cos(q[18])
+    C_WaistSag = cos(q[19])
+    C_WaistYaw = cos(q[20])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkLat = sin(q[16])
+    S_LAnkSag = sin(q[17])
+    S_LElbj = sin(q[28])
+    S_LHipLat = sin(q[13])
+    S_LHipSag = sin(q[12])
+    S_LHipYaw = sin(q[14])
+    S_LKneeSag = sin(q[15])
+    S_LShLat = sin(q[26])
+    S_LShSag = sin(q[25])
+    S_LShYaw = sin(q[27])
+    S_RAnkLat = sin(q[10])
+    S_RAnkSag = sin(q[11])
+    S_RElbj = sin(q[24])
+    S_RHipLat = sin(q[7])
+    S_RHipSag = sin(q[6])
+    S_RHipYaw = sin(q[8])
+    S_RKneeSag = sin(q[9])
+    S_RShLat = sin(q[22])
+    S_RShSag = sin(q[21])
+    S_RShYaw = sin(q[23])
+    S_WaistLat = sin(q[18])
+    S_WaistSag = sin(q[19])
+    S_WaistYaw = sin(q[20])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RHipLat
+    trig[1, 7] = C_RHipLat
+    trig[0, 8] = S_RHipYaw
+    trig[1, 8] = C_RHipYaw
+    trig[0, 9] = S_RKneeSag
+    trig[1, 9] = C_RKneeSag
+    trig[0, 10] = S_RAnkLat
+    trig[1, 10] = C_RAnkLat
+    trig[0, 11] = S_RAnkSag
+    trig[1, 11] = C_RAnkSag
+    trig[0, 12] = S_LHipSag
+    trig[1, 12] = C_LHipSag
+    trig[0, 13] = S_LHipLat
+    trig[1, 13] = C_LHipLat
+    trig[0, 14] = S_LHipYaw
+    trig[1, 14] = C_LHipYaw
+    trig[0, 15] = S_LKneeSag
+    trig[1, 15] = C_LKneeSag
+    trig[0, 16] = S_LAnkLat
+    trig[1, 16] = C_LAnkLat
+    trig[0, 17] = S_LAnkSag
+    trig[1, 17] = C_LAnkSag
+    trig[0, 18] = S_WaistLat
+    trig[1, 18] = C_WaistLat
+    trig[0, 19] = S_WaistSag
+    trig[1, 19] = C_WaistSag
+    trig[0, 20] = S_WaistYaw
+    trig[1, 20] = C_WaistYaw
+    trig[0, 21] = S_RShSag
+    trig[1, 21] = C_RShSag
+    trig[0, 22] = S_RShLat
+    trig[1, 22] = C_RShLat
+    trig[0, 23] = S_RShYaw
+    trig[1, 23] = C_RShYaw
+    trig[0, 24] = S_RElbj
+    trig[1, 24] = C_RElbj
+    trig[0, 25] = S_LShSag
+    trig[1, 25] = C_LShSag
+    trig[0, 26] = S_LShLat
+    trig[1, 26] = C_LShLat
+    trig[0, 27] = S_LShYaw
+    trig[1, 27] = C_LShYaw
+    trig[0, 28] = S_LElbj
+    trig[1, 28] = C_LElbj
+    mass_matrix_trig(q, trig, params, M)

@@ -5,41 +5,42 @@ description sha256 f7b93d47a5fa57390a01cc4edbc876666499b35cd07a17c703190677b3b25
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _nonlinear_terms_1(q, qd, frc, trq, params, c):
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_RAnkLat = cos(q[10])
-    C_RAnkSag = cos(q[11])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_RAnkLat = sin(q[10])
-    S_RAnkSag = sin(q[11])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
+def _nonlinear_terms_1(q, trig, qd, frc, trq, params, c):
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_RAnkLat = trig[1, 10]
+    C_RAnkSag = trig[1, 11]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_RAnkLat = trig[0, 10]
+    S_RAnkSag = trig[0, 11]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -389,40 +390,40 @@ def _nonlinear_terms_1(q, qd, frc, trq, params, c):
 
 
 @njit(cache=True)
-def _nonlinear_terms_2(q, qd, frc, trq, params, c, live):
+def _nonlinear_terms_2(q, trig, qd, frc, trq, params, c, live):
     Ap_FB_R2_z, OMp_FB_R3_x, OMp_FB_R3_y, OMP_FB_R3_x, OMP_FB_R3_y, OM_FB_R3_z, WC_Waist_x, WC_Waist_y, FB_Waist_z, WC_imu_link_x, WC_imu_link_y, FB_imu_link_z, OMp_RHipSag_z, OM_RHipSag_y, OMp_RHipLat_y, OMp_RHipLat_z, OMp_RHipSag_x, OMP_FB_R2_z, OMP_RHipSag_z, OMP_RHipLat_y, OMP_RHipLat_z, Ap_FB_R3_x, OM_RHipLat_x, FB_RThighUpLeg_x, OMp_RHipYaw_y, OM_RHipYaw_z, OMp_RHipYaw_x, OMP_RHipSag_x, OMP_RHipYaw_y, Ap_FB_R3_y, Ap_RHipSag_y, FB_RThighLowLeg_x, OMp_RKneeSag_z, OM_RKneeSag_y, OMp_RAnkLat_y, OMp_RAnkLat_z, OMp_RKneeSag_x, OMP_RHipYaw_x, OMP_RKneeSag_z, OMP_RAnkLat_y, OMP_RAnkLat_z, OM_RAnkLat_x, FB_RFootmot_x, OMp_RAnkSag_z, OM_RAnkSag_y, OMp_RAnkSag_x, OMP_RKneeSag_x, OMP_RAnkSag_z, FB_RFoot_x, OMP_RAnkSag_x, FB_RFoot_z, F_RAnkLat_x, FB_RLowLeg_x, FB_RLowLeg_z, FB_RFoot_y, FB_RFootmot_y, FB_RFootmot_z, FR_RKneeSag_x, FB_RLowLeg_y, FR_RAnkLat_y, F_RKneeSag_y, FB_RThighLowLeg_y, FR_RHipYaw_x, F_RHipLat_x, WC_RHipMot_z, FB_RHipMot_x, F_RHipSag_x, WC_RHipMot_x, FB_RHipMot_z, FB_RThighUpLeg_y, FR_RHipYaw_y, F_RHipLat_y, FB_RThighLowLeg_z, FB_RThighUpLeg_z, F_RHipLat_z, FR_RHipLat_z, F_RHipSag_z, FR_RHipSag_z, OMp_LHipSag_z, OM_LHipSag_y, OMp_LHipLat_y, OMp_LHipLat_z, OMp_LHipSag_x, OMP_LHipSag_z, OMP_LHipLat_y, OMP_LHipLat_z, Ap_LHipSag_x, OM_LHipLat_x, WC_LThighUpLeg_y, WC_LThighUpLeg_z, FB_LThighUpLeg_x, OMp_LHipYaw_y, OM_LHipYaw_z, OMp_LHipYaw_x, OMP_LHipSag_x, OMP_LHipYaw_y, Ap_LHipSag_y, Ap_LHipSag_z, Ap_LHipLat_y, WC_LThighLowLeg_y, WC_LThighLowLeg_z, FB_LThighLowLeg_x, OMp_LKneeSag_z, OM_LKneeSag_y, OMp_LAnkLat_y, OMp_LAnkLat_z, OMp_LKneeSag_x, OMP_LHipYaw_x, OMP_LKneeSag_z, OMP_LAnkLat_y, OMP_LAnkLat_z, Ap_LHipLat_z, Ap_LHipYaw_z, Ap_LKneeSag_x, WR_LAnkLat_y, Ap_LAnkLat_x, OM_LAnkLat_x, WC_LFootmot_y, WC_LFootmot_z, FB_LFootmot_x, OMp_LAnkSag_z, OM_LAnkSag_y, OMp_LAnkSag_x, OMP_LKneeSag_x, OMP_LAnkSag_z, Ap_LHipYaw_y, Ap_LKneeSag_y, Ap_LKneeSag_z, WR_LAnkLat_x, Ap_LAnkLat_z, WC_LFoot_y, WC_LFoot_z, AC_LFoot_x = live
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_RElbj = cos(q[24])
-    C_RShLat = cos(q[22])
-    C_RShSag = cos(q[21])
-    C_RShYaw = cos(q[23])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_RElbj = sin(q[24])
-    S_RShLat = sin(q[22])
-    S_RShSag = sin(q[21])
-    S_RShYaw = sin(q[23])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_RElbj = trig[1, 24]
+    C_RShLat = trig[1, 22]
+    C_RShSag = trig[1, 21]
+    C_RShYaw = trig[1, 23]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_RElbj = trig[0, 24]
+    S_RShLat = trig[0, 22]
+    S_RShSag = trig[0, 21]
+    S_RShYaw = trig[0, 23]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -796,29 +797,29 @@ def _nonlinear_terms_2(q, qd, frc, trq, params, c, live):
 
 
 @njit(cache=True)
-def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
+def _nonlinear_terms_3(q, trig, qd, frc, trq, params, c, live):
     OMp_FB_R3_x, OMp_FB_R3_y, OMP_FB_R3_x, OMP_FB_R3_y, OM_FB_R3_z, WC_Waist_x, WC_Waist_y, FB_Waist_z, WC_imu_link_x, WC_imu_link_y, FB_imu_link_z, OMp_RHipSag_z, OM_RHipSag_y, OMp_RHipLat_y, OMp_RHipLat_z, OMp_RHipSag_x, OMP_FB_R2_z, OMP_RHipSag_z, OMP_RHipLat_y, OMP_RHipLat_z, Ap_FB_R3_x, OM_RHipLat_x, FB_RThighUpLeg_x, OMp_RHipYaw_y, OM_RHipYaw_z, OMp_RHipYaw_x, OMP_RHipSag_x, OMP_RHipYaw_y, Ap_FB_R3_y, Ap_RHipSag_y, FB_RThighLowLeg_x, OMp_RKneeSag_z, OM_RKneeSag_y, OMp_RAnkLat_y, OMp_RAnkLat_z, OMp_RKneeSag_x, OMP_RHipYaw_x, OMP_RKneeSag_z, OMP_RAnkLat_y, OMP_RAnkLat_z, OM_RAnkLat_x, FB_RFootmot_x, OMp_RAnkSag_z, OM_RAnkSag_y, OMp_RAnkSag_x, OMP_RKneeSag_x, OMP_RAnkSag_z, FB_RFoot_x, OMP_RAnkSag_x, FB_RFoot_z, F_RAnkLat_x, FB_RLowLeg_x, FB_RLowLeg_z, FB_RFoot_y, FB_RFootmot_y, FB_RFootmot_z, FR_RKneeSag_x, FB_RLowLeg_y, FR_RAnkLat_y, F_RKneeSag_y, FB_RThighLowLeg_y, FR_RHipYaw_x, F_RHipLat_x, WC_RHipMot_z, FB_RHipMot_x, F_RHipSag_x, WC_RHipMot_x, FB_RHipMot_z, FB_RThighUpLeg_y, FR_RHipYaw_y, F_RHipLat_y, FB_RThighLowLeg_z, FB_RThighUpLeg_z, F_RHipLat_z, FR_RHipLat_z, F_RHipSag_z, FR_RHipSag_z, OMp_LHipSag_z, OM_LHipSag_y, OMp_LHipLat_y, OMp_LHipLat_z, OMp_LHipSag_x, OMP_LHipSag_z, OMP_LHipLat_y, OMP_LHipLat_z, OM_LHipLat_x, FB_LThighUpLeg_x, OMp_LHipYaw_y, OM_LHipYaw_z, OMp_LHipYaw_x, OMP_LHipSag_x, OMP_LHipYaw_y, Ap_LHipSag_y, FB_LThighLowLeg_x, OMp_LKneeSag_z, OM_LKneeSag_y, OMp_LAnkLat_y, OMp_LAnkLat_z, OMp_LKneeSag_x, OMP_LHipYaw_x, OMP_LKneeSag_z, OMP_LAnkLat_y, OMP_LAnkLat_z, OM_LAnkLat_x, FB_LFootmot_x, OMp_LAnkSag_z, OM_LAnkSag_y, OMp_LAnkSag_x, OMP_LKneeSag_x, OMP_LAnkSag_z, FB_LFoot_x, OMP_LAnkSag_x, FB_LFoot_z, F_LAnkLat_x, FB_LLowLeg_x, FB_LLowLeg_z, FB_LFoot_y, FB_LFootmot_y, FB_LFootmot_z, FR_LKneeSag_x, FB_LLowLeg_y, FR_LAnkLat_y, F_LKneeSag_y, FB_LThighLowLeg_y, FR_LHipYaw_x, F_LHipLat_x, WC_LHipMot_z, FB_LHipMot_x, F_LHipSag_x, WC_LHipMot_x, FB_LHipMot_z, FB_LThighUpLeg_y, FR_LHipYaw_y, F_LHipLat_y, FB_LThighLowLeg_z, FB_LThighUpLeg_z, F_LHipLat_z, FR_LHipLat_z, F_LHipSag_z, FR_LHipSag_z, OMp_WaistLat_y, OMp_WaistLat_z, OMP_WaistLat_y, OMP_WaistLat_z, c_DWL_z, OM_WaistLat_x, c_DWL_x, WC_DWL_y, WC_DWL_z, FB_DWL_x, OMp_WaistSag_z, OM_WaistSag_y, OMp_WaistSag_x, OMPp_WaistLat_x, OMP_WaistSag_z, Ap_WaistLat_z, WC_DWS_y, WC_DWS_z, FB_DWS_x, OMp_WaistYaw_y, OM_WaistYaw_z, OMp_WaistYaw_x, OMP_WaistSag_x, OMP_WaistYaw_y, Ap_WaistLat_y, Ap_WaistYaw_x, WC_DWYTorso_y, WC_DWYTorso_z, FB_DWYTorso_x, OMp_RShSag_z, OM_RShSag_y, OMp_RShLat_y, OMp_RShLat_z, OMp_RShSag_x, OMP_WaistYaw_x, OMP_RShSag_z, OMP_RShLat_y, OMP_RShLat_z, Ap_WaistSag_z, Ap_WaistYaw_z, OM_RShLat_x, FB_RShr_x, OMp_RShYaw_y, OM_RShYaw_z, OMp_RShYaw_x, OMP_RShSag_x, OMP_RShYaw_y, Ap_WaistYaw_y, Ap_RShSag_y, FB_RShy_x, OMp_RElbj_z, OM_RElbj_y, OMp_RElbj_x, OMP_RShYaw_x, OMP_RElbj_z, FB_RElb_x, c_RForearm_z, FB_RForearm_x, OMP_RElbj_x, FB_RElb_z, FB_RForearm_z, FR_RElbj_x, FB_RElb_y, FB_RForearm_y, F_RElbj_y, FB_RShy_y, FR_RShYaw_x, F_RShLat_x, WC_RShp_z, FB_RShp_x, F_RShSag_x, WC_RShp_x, FB_RShp_z, FB_RShr_y, FR_RShYaw_y, F_RShLat_y, FB_RShy_z, FR_RElbj_z, FB_RShr_z, F_RShLat_z, FR_RShLat_z, F_RShSag_z, FR_RShSag_x, OMp_LShSag_z, OM_LShSag_y, OMp_LShLat_y, OMp_LShLat_z, OMp_LShSag_x, OMP_LShSag_z, OMP_LShLat_y, OMP_LShLat_z, WR_LShSag_x, WR_LShSag_y, WR_LShSag_z, Ap_LShSag_x, WR_LShLat_z, Ap_LShLat_x, OM_LShLat_x, WC_LShr_y, WC_LShr_z, FB_LShr_x, OMp_LShYaw_y, OM_LShYaw_z = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LElbj = cos(q[28])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LKneeSag = cos(q[15])
-    C_LShLat = cos(q[26])
-    C_LShSag = cos(q[25])
-    C_LShYaw = cos(q[27])
-    C_RElbj = cos(q[24])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RShLat = cos(q[22])
-    C_RShSag = cos(q[21])
-    C_RShYaw = cos(q[23])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LElbj = trig[1, 28]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LKneeSag = trig[1, 15]
+    C_LShLat = trig[1, 26]
+    C_LShSag = trig[1, 25]
+    C_LShYaw = trig[1, 27]
+    C_RElbj = trig[1, 24]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RShLat = trig[1, 22]
+    C_RShSag = trig[1, 21]
+    C_RShYaw = trig[1, 23]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
     In_DWL_xx = params[176]
     In_DWL_xy = params[177]
     In_DWL_xz = params[178]
@@ -915,27 +916,27 @@ def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
     In_RShy_yy = params[244]
     In_RShy_yz = params[245]
     In_RShy_zz = params[246]
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LElbj = sin(q[28])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LKneeSag = sin(q[15])
-    S_LShLat = sin(q[26])
-    S_LShSag = sin(q[25])
-    S_LShYaw = sin(q[27])
-    S_RElbj = sin(q[24])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RShLat = sin(q[22])
-    S_RShSag = sin(q[21])
-    S_RShYaw = sin(q[23])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LElbj = trig[0, 28]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LKneeSag = trig[0, 15]
+    S_LShLat = trig[0, 26]
+    S_LShSag = trig[0, 25]
+    S_LShYaw = trig[0, 27]
+    S_RElbj = trig[0, 24]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RShLat = trig[0, 22]
+    S_RShSag = trig[0, 21]
+    S_RShYaw = trig[0, 23]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWYTorso_z = params[197]
     d_LElb_x = params[299]
     d_LElb_z = params[301]
@@ -1373,21 +1374,21 @@ def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
 
 
 @njit(cache=True)
-def _nonlinear_terms_4(q, qd, frc, trq, params, c, live):
+def _nonlinear_terms_4(q, trig, qd, frc, trq, params, c, live):
     OMp_FB_R3_x, OMp_FB_R3_y, OMP_FB_R3_x, OMP_FB_R3_y, OM_FB_R3_z, FB_Waist_z, FB_imu_link_z, OMp_RHipSag_z, OM_RHipSag_y, OMp_RHipLat_y, OMp_RHipLat_z, OMp_RHipSag_x, OMP_FB_R2_z, OMP_RHipSag_z, OMP_RHipLat_y, OMP_RHipLat_z, OM_RHipLat_x, FB_RThighUpLeg_x, OMp_RHipYaw_y, OM_RHipYaw_z, OMp_RHipYaw_x, OMP_RHipSag_x, OMP_RHipYaw_y, FB_RThighLowLeg_x, OMp_RKneeSag_z, OM_RKneeSag_y, OMp_RAnkLat_y, OMp_RAnkLat_z, OMp_RKneeSag_x, OMP_RHipYaw_x, OMP_RKneeSag_z, OMP_RAnkLat_y, OMP_RAnkLat_z, OM_RAnkLat_x, FB_RFootmot_x, OMp_RAnkSag_z, OM_RAnkSag_y, OMp_RAnkSag_x, OMP_RKneeSag_x, OMP_RAnkSag_z, FB_RFoot_x, OMP_RAnkSag_x, FB_RFoot_z, F_RAnkLat_x, FB_RLowLeg_x, FB_RLowLeg_z, FB_RFoot_y, FB_RFootmot_y, FB_RFootmot_z, FR_RKneeSag_x, FB_RLowLeg_y, FR_RAnkLat_y, F_RKneeSag_y, FB_RThighLowLeg_y, FR_RHipYaw_x, F_RHipLat_x, FB_RHipMot_x, FB_RHipMot_z, FB_RThighUpLeg_y, FR_RHipYaw_y, FB_RThighLowLeg_z, FB_RThighUpLeg_z, FR_RHipLat_z, FR_RHipSag_z, OMp_LHipSag_z, OM_LHipSag_y, OMp_LHipLat_y, OMp_LHipLat_z, OMp_LHipSag_x, OMP_LHipSag_z, OMP_LHipLat_y, OMP_LHipLat_z, OM_LHipLat_x, FB_LThighUpLeg_x, OMp_LHipYaw_y, OM_LHipYaw_z, OMp_LHipYaw_x, OMP_LHipSag_x, OMP_LHipYaw_y, FB_LThighLowLeg_x, OMP_LHipYaw_x, FR_LKneeSag_x, FB_LThighLowLeg_y, FR_LHipYaw_x, F_LHipLat_x, FB_LHipMot_x, FB_LHipMot_z, FB_LThighUpLeg_y, FR_LHipYaw_y, FB_LThighLowLeg_z, FB_LThighUpLeg_z, FR_LHipLat_z, FR_LHipSag_z, FR_WaistLat_z, FB_Waist_x, FB_imu_link_x, FR_RHipSag_x, FR_LHipSag_x, FR_WaistLat_x, FB_LHipMot_y, FB_RHipMot_y, FB_Waist_y, FB_imu_link_y, FR_WaistLat_y, N_WaistLat_x, N_WaistLat_y, N_WaistLat_z, N_LKneeSag_x, N_LKneeSag_z, Iw_LThighLowLeg_y, Iw_LThighLowLeg_z, N_LHipYaw_x, N_LKneeSag_y = live
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_RAnkLat = cos(q[10])
-    C_RAnkSag = cos(q[11])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    C_WaistLat = cos(q[18])
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_RAnkLat = trig[1, 10]
+    C_RAnkSag = trig[1, 11]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    C_WaistLat = trig[1, 18]
     In_LHipMot_xx = params[98]
     In_LHipMot_xy = params[99]
     In_LHipMot_xz = params[100]
@@ -1451,19 +1452,19 @@ def _nonlinear_terms_4(q, qd, frc, trq, params, c, live):
     In_imu_link_xx = params[319]
     In_imu_link_yy = params[322]
     In_imu_link_zz = params[324]
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_RAnkLat = sin(q[10])
-    S_RAnkSag = sin(q[11])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
-    S_WaistLat = sin(q[18])
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_RAnkLat = trig[0, 10]
+    S_RAnkSag = trig[0, 11]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
+    S_WaistLat = trig[0, 18]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_LHipMot_y = params[92]
@@ -1618,14 +1619,133 @@ def _nonlinear_terms_4(q, qd, frc, trq, params, c, live):
 
 
 @njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, 29) table written by joint_trig(q, trig).
+
+    Operations: 2367 multiplications, 2016 additions, 0 function calls.
+    """
+    live = _nonlinear_terms_1(q, trig, qd, frc, trq, params, c)
+    live = _nonlinear_terms_2(q, trig, qd, frc, trq, params, c, live)
+    live = _nonlinear_terms_3(q, trig, qd, frc, trq, params, c, live)
+    _nonlinear_terms_4(q, trig, qd, frc, trq, params, c, live)
+
+
+@njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
     frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
 
-    Operations: 2367 multiplications, 2016 additions, 52 function calls.
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls nonlinear_terms_trig.
     """
-    live = _nonlinear_terms_1(q, qd, frc, trq, params, c)
-    live = _nonlinear_terms_2(q, qd, frc, trq, params, c, live)
-    live = _nonlinear_terms_3(q, qd, frc, trq, params, c, live)
-    _nonlinear_terms_4(q, qd, frc, trq, params, c, live)
+    trig = np.zeros((2, 29))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkLat = cos(q[16])
+    C_LAnkSag = cos(q[17])
+    C_LElbj = cos(q[28])
+    C_LHipLat = cos(q[13])
+    C_LHipSag = cos(q[12])
+    C_LHipYaw = cos(q[14])
+    C_LKneeSag = cos(q[15])
+    C_LShLat = cos(q[26])
+    C_LShSag = cos(q[25])
+    C_LShYaw = cos(q[27])
+    C_RAnkLat = cos(q[10])
+    C_RAnkSag = cos(q[11])
+    C_RElbj = cos(q[24])
+    C_RHipLat = cos(q[7])
+    C_RHipSag = cos(q[6])
+    C_RHipYaw = cos(q[8])
+    C_RKneeSag = cos(q[9])
+    C_RShLat = cos(q[22])
+    C_RShSag = cos(q[21])
+    C_RShYaw = cos(q[23])
+    C_WaistLat = cos(q[18])
+    C_WaistSag = cos(q[19])
+    C_WaistYaw = cos(q[20])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkLat = sin(q[16])
+    S_LAnkSag = sin(q[17])
+    S_LElbj = sin(q[28])
+    S_LHipLat = sin(q[13])
+    S_LHipSag = sin(q[12])
+    S_LHipYaw = sin(q[14])
+    S_LKneeSag = sin(q[15])
+    S_LShLat = sin(q[26])
+    S_LShSag = sin(q[25])
+    S_LShYaw = sin(q[27])
+    S_RAnkLat = sin(q[10])
+    S_RAnkSag = sin(q[11])
+    S_RElbj = sin(q[24])
+    S_RHipLat = sin(q[7])
+    S_RHipSag = sin(q[6])
+    S_RHipYaw = sin(q[8])
+    S_RKneeSag = sin(q[9])
+    S_RShLat = sin(q[22])
+    S_RShSag = sin(q[21])
+    S_RShYaw = sin(q[23])
+    S_WaistLat = sin(q[18])
+    S_WaistSag = sin(q[19])
+    S_WaistYaw = sin(q[20])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RHipLat
+    trig[1, 7] = C_RHipLat
+    trig[0, 8] = S_RHipYaw
+    trig[1, 8] = C_RHipYaw
+    trig[0, 9] = S_RKneeSag
+    trig[1, 9] = C_RKneeSag
+    trig[0, 10] = S_RAnkLat
+    trig[1, 10] = C_RAnkLat
+    trig[0, 11] = S_RAnkSag
+    trig[1, 11] = C_RAnkSag
+    trig[0, 12] = S_LHipSag
+    trig[1, 12] = C_LHipSag
+    trig[0, 13] = S_LHipLat
+    trig[1, 13] = C_LHipLat
+    trig[0, 14] = S_LHipYaw
+    trig[1, 14] = C_LHipYaw
+    trig[0, 15] = S_LKneeSag
+    trig[1, 15] = C_LKneeSag
+    trig[0, 16] = S_LAnkLat
+    trig[1, 16] = C_LAnkLat
+    trig[0, 17] = S_LAnkSag
+    trig[1, 17] = C_LAnkSag
+    trig[0, 18] = S_WaistLat
+    trig[1, 18] = C_WaistLat
+    trig[0, 19] = S_WaistSag
+    trig[1, 19] = C_WaistSag
+    trig[0, 20] = S_WaistYaw
+    trig[1, 20] = C_WaistYaw
+    trig[0, 21] = S_RShSag
+    trig[1, 21] = C_RShSag
+    trig[0, 22] = S_RShLat
+    trig[1, 22] = C_RShLat
+    trig[0, 23] = S_RShYaw
+    trig[1, 23] = C_RShYaw
+    trig[0, 24] = S_RElbj
+    trig[1, 24] = C_RElbj
+    trig[0, 25] = S_LShSag
+    trig[1, 25] = C_LShSag
+    trig[0, 26] = S_LShLat
+    trig[1, 26] = C_LShLat
+    trig[0, 27] = S_LShYaw
+    trig[1, 27] = C_LShYaw
+    trig[0, 28] = S_LElbj
+    trig[1, 28] = C_LElbj
+    nonlinear_terms_trig(q, trig, qd, frc, trq, params, c)

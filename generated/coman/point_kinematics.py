@@ -5,41 +5,42 @@ description sha256 f7b93d47a5fa57390a01cc4edbc876666499b35cd07a17c703190677b3b25
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _point_kinematics_1(q, qd, params, P, R, V, OM):
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_RAnkLat = cos(q[10])
-    C_RAnkSag = cos(q[11])
-    C_RHipLat = cos(q[7])
-    C_RHipSag = cos(q[6])
-    C_RHipYaw = cos(q[8])
-    C_RKneeSag = cos(q[9])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_RAnkLat = sin(q[10])
-    S_RAnkSag = sin(q[11])
-    S_RHipLat = sin(q[7])
-    S_RHipSag = sin(q[6])
-    S_RHipYaw = sin(q[8])
-    S_RKneeSag = sin(q[9])
+def _point_kinematics_1(q, trig, qd, params, P, R, V, OM):
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_RAnkLat = trig[1, 10]
+    C_RAnkSag = trig[1, 11]
+    C_RHipLat = trig[1, 7]
+    C_RHipSag = trig[1, 6]
+    C_RHipYaw = trig[1, 8]
+    C_RKneeSag = trig[1, 9]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_RAnkLat = trig[0, 10]
+    S_RAnkSag = trig[0, 11]
+    S_RHipLat = trig[0, 7]
+    S_RHipSag = trig[0, 6]
+    S_RHipYaw = trig[0, 8]
+    S_RKneeSag = trig[0, 9]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -587,27 +588,27 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
 
 
 @njit(cache=True)
-def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
+def _point_kinematics_2(q, trig, qd, params, P, R, V, OM, live):
     W_FB_R3_01, W_FB_R3_00, W_RHipLat_02, W_RHipSag_00, W_RHipLat_01, W_FB_R3_11, W_FB_R2_12, W_FB_R3_10, W_RHipLat_12, W_RHipSag_10, W_RHipLat_11, W_FB_R3_21, W_FB_R2_22, W_FB_R3_20, W_RHipLat_22, W_RHipSag_20, W_RHipLat_21, OMp_FB_R3_x, OM_FB_R3_z, OMp_FB_R3_y, OMp_RHipLat_y, OM_RHipLat_x, OMp_RHipLat_z, V_FB_R2_z, V_FB_R3_x, V_RHipLat_x, V_FB_R3_y, V_RHipLat_y, V_RHipLat_z, W_LHipLat_02, W_LHipSag_00, W_LHipLat_01, W_LKneeSag_02, P_LAnkLat_x, W_LHipYaw_01, W_LAnkSag_00, W_LAnkSag_02, W_LHipLat_12, W_LHipSag_10, W_LHipLat_11, W_LKneeSag_12, P_LAnkLat_y, W_LHipYaw_11, W_LAnkSag_10, W_LAnkSag_12, W_LHipLat_22, W_LHipSag_20, W_LHipLat_21, W_LHipYaw_20, W_LKneeSag_22, P_LAnkLat_z = live
-    C_LAnkLat = cos(q[16])
-    C_LAnkSag = cos(q[17])
-    C_LHipLat = cos(q[13])
-    C_LHipSag = cos(q[12])
-    C_LHipYaw = cos(q[14])
-    C_LKneeSag = cos(q[15])
-    C_WaistLat = cos(q[18])
-    C_WaistSag = cos(q[19])
-    C_WaistYaw = cos(q[20])
-    S_FB_R2 = sin(q[4])
-    S_LAnkLat = sin(q[16])
-    S_LAnkSag = sin(q[17])
-    S_LHipLat = sin(q[13])
-    S_LHipSag = sin(q[12])
-    S_LHipYaw = sin(q[14])
-    S_LKneeSag = sin(q[15])
-    S_WaistLat = sin(q[18])
-    S_WaistSag = sin(q[19])
-    S_WaistYaw = sin(q[20])
+    C_LAnkLat = trig[1, 16]
+    C_LAnkSag = trig[1, 17]
+    C_LHipLat = trig[1, 13]
+    C_LHipSag = trig[1, 12]
+    C_LHipYaw = trig[1, 14]
+    C_LKneeSag = trig[1, 15]
+    C_WaistLat = trig[1, 18]
+    C_WaistSag = trig[1, 19]
+    C_WaistYaw = trig[1, 20]
+    S_FB_R2 = trig[0, 4]
+    S_LAnkLat = trig[0, 16]
+    S_LAnkSag = trig[0, 17]
+    S_LHipLat = trig[0, 13]
+    S_LHipSag = trig[0, 12]
+    S_LHipYaw = trig[0, 14]
+    S_LKneeSag = trig[0, 15]
+    S_WaistLat = trig[0, 18]
+    S_WaistSag = trig[0, 19]
+    S_WaistYaw = trig[0, 20]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -1112,11 +1113,129 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
 
 
 @njit(cache=True)
+def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
+    """Position, orientation, velocity and angular velocity of every named point
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    trig: (2, 29) table written by joint_trig(q, trig).
+
+    Operations: 1191 multiplications, 952 additions, 0 function calls.
+    """
+    live = _point_kinematics_1(q, trig, qd, params, P, R, V, OM)
+    _point_kinematics_2(q, trig, qd, params, P, R, V, OM, live)
+
+
+@njit(cache=True)
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
 
-    Operations: 1191 multiplications, 952 additions, 36 function calls.
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls point_kinematics_trig.
     """
-    live = _point_kinematics_1(q, qd, params, P, R, V, OM)
-    _point_kinematics_2(q, qd, params, P, R, V, OM, live)
+    trig = np.zeros((2, 29))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkLat = cos(q[16])
+    C_LAnkSag = cos(q[17])
+    C_LElbj = cos(q[28])
+    C_LHipLat = cos(q[13])
+    C_LHipSag = cos(q[12])
+    C_LHipYaw = cos(q[14])
+    C_LKneeSag = cos(q[15])
+    C_LShLat = cos(q[26])
+    C_LShSag = cos(q[25])
+    C_LShYaw = cos(q[27])
+    C_RAnkLat = cos(q[10])
+    C_RAnkSag = cos(q[11])
+    C_RElbj = cos(q[24])
+    C_RHipLat = cos(q[7])
+    C_RHipSag = cos(q[6])
+    C_RHipYaw = cos(q[8])
+    C_RKneeSag = cos(q[9])
+    C_RShLat = cos(q[22])
+    C_RShSag = cos(q[21])
+    C_RShYaw = cos(q[23])
+    C_WaistLat = cos(q[18])
+    C_WaistSag = cos(q[19])
+    C_WaistYaw = cos(q[20])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkLat = sin(q[16])
+    S_LAnkSag = sin(q[17])
+    S_LElbj = sin(q[28])
+    S_LHipLat = sin(q[13])
+    S_LHipSag = sin(q[12])
+    S_LHipYaw = sin(q[14])
+    S_LKneeSag = sin(q[15])
+    S_LShLat = sin(q[26])
+    S_LShSag = sin(q[25])
+    S_LShYaw = sin(q[27])
+    S_RAnkLat = sin(q[10])
+    S_RAnkSag = sin(q[11])
+    S_RElbj = sin(q[24])
+    S_RHipLat = sin(q[7])
+    S_RHipSag = sin(q[6])
+    S_RHipYaw = sin(q[8])
+    S_RKneeSag = sin(q[9])
+    S_RShLat = sin(q[22])
+    S_RShSag = sin(q[21])
+    S_RShYaw = sin(q[23])
+    S_WaistLat = sin(q[18])
+    S_WaistSag = sin(q[19])
+    S_WaistYaw = sin(q[20])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RHipLat
+    trig[1, 7] = C_RHipLat
+    trig[0, 8] = S_RHipYaw
+    trig[1, 8] = C_RHipYaw
+    trig[0, 9] = S_RKneeSag
+    trig[1, 9] = C_RKneeSag
+    trig[0, 10] = S_RAnkLat
+    trig[1, 10] = C_RAnkLat
+    trig[0, 11] = S_RAnkSag
+    trig[1, 11] = C_RAnkSag
+    trig[0, 12] = S_LHipSag
+    trig[1, 12] = C_LHipSag
+    trig[0, 13] = S_LHipLat
+    trig[1, 13] = C_LHipLat
+    trig[0, 14] = S_LHipYaw
+    trig[1, 14] = C_LHipYaw
+    trig[0, 15] = S_LKneeSag
+    trig[1, 15] = C_LKneeSag
+    trig[0, 16] = S_LAnkLat
+    trig[1, 16] = C_LAnkLat
+    trig[0, 17] = S_LAnkSag
+    trig[1, 17] = C_LAnkSag
+    trig[0, 18] = S_WaistLat
+    trig[1, 18] = C_WaistLat
+    trig[0, 19] = S_WaistSag
+    trig[1, 19] = C_WaistSag
+    trig[0, 20] = S_WaistYaw
+    trig[1, 20] = C_WaistYaw
+    trig[0, 21] = S_RShSag
+    trig[1, 21] = C_RShSag
+    trig[0, 22] = S_RShLat
+    trig[1, 22] = C_RShLat
+    trig[0, 23] = S_RShYaw
+    trig[1, 23] = C_RShYaw
+    trig[0, 24] = S_RElbj
+    trig[1, 24] = C_RElbj
+    trig[0, 25] = S_LShSag
+    trig[1, 25] = C_LShSag
+    trig[0, 26] = S_LShLat
+    trig[1, 26] = C_LShLat
+    trig[0, 27] = S_LShYaw
+    trig[1, 27] = C_LShYaw
+    trig[0, 28] = S_LElbj
+    trig[1, 28] = C_LElbj
+    point_kinematics_trig(q, trig, qd, params, P, R, V, OM)

@@ -5,6 +5,7 @@ description sha256 f7b93d47a5fa57390a01cc4edbc876666499b35cd07a17c703190677b3b25
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 

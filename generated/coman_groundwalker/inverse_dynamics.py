@@ -5,6 +5,7 @@ description sha256 3b27b8bf7d709c78b4ba06f9533218e158b053d5b3abe0408152a41bc71c5
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 

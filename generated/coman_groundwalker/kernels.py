@@ -9,25 +9,60 @@ from numba import njit
 
 from mbs.kernels import declare
 
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_c348649a55610619')
-_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_groundwalker_nonlinear_terms_61dc5b2c84d5bf8b')
+_joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_groundwalker_joint_trig_1e6b9d1768ce0591')
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_1c2e2c617c0c77e3')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_1c2e2c617c0c77e3', own_table=True)
+_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_groundwalker_nonlinear_terms_1111294ec6354942')
+_nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_groundwalker_nonlinear_terms_1111294ec6354942', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_groundwalker_inverse_dynamics_a27f2188e64d92e4')
 _sensors = declare(__file__, 'sensors', 'mbs_coman_groundwalker_sensors_23533b126988a966')
-_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_groundwalker_point_kinematics_a6233d5d105e466c')
+_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_groundwalker_point_kinematics_4520df19777faa3e')
+_point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_groundwalker_point_kinematics_4520df19777faa3e', own_table=True)
+
+
+@njit(cache=True)
+def joint_trig(q, trig):
+    """Sines and cosines of the rotation coordinates written into trig (2, nq):
+    trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are."""
+    _joint_trig((q, trig,))
+
+
+@njit(cache=True)
+def mass_matrix_trig(q, trig, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _mass_matrix((q, trig, params, M,))
 
 
 @njit(cache=True)
 def mass_matrix(q, params, M):
-    """Joint-space mass matrix M(q) written into M (nq x nq)."""
-    _mass_matrix((q, params, M,))
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    The table trig is computed on the stack (joint_trig)."""
+    _mass_matrix_own_trig((q, params, M,))
+
+
+@njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _nonlinear_terms((q, trig, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
-    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame."""
-    _nonlinear_terms((q, qd, frc, trq, params, c,))
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _nonlinear_terms_own_trig((q, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
@@ -47,7 +82,19 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
 
 
 @njit(cache=True)
+def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
+    """Position, orientation, velocity and angular velocity of every named point
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _point_kinematics((q, trig, qd, params, P, R, V, OM,))
+
+
+@njit(cache=True)
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
-    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian."""
-    _point_kinematics((q, qd, params, P, R, V, OM,))
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _point_kinematics_own_trig((q, qd, params, P, R, V, OM,))

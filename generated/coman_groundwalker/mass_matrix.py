@@ -5,18 +5,19 @@ description sha256 3b27b8bf7d709c78b4ba06f9533218e158b053d5b3abe0408152a41bc71c5
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _mass_matrix_1(q, params, M):
-    C_FB_R2 = cos(q[2])
-    C_LAnkSag = cos(q[8])
-    C_LHipSag = cos(q[6])
-    C_LKneeSag = cos(q[7])
-    C_RAnkSag = cos(q[5])
-    C_RHipSag = cos(q[3])
-    C_RKneeSag = cos(q[4])
+def _mass_matrix_1(q, trig, params, M):
+    C_FB_R2 = trig[1, 2]
+    C_LAnkSag = trig[1, 8]
+    C_LHipSag = trig[1, 6]
+    C_LKneeSag = trig[1, 7]
+    C_RAnkSag = trig[1, 5]
+    C_RHipSag = trig[1, 3]
+    C_RKneeSag = trig[1, 4]
     In_DWL_yy = params[179]
     In_DWS_yy = params[192]
     In_DWYTorso_yy = params[205]
@@ -44,13 +45,13 @@ def _mass_matrix_1(q, params, M):
     In_RThighUpLeg_yy = params[36]
     In_Waist_yy = params[10]
     In_imu_link_xx = params[319]
-    S_FB_R2 = sin(q[2])
-    S_LAnkSag = sin(q[8])
-    S_LHipSag = sin(q[6])
-    S_LKneeSag = sin(q[7])
-    S_RAnkSag = sin(q[5])
-    S_RHipSag = sin(q[3])
-    S_RKneeSag = sin(q[4])
+    S_FB_R2 = trig[0, 2]
+    S_LAnkSag = trig[0, 8]
+    S_LHipSag = trig[0, 6]
+    S_LKneeSag = trig[0, 7]
+    S_RAnkSag = trig[0, 5]
+    S_RHipSag = trig[0, 3]
+    S_RKneeSag = trig[0, 4]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -303,13 +304,54 @@ def _mass_matrix_1(q, params, M):
 
 
 @njit(cache=True)
-def mass_matrix(q, params, M):
+def mass_matrix_trig(q, trig, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
-    Operations: 261 multiplications, 313 additions, 14 function calls.
+    trig: (2, 9) table written by joint_trig(q, trig).
+
+    Operations: 261 multiplications, 313 additions, 0 function calls.
     """
     M[:, :] = 0.0
-    _mass_matrix_1(q, params, M)
+    _mass_matrix_1(q, trig, params, M)
     for i in range(M.shape[0]):
         for j in range(i):
             M[j, i] = M[i, j]
+
+
+@njit(cache=True)
+def mass_matrix(q, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls mass_matrix_trig.
+    """
+    trig = np.zeros((2, 9))
+    C_FB_R2 = cos(q[2])
+    C_LAnkSag = cos(q[8])
+    C_LHipSag = cos(q[6])
+    C_LKneeSag = cos(q[7])
+    C_RAnkSag = cos(q[5])
+    C_RHipSag = cos(q[3])
+    C_RKneeSag = cos(q[4])
+    S_FB_R2 = sin(q[2])
+    S_LAnkSag = sin(q[8])
+    S_LHipSag = sin(q[6])
+    S_LKneeSag = sin(q[7])
+    S_RAnkSag = sin(q[5])
+    S_RHipSag = sin(q[3])
+    S_RKneeSag = sin(q[4])
+    trig[0, 2] = S_FB_R2
+    trig[1, 2] = C_FB_R2
+    trig[0, 3] = S_RHipSag
+    trig[1, 3] = C_RHipSag
+    trig[0, 4] = S_RKneeSag
+    trig[1, 4] = C_RKneeSag
+    trig[0, 5] = S_RAnkSag
+    trig[1, 5] = C_RAnkSag
+    trig[0, 6] = S_LHipSag
+    trig[1, 6] = C_LHipSag
+    trig[0, 7] = S_LKneeSag
+    trig[1, 7] = C_LKneeSag
+    trig[0, 8] = S_LAnkSag
+    trig[1, 8] = C_LAnkSag
+    mass_matrix_trig(q, trig, params, M)

@@ -5,11 +5,12 @@ description sha256 fea3fe17e9cdbd7190f197b9bc24e7915017a0a2a928b3464127a8b156250
 """
 from .constraints import constraints  # noqa: F401
 from .inverse_dynamics import inverse_dynamics  # noqa: F401
+from .joint_trig import joint_trig  # noqa: F401
 from .link_kinematics import link_kinematics  # noqa: F401
-from .mass_matrix import mass_matrix  # noqa: F401
-from .nonlinear_terms import nonlinear_terms  # noqa: F401
-from .point_kinematics import point_kinematics  # noqa: F401
+from .mass_matrix import mass_matrix, mass_matrix_trig  # noqa: F401
+from .nonlinear_terms import nonlinear_terms, nonlinear_terms_trig  # noqa: F401
+from .point_kinematics import point_kinematics, point_kinematics_trig  # noqa: F401
 from .sensors import sensors  # noqa: F401
 
 DESCRIPTION_HASH = 'fea3fe17e9cdbd7190f197b9bc24e7915017a0a2a928b3464127a8b156250a22'
-FUNCTIONS = ('constraints', 'inverse_dynamics', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors')
+FUNCTIONS = ('constraints', 'inverse_dynamics', 'joint_trig', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors')

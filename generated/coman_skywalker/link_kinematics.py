@@ -5,6 +5,7 @@ description sha256 fea3fe17e9cdbd7190f197b9bc24e7915017a0a2a928b3464127a8b156250
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 

@@ -5,6 +5,7 @@ description sha256 ffd304d015032b584ccd268b1e340483f94b269cc9a162a23e625edd759f0
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 

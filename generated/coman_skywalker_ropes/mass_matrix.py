@@ -5,20 +5,21 @@ description sha256 ffd304d015032b584ccd268b1e340483f94b269cc9a162a23e625edd759f0
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _mass_matrix_1(q, params, M):
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkSag = cos(q[11])
-    C_LHipSag = cos(q[9])
-    C_LKneeSag = cos(q[10])
-    C_RAnkSag = cos(q[8])
-    C_RHipSag = cos(q[6])
-    C_RKneeSag = cos(q[7])
+def _mass_matrix_1(q, trig, params, M):
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkSag = trig[1, 11]
+    C_LHipSag = trig[1, 9]
+    C_LKneeSag = trig[1, 10]
+    C_RAnkSag = trig[1, 8]
+    C_RHipSag = trig[1, 6]
+    C_RKneeSag = trig[1, 7]
     In_DWL_xx = params[176]
     In_DWL_xy = params[177]
     In_DWL_xz = params[178]
@@ -172,15 +173,15 @@ def _mass_matrix_1(q, params, M):
     In_imu_link_xx = params[319]
     In_imu_link_yy = params[322]
     In_imu_link_zz = params[324]
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkSag = sin(q[11])
-    S_LHipSag = sin(q[9])
-    S_LKneeSag = sin(q[10])
-    S_RAnkSag = sin(q[8])
-    S_RHipSag = sin(q[6])
-    S_RKneeSag = sin(q[7])
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkSag = trig[0, 11]
+    S_LHipSag = trig[0, 9]
+    S_LKneeSag = trig[0, 10]
+    S_RAnkSag = trig[0, 8]
+    S_RHipSag = trig[0, 6]
+    S_RKneeSag = trig[0, 7]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -618,20 +619,20 @@ def _mass_matrix_1(q, params, M):
 
 
 @njit(cache=True)
-def _mass_matrix_2(q, params, M, live):
+def _mass_matrix_2(q, trig, params, M, live):
     HC_LAnkSag_x, HC_LAnkSag_z, HC_LKneeSag_x, HC_LKneeSag_z, JC_LAnkSag_01, JC_LAnkSag_12, JC_LKneeSag_01, JC_LKneeSag_12, JC_LAnkSag_11, JC_LKneeSag_11, PF_LHipSag_LHipSag_z, PF_LHipSag_FB_R3_y, PF_LHipSag_FB_R3_x, PF_LHipSag_FB_R2_z = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkSag = cos(q[11])
-    C_LHipSag = cos(q[9])
-    C_LKneeSag = cos(q[10])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkSag = sin(q[11])
-    S_LHipSag = sin(q[9])
-    S_LKneeSag = sin(q[10])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkSag = trig[1, 11]
+    C_LHipSag = trig[1, 9]
+    C_LKneeSag = trig[1, 10]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkSag = trig[0, 11]
+    S_LHipSag = trig[0, 9]
+    S_LKneeSag = trig[0, 10]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -700,14 +701,63 @@ def _mass_matrix_2(q, params, M, live):
 
 
 @njit(cache=True)
-def mass_matrix(q, params, M):
+def mass_matrix_trig(q, trig, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
-    Operations: 984 multiplications, 878 additions, 18 function calls.
+    trig: (2, 12) table written by joint_trig(q, trig).
+
+    Operations: 984 multiplications, 878 additions, 0 function calls.
     """
     M[:, :] = 0.0
-    live = _mass_matrix_1(q, params, M)
-    _mass_matrix_2(q, params, M, live)
+    live = _mass_matrix_1(q, trig, params, M)
+    _mass_matrix_2(q, trig, params, M, live)
     for i in range(M.shape[0]):
         for j in range(i):
             M[j, i] = M[i, j]
+
+
+@njit(cache=True)
+def mass_matrix(q, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls mass_matrix_trig.
+    """
+    trig = np.zeros((2, 12))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkSag = cos(q[11])
+    C_LHipSag = cos(q[9])
+    C_LKneeSag = cos(q[10])
+    C_RAnkSag = cos(q[8])
+    C_RHipSag = cos(q[6])
+    C_RKneeSag = cos(q[7])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkSag = sin(q[11])
+    S_LHipSag = sin(q[9])
+    S_LKneeSag = sin(q[10])
+    S_RAnkSag = sin(q[8])
+    S_RHipSag = sin(q[6])
+    S_RKneeSag = sin(q[7])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RKneeSag
+    trig[1, 7] = C_RKneeSag
+    trig[0, 8] = S_RAnkSag
+    trig[1, 8] = C_RAnkSag
+    trig[0, 9] = S_LHipSag
+    trig[1, 9] = C_LHipSag
+    trig[0, 10] = S_LKneeSag
+    trig[1, 10] = C_LKneeSag
+    trig[0, 11] = S_LAnkSag
+    trig[1, 11] = C_LAnkSag
+    mass_matrix_trig(q, trig, params, M)

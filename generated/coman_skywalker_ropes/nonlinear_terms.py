@@ -5,29 +5,30 @@ description sha256 ffd304d015032b584ccd268b1e340483f94b269cc9a162a23e625edd759f0
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _nonlinear_terms_1(q, qd, frc, trq, params, c):
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkSag = cos(q[11])
-    C_LHipSag = cos(q[9])
-    C_LKneeSag = cos(q[10])
-    C_RAnkSag = cos(q[8])
-    C_RHipSag = cos(q[6])
-    C_RKneeSag = cos(q[7])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkSag = sin(q[11])
-    S_LHipSag = sin(q[9])
-    S_LKneeSag = sin(q[10])
-    S_RAnkSag = sin(q[8])
-    S_RHipSag = sin(q[6])
-    S_RKneeSag = sin(q[7])
+def _nonlinear_terms_1(q, trig, qd, frc, trq, params, c):
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkSag = trig[1, 11]
+    C_LHipSag = trig[1, 9]
+    C_LKneeSag = trig[1, 10]
+    C_RAnkSag = trig[1, 8]
+    C_RHipSag = trig[1, 6]
+    C_RKneeSag = trig[1, 7]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkSag = trig[0, 11]
+    S_LHipSag = trig[0, 9]
+    S_LKneeSag = trig[0, 10]
+    S_RAnkSag = trig[0, 8]
+    S_RHipSag = trig[0, 6]
+    S_RKneeSag = trig[0, 7]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -455,17 +456,17 @@ def _nonlinear_terms_1(q, qd, frc, trq, params, c):
 
 
 @njit(cache=True)
-def _nonlinear_terms_2(q, qd, frc, trq, params, c, live):
+def _nonlinear_terms_2(q, trig, qd, frc, trq, params, c, live):
     OMp_FB_R3_x, OMp_FB_R3_y, OMP_FB_R3_x, OMP_FB_R3_y, OM_FB_R3_z, WC_Waist_x, WC_Waist_y, FB_Waist_z, c_DWL_x, c_DWL_z, WC_DWL_x, WC_DWL_y, FB_DWL_z, c_DWS_x, c_DWS_z, WC_DWS_x, WC_DWS_y, FB_DWS_z, c_DWYTorso_x, c_DWYTorso_z, WC_DWYTorso_x, WC_DWYTorso_y, FB_DWYTorso_z, c_RShp_x, c_RShp_y, c_RShp_z, WC_RShp_x, WC_RShp_y, FB_RShp_z, c_RShr_x, c_RShr_y, c_RShr_z, WC_RShr_x, WC_RShr_y, FB_RShr_z, c_RShy_x, c_RShy_y, c_RShy_z, WC_RShy_x, WC_RShy_y, FB_RShy_z, c_RElb_x, c_RElb_y, c_RElb_z, WC_RElb_x, WC_RElb_y, FB_RElb_z, c_LShp_x, c_LShp_y, c_LShp_z, WC_LShp_x, WC_LShp_y, FB_LShp_z, c_LShr_x, c_LShr_y, c_LShr_z, WC_LShr_x, WC_LShr_y, FB_LShr_z, c_LShy_x, c_LShy_y, c_LShy_z, WC_LShy_x, WC_LShy_y, FB_LShy_z, c_LElb_x, c_LElb_y, c_LElb_z, WC_LElb_x, WC_LElb_y, FB_LElb_z, WC_imu_link_x, WC_imu_link_y, FB_imu_link_z, c_RForearm_x, c_RForearm_y, c_RForearm_z, WC_RForearm_x, WC_RForearm_y, FB_RForearm_z, c_LForearm_x, c_LForearm_y, c_LForearm_z, WC_LForearm_x, WC_LForearm_y, FB_LForearm_z, OMp_RHipSag_z, OM_RHipSag_y, OMp_RHipSag_x, OMP_FB_R2_z, OMP_RHipSag_z, Ap_FB_R1_y, Ap_FB_R2_x, Ap_FB_R3_x, WR_RHipSag_x, WR_RHipSag_z, WC_RHipMot_z, FB_RHipMot_x, c_RThighUpLeg_y, WC_RThighUpLeg_z, FB_RThighUpLeg_x, c_RThighLowLeg_y, c_RThighLowLeg_z, WC_RThighLowLeg_z, FB_RThighLowLeg_x, OMp_RKneeSag_z, OM_RKneeSag_y, OMp_RKneeSag_x, OMP_RHipSag_x, OMP_RKneeSag_z, WR_RKneeSag_x, WR_RKneeSag_z, WC_RLowLeg_z, FB_RLowLeg_x, c_RFootmot_z, WC_RFootmot_z, FB_RFootmot_x, OMp_RAnkSag_z, OM_RAnkSag_y, OMp_RAnkSag_x, OMP_RKneeSag_x, OMP_RAnkSag_z, WR_RAnkSag_x, WC_RFoot_z, FB_RFoot_x, OMP_RAnkSag_x, WC_RFoot_x, FB_RFoot_z, FR_RAnkSag_x, WC_RLowLeg_x, FB_RLowLeg_z, WC_RFootmot_x, FB_RFootmot_z, FR_RKneeSag_x, F_RHipSag_x, WC_RHipMot_x, FB_RHipMot_z, WC_RThighUpLeg_x, FB_RThighUpLeg_z, WC_RThighLowLeg_x, FB_RThighLowLeg_z, FR_RKneeSag_z, F_RHipSag_z, FR_RHipSag_z, OMp_LHipSag_z, OM_LHipSag_y, OMp_LHipSag_x, OMP_LHipSag_z, WR_LHipSag_x, WR_LHipSag_z, Ap_LHipSag_x, WC_LHipMot_y, WC_LHipMot_z, FB_LHipMot_x, c_LThighUpLeg_y, WC_LThighUpLeg_y, WC_LThighUpLeg_z, FB_LThighUpLeg_x, c_LThighLowLeg_y, c_LThighLowLeg_z, WC_LThighLowLeg_y, WC_LThighLowLeg_z, FB_LThighLowLeg_x, OMp_LKneeSag_z, OM_LKneeSag_y, OMp_LKneeSag_x, OMP_LHipSag_x, OMP_LKneeSag_z, Ap_LHipSag_z, WR_LKneeSag_x, WR_LKneeSag_y, WR_LKneeSag_z, Ap_LKneeSag_x, WC_LLowLeg_y, WC_LLowLeg_z, FB_LLowLeg_x, c_LFootmot_z, WC_LFootmot_y, WC_LFootmot_z, FB_LFootmot_x, OMp_LAnkSag_z, OM_LAnkSag_y, OMp_LAnkSag_x, OMP_LKneeSag_x = live
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkSag = cos(q[11])
-    C_LHipSag = cos(q[9])
-    C_LKneeSag = cos(q[10])
-    C_RAnkSag = cos(q[8])
-    C_RHipSag = cos(q[6])
-    C_RKneeSag = cos(q[7])
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkSag = trig[1, 11]
+    C_LHipSag = trig[1, 9]
+    C_LKneeSag = trig[1, 10]
+    C_RAnkSag = trig[1, 8]
+    C_RHipSag = trig[1, 6]
+    C_RKneeSag = trig[1, 7]
     In_DWL_xx = params[176]
     In_DWL_xy = params[177]
     In_DWL_xz = params[178]
@@ -619,15 +620,15 @@ def _nonlinear_terms_2(q, qd, frc, trq, params, c, live):
     In_imu_link_xx = params[319]
     In_imu_link_yy = params[322]
     In_imu_link_zz = params[324]
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkSag = sin(q[11])
-    S_LHipSag = sin(q[9])
-    S_LKneeSag = sin(q[10])
-    S_RAnkSag = sin(q[8])
-    S_RHipSag = sin(q[6])
-    S_RKneeSag = sin(q[7])
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkSag = trig[0, 11]
+    S_LHipSag = trig[0, 9]
+    S_LKneeSag = trig[0, 10]
+    S_RAnkSag = trig[0, 8]
+    S_RHipSag = trig[0, 6]
+    S_RKneeSag = trig[0, 7]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -1049,12 +1050,12 @@ def _nonlinear_terms_2(q, qd, frc, trq, params, c, live):
 
 
 @njit(cache=True)
-def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
+def _nonlinear_terms_3(q, trig, qd, frc, trq, params, c, live):
     OMp_FB_R3_x, OMp_FB_R3_y, OMP_FB_R3_x, OMP_FB_R3_y, OM_FB_R3_z, FB_Waist_z, c_DWL_x, c_DWL_z, FB_DWL_z, c_DWS_x, c_DWS_z, FB_DWS_z, c_DWYTorso_x, c_DWYTorso_z, FB_DWYTorso_z, c_RShp_x, c_RShp_y, c_RShp_z, FB_RShp_z, c_RShr_x, c_RShr_y, c_RShr_z, FB_RShr_z, c_RShy_x, c_RShy_y, c_RShy_z, FB_RShy_z, c_RElb_x, c_RElb_y, c_RElb_z, FB_RElb_z, c_LShp_x, c_LShp_y, c_LShp_z, FB_LShp_z, c_LShr_x, c_LShr_y, c_LShr_z, FB_LShr_z, c_LShy_x, c_LShy_y, c_LShy_z, FB_LShy_z, c_LElb_x, c_LElb_y, c_LElb_z, FB_LElb_z, FB_imu_link_z, c_RForearm_x, c_RForearm_y, c_RForearm_z, FB_RForearm_z, c_LForearm_x, c_LForearm_y, c_LForearm_z, FB_LForearm_z, OMp_RHipSag_z, OMp_RHipSag_x, OMP_FB_R2_z, OMP_RHipSag_z, FB_RHipMot_x, FB_RThighUpLeg_x, c_RThighLowLeg_z, FB_RThighLowLeg_x, OMp_RKneeSag_z, OMp_RKneeSag_x, OMP_RHipSag_x, OMP_RKneeSag_z, FB_RLowLeg_x, c_RFootmot_z, FB_RFootmot_x, OMp_RAnkSag_z, OMp_RAnkSag_x, OMP_RKneeSag_x, OMP_RAnkSag_z, FB_RFoot_x, OMP_RAnkSag_x, FB_RFoot_z, FR_RAnkSag_x, FB_RLowLeg_z, FB_RFootmot_z, FR_RKneeSag_x, FB_RHipMot_z, FB_RThighUpLeg_z, FB_RThighLowLeg_z, FR_RHipSag_z, OMp_LHipSag_z, OMp_LHipSag_x, OMP_LHipSag_z, FB_LHipMot_x, FB_LThighUpLeg_x, c_LThighLowLeg_z, FB_LThighLowLeg_x, OMp_LKneeSag_z, OMp_LKneeSag_x, OMP_LHipSag_x, OMP_LKneeSag_z, FB_LLowLeg_x, c_LFootmot_z, FB_LFootmot_x, OMp_LAnkSag_z, OMp_LAnkSag_x, OMP_LKneeSag_x, OMP_LAnkSag_z, FB_LFoot_x, OMP_LAnkSag_x, FB_LFoot_z, FR_LAnkSag_x, FB_LLowLeg_z, FB_LFootmot_z, FR_LKneeSag_x, FB_LHipMot_z, FB_LThighUpLeg_z, FB_LThighLowLeg_z, FR_LHipSag_z, FB_Waist_x, FB_DWL_x, FB_DWS_x, FB_DWYTorso_x, FB_RShp_x, FB_RShr_x, FB_RShy_x, FB_RElb_x, FB_LShp_x, FB_LShr_x, FB_LShy_x, FB_LElb_x, FB_imu_link_x, FB_RForearm_x, FB_LForearm_x, FB_Waist_y, FB_DWL_y, FB_DWS_y, FB_DWYTorso_y, FB_RShp_y, FB_RShr_y, FB_RShy_y, FB_RElb_y, FB_LShp_y, FB_LShr_y, FB_LShy_y, FB_LElb_y, FB_imu_link_y, FB_RForearm_y, FB_LForearm_y, Iw_LFoot_z, Iw_LFoot_x, Iw_LLowLeg_z, Iw_LFootmot_z, Iw_LLowLeg_x, Iw_LFootmot_x, Iw_LHipMot_z, Iw_LThighUpLeg_z, Iw_LThighLowLeg_z, N_LHipSag_x, Iw_LHipMot_x, Iw_LThighUpLeg_x, Iw_LThighLowLeg_x, N_LHipSag_z, Iw_RFoot_z, Iw_RFoot_x, Iw_RLowLeg_z, Iw_RFootmot_z, Iw_RLowLeg_x, Iw_RFootmot_x, Iw_RHipMot_z, Iw_RThighUpLeg_z, Iw_RThighLowLeg_z, N_RHipSag_x, Iw_RHipMot_x, Iw_RThighUpLeg_x, Iw_RThighLowLeg_x, N_RHipSag_z, Iw_Waist_x, Iw_Waist_y, Iw_DWL_x, Iw_DWL_y, Iw_DWS_x, Iw_DWS_y, Iw_DWYTorso_x, Iw_DWYTorso_y, Iw_RShp_x, Iw_RShp_y, Iw_RShr_x, Iw_RShr_y, Iw_RShy_x, Iw_RShy_y, Iw_RElb_x, Iw_RElb_y, Iw_LShp_x, Iw_LShp_y, Iw_LShr_x, Iw_LShr_y, Iw_LShy_x, Iw_LShy_y, Iw_LElb_x, Iw_LElb_y, Iw_imu_link_x, Iw_imu_link_y, Iw_RForearm_x, Iw_RForearm_y, Iw_LForearm_x, Iw_LForearm_y, N_FB_R3_z, Iw_Waist_z, Iw_DWL_z, Iw_DWS_z, Iw_DWYTorso_z, Iw_RShp_z, Iw_RShr_z, Iw_RShy_z, Iw_RElb_z, Iw_LShp_z, Iw_LShr_z = live
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LHipSag = cos(q[9])
-    C_RHipSag = cos(q[6])
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LHipSag = trig[1, 9]
+    C_RHipSag = trig[1, 6]
     In_DWL_xx = params[176]
     In_DWL_xy = params[177]
     In_DWL_xz = params[178]
@@ -1162,10 +1163,10 @@ def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
     In_imu_link_xx = params[319]
     In_imu_link_yy = params[322]
     In_imu_link_zz = params[324]
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LHipSag = sin(q[9])
-    S_RHipSag = sin(q[6])
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LHipSag = trig[0, 9]
+    S_RHipSag = trig[0, 6]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -1272,13 +1273,64 @@ def _nonlinear_terms_3(q, qd, frc, trq, params, c, live):
 
 
 @njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, 12) table written by joint_trig(q, trig).
+
+    Operations: 1617 multiplications, 1632 additions, 0 function calls.
+    """
+    live = _nonlinear_terms_1(q, trig, qd, frc, trq, params, c)
+    live = _nonlinear_terms_2(q, trig, qd, frc, trq, params, c, live)
+    _nonlinear_terms_3(q, trig, qd, frc, trq, params, c, live)
+
+
+@njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
     frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
 
-    Operations: 1617 multiplications, 1632 additions, 18 function calls.
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls nonlinear_terms_trig.
     """
-    live = _nonlinear_terms_1(q, qd, frc, trq, params, c)
-    live = _nonlinear_terms_2(q, qd, frc, trq, params, c, live)
-    _nonlinear_terms_3(q, qd, frc, trq, params, c, live)
+    trig = np.zeros((2, 12))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkSag = cos(q[11])
+    C_LHipSag = cos(q[9])
+    C_LKneeSag = cos(q[10])
+    C_RAnkSag = cos(q[8])
+    C_RHipSag = cos(q[6])
+    C_RKneeSag = cos(q[7])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkSag = sin(q[11])
+    S_LHipSag = sin(q[9])
+    S_LKneeSag = sin(q[10])
+    S_RAnkSag = sin(q[8])
+    S_RHipSag = sin(q[6])
+    S_RKneeSag = sin(q[7])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RKneeSag
+    trig[1, 7] = C_RKneeSag
+    trig[0, 8] = S_RAnkSag
+    trig[1, 8] = C_RAnkSag
+    trig[0, 9] = S_LHipSag
+    trig[1, 9] = C_LHipSag
+    trig[0, 10] = S_LKneeSag
+    trig[1, 10] = C_LKneeSag
+    trig[0, 11] = S_LAnkSag
+    trig[1, 11] = C_LAnkSag
+    nonlinear_terms_trig(q, trig, qd, frc, trq, params, c)

@@ -5,29 +5,30 @@ description sha256 ffd304d015032b584ccd268b1e340483f94b269cc9a162a23e625edd759f0
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _point_kinematics_1(q, qd, params, P, R, V, OM):
-    C_FB_R1 = cos(q[3])
-    C_FB_R2 = cos(q[4])
-    C_FB_R3 = cos(q[5])
-    C_LAnkSag = cos(q[11])
-    C_LHipSag = cos(q[9])
-    C_LKneeSag = cos(q[10])
-    C_RAnkSag = cos(q[8])
-    C_RHipSag = cos(q[6])
-    C_RKneeSag = cos(q[7])
-    S_FB_R1 = sin(q[3])
-    S_FB_R2 = sin(q[4])
-    S_FB_R3 = sin(q[5])
-    S_LAnkSag = sin(q[11])
-    S_LHipSag = sin(q[9])
-    S_LKneeSag = sin(q[10])
-    S_RAnkSag = sin(q[8])
-    S_RHipSag = sin(q[6])
-    S_RKneeSag = sin(q[7])
+def _point_kinematics_1(q, trig, qd, params, P, R, V, OM):
+    C_FB_R1 = trig[1, 3]
+    C_FB_R2 = trig[1, 4]
+    C_FB_R3 = trig[1, 5]
+    C_LAnkSag = trig[1, 11]
+    C_LHipSag = trig[1, 9]
+    C_LKneeSag = trig[1, 10]
+    C_RAnkSag = trig[1, 8]
+    C_RHipSag = trig[1, 6]
+    C_RKneeSag = trig[1, 7]
+    S_FB_R1 = trig[0, 3]
+    S_FB_R2 = trig[0, 4]
+    S_FB_R3 = trig[0, 5]
+    S_LAnkSag = trig[0, 11]
+    S_LHipSag = trig[0, 9]
+    S_LKneeSag = trig[0, 10]
+    S_RAnkSag = trig[0, 8]
+    S_RHipSag = trig[0, 6]
+    S_RKneeSag = trig[0, 7]
     d_LFootmot_z = params[145]
     d_LHipMot_y = params[92]
     d_LLowLeg_z = params[132]
@@ -719,9 +720,9 @@ def _point_kinematics_1(q, qd, params, P, R, V, OM):
 
 
 @njit(cache=True)
-def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
+def _point_kinematics_2(q, trig, qd, params, P, R, V, OM, live):
     W_FB_R3_00, W_RHipSag_00, W_RHipSag_02, W_FB_R3_01, P_RHipSag_x, W_FB_R2_12, W_FB_R3_10, W_RHipSag_10, W_RHipSag_12, W_FB_R3_11, P_RHipSag_y, W_FB_R2_22, W_FB_R3_20, W_RHipSag_20, W_RHipSag_22, W_FB_R3_21, P_RHipSag_z, OMp_FB_R3_y, OM_RHipSag_y, OMp_FB_R3_x, OM_FB_R3_z, OMp_RHipSag_x, OMp_RHipSag_z, V_FB_R2_z, V_FB_R3_x, V_RHipSag_x, V_RHipSag_z, V_FB_R3_y, W_LHipSag_00, W_LHipSag_02, W_LAnkSag_00, W_LAnkSag_02, P_LHipSag_x, P_LAnkSag_x, W_LHipSag_10, W_LHipSag_12, W_LAnkSag_10, W_LAnkSag_12, P_LHipSag_y, P_LAnkSag_y, W_LHipSag_20, W_LHipSag_22, W_LAnkSag_20, W_LAnkSag_22, P_LHipSag_z, P_LAnkSag_z, OM_LHipSag_y, OMp_LHipSag_x, OMp_LHipSag_z, V_LHipSag_x, V_LHipSag_z, V_LAnkSag_x, V_LAnkSag_y, V_LAnkSag_z, OM_LAnkSag_y, OMp_LAnkSag_x, OMp_LAnkSag_z, WD_l_sole_front_right_x, WD_l_sole_front_right_y = live
-    S_FB_R2 = sin(q[4])
+    S_FB_R2 = trig[0, 4]
     d_DWL_x = params[169]
     d_DWL_z = params[171]
     d_DWYTorso_z = params[197]
@@ -1004,11 +1005,61 @@ def _point_kinematics_2(q, qd, params, P, R, V, OM, live):
 
 
 @njit(cache=True)
+def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
+    """Position, orientation, velocity and angular velocity of every named point
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    trig: (2, 12) table written by joint_trig(q, trig).
+
+    Operations: 904 multiplications, 822 additions, 0 function calls.
+    """
+    live = _point_kinematics_1(q, trig, qd, params, P, R, V, OM)
+    _point_kinematics_2(q, trig, qd, params, P, R, V, OM, live)
+
+
+@njit(cache=True)
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
 
-    Operations: 904 multiplications, 822 additions, 18 function calls.
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls point_kinematics_trig.
     """
-    live = _point_kinematics_1(q, qd, params, P, R, V, OM)
-    _point_kinematics_2(q, qd, params, P, R, V, OM, live)
+    trig = np.zeros((2, 12))
+    C_FB_R1 = cos(q[3])
+    C_FB_R2 = cos(q[4])
+    C_FB_R3 = cos(q[5])
+    C_LAnkSag = cos(q[11])
+    C_LHipSag = cos(q[9])
+    C_LKneeSag = cos(q[10])
+    C_RAnkSag = cos(q[8])
+    C_RHipSag = cos(q[6])
+    C_RKneeSag = cos(q[7])
+    S_FB_R1 = sin(q[3])
+    S_FB_R2 = sin(q[4])
+    S_FB_R3 = sin(q[5])
+    S_LAnkSag = sin(q[11])
+    S_LHipSag = sin(q[9])
+    S_LKneeSag = sin(q[10])
+    S_RAnkSag = sin(q[8])
+    S_RHipSag = sin(q[6])
+    S_RKneeSag = sin(q[7])
+    trig[0, 3] = S_FB_R1
+    trig[1, 3] = C_FB_R1
+    trig[0, 4] = S_FB_R2
+    trig[1, 4] = C_FB_R2
+    trig[0, 5] = S_FB_R3
+    trig[1, 5] = C_FB_R3
+    trig[0, 6] = S_RHipSag
+    trig[1, 6] = C_RHipSag
+    trig[0, 7] = S_RKneeSag
+    trig[1, 7] = C_RKneeSag
+    trig[0, 8] = S_RAnkSag
+    trig[1, 8] = C_RAnkSag
+    trig[0, 9] = S_LHipSag
+    trig[1, 9] = C_LHipSag
+    trig[0, 10] = S_LKneeSag
+    trig[1, 10] = C_LKneeSag
+    trig[0, 11] = S_LAnkSag
+    trig[1, 11] = C_LAnkSag
+    point_kinematics_trig(q, trig, qd, params, P, R, V, OM)

@@ -5,6 +5,7 @@ description sha256 5c2808b67f5b77bfebc86ef93f4e32efef343b8121dae0e41d9b042390092
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 

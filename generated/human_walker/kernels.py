@@ -9,25 +9,60 @@ from numba import njit
 
 from mbs.kernels import declare
 
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_3285ff681256834f')
-_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_human_walker_nonlinear_terms_3fc9b4383d00f24e')
+_joint_trig = declare(__file__, 'joint_trig', 'mbs_human_walker_joint_trig_1e6b9d1768ce0591')
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_994de440e71ff8fb')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_994de440e71ff8fb', own_table=True)
+_nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_human_walker_nonlinear_terms_bc9703328441fb2c')
+_nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_human_walker_nonlinear_terms_bc9703328441fb2c', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_human_walker_inverse_dynamics_b25310b8c1993e69')
 _sensors = declare(__file__, 'sensors', 'mbs_human_walker_sensors_c9b72b3bc95fdfa8')
-_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_89b26de9a70bc7e0')
+_point_kinematics = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447')
+_point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447', own_table=True)
+
+
+@njit(cache=True)
+def joint_trig(q, trig):
+    """Sines and cosines of the rotation coordinates written into trig (2, nq):
+    trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are."""
+    _joint_trig((q, trig,))
+
+
+@njit(cache=True)
+def mass_matrix_trig(q, trig, params, M):
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _mass_matrix((q, trig, params, M,))
 
 
 @njit(cache=True)
 def mass_matrix(q, params, M):
-    """Joint-space mass matrix M(q) written into M (nq x nq)."""
-    _mass_matrix((q, params, M,))
+    """Joint-space mass matrix M(q) written into M (nq x nq).
+
+    The table trig is computed on the stack (joint_trig)."""
+    _mass_matrix_own_trig((q, params, M,))
+
+
+@njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _nonlinear_terms((q, trig, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
-    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame."""
-    _nonlinear_terms((q, qd, frc, trq, params, c,))
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _nonlinear_terms_own_trig((q, qd, frc, trq, params, c,))
 
 
 @njit(cache=True)
@@ -47,7 +82,19 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
 
 
 @njit(cache=True)
+def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
+    """Position, orientation, velocity and angular velocity of every named point
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,
+    as joint_trig(q, trig) writes them."""
+    _point_kinematics((q, trig, qd, params, P, R, V, OM,))
+
+
+@njit(cache=True)
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
-    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian."""
-    _point_kinematics((q, qd, params, P, R, V, OM,))
+    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
+
+    The table trig is computed on the stack (joint_trig)."""
+    _point_kinematics_own_trig((q, qd, params, P, R, V, OM,))

@@ -5,25 +5,26 @@ description sha256 5c2808b67f5b77bfebc86ef93f4e32efef343b8121dae0e41d9b042390092
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 
 @njit(cache=True)
-def _nonlinear_terms_1(q, qd, frc, trq, params, c):
-    C_FB_R2 = cos(q[2])
-    C_LAnkSag = cos(q[8])
-    C_LHipSag = cos(q[6])
-    C_LKneeSag = cos(q[7])
-    C_RAnkSag = cos(q[5])
-    C_RHipSag = cos(q[3])
-    C_RKneeSag = cos(q[4])
-    S_FB_R2 = sin(q[2])
-    S_LAnkSag = sin(q[8])
-    S_LHipSag = sin(q[6])
-    S_LKneeSag = sin(q[7])
-    S_RAnkSag = sin(q[5])
-    S_RHipSag = sin(q[3])
-    S_RKneeSag = sin(q[4])
+def _nonlinear_terms_1(q, trig, qd, frc, trq, params, c):
+    C_FB_R2 = trig[1, 2]
+    C_LAnkSag = trig[1, 8]
+    C_LHipSag = trig[1, 6]
+    C_LKneeSag = trig[1, 7]
+    C_RAnkSag = trig[1, 5]
+    C_RHipSag = trig[1, 3]
+    C_RKneeSag = trig[1, 4]
+    S_FB_R2 = trig[0, 2]
+    S_LAnkSag = trig[0, 8]
+    S_LHipSag = trig[0, 6]
+    S_LKneeSag = trig[0, 7]
+    S_RAnkSag = trig[0, 5]
+    S_RHipSag = trig[0, 3]
+    S_RKneeSag = trig[0, 4]
     d_l_foot_z = params[80]
     d_l_shank_z = params[67]
     d_r_foot_z = params[41]
@@ -166,11 +167,54 @@ def _nonlinear_terms_1(q, qd, frc, trq, params, c):
 
 
 @njit(cache=True)
+def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
+    """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
+
+    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
+
+    trig: (2, 9) table written by joint_trig(q, trig).
+
+    Operations: 105 multiplications, 90 additions, 0 function calls.
+    """
+    _nonlinear_terms_1(q, trig, qd, frc, trq, params, c)
+
+
+@njit(cache=True)
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
     frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.
 
-    Operations: 105 multiplications, 90 additions, 14 function calls.
+    Computes its table trig (joint_trig); the simulation loop computes it once
+    per evaluation and calls nonlinear_terms_trig.
     """
-    _nonlinear_terms_1(q, qd, frc, trq, params, c)
+    trig = np.zeros((2, 9))
+    C_FB_R2 = cos(q[2])
+    C_LAnkSag = cos(q[8])
+    C_LHipSag = cos(q[6])
+    C_LKneeSag = cos(q[7])
+    C_RAnkSag = cos(q[5])
+    C_RHipSag = cos(q[3])
+    C_RKneeSag = cos(q[4])
+    S_FB_R2 = sin(q[2])
+    S_LAnkSag = sin(q[8])
+    S_LHipSag = sin(q[6])
+    S_LKneeSag = sin(q[7])
+    S_RAnkSag = sin(q[5])
+    S_RHipSag = sin(q[3])
+    S_RKneeSag = sin(q[4])
+    trig[0, 2] = S_FB_R2
+    trig[1, 2] = C_FB_R2
+    trig[0, 3] = S_RHipSag
+    trig[1, 3] = C_RHipSag
+    trig[0, 4] = S_RKneeSag
+    trig[1, 4] = C_RKneeSag
+    trig[0, 5] = S_RAnkSag
+    trig[1, 5] = C_RAnkSag
+    trig[0, 6] = S_LHipSag
+    trig[1, 6] = C_LHipSag
+    trig[0, 7] = S_LKneeSag
+    trig[1, 7] = C_LKneeSag
+    trig[0, 8] = S_LAnkSag
+    trig[1, 8] = C_LAnkSag
+    nonlinear_terms_trig(q, trig, qd, frc, trq, params, c)

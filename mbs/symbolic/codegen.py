@@ -100,8 +100,13 @@ def listing(fn: Function):
     return fn.listing
 
 
-def emit(fn: Function) -> str:
-    """Source text of the function and its chunks."""
+def emit(fn: Function, table: Function | None = None) -> str:
+    """Source text of the function and its chunks.
+
+    A function with a table argument (``table``'s output, e.g. ``trig``) is written as
+    ``<name>_<table output>``, taking it, and ``<name>`` without it: a wrapper that fills
+    a table with table's own lines (it allocates it: for calls on their own, the loop
+    calls the first)."""
     rec = fn.rec
     body, stores = listing(fn)
     counts = {"mul": 0, "add": 0, "call": 0}
@@ -137,6 +142,8 @@ def emit(fn: Function) -> str:
         for k in range(defined_in[line.target], last_use.get(line.target, -1)):
             live_out[k].append(line.symbol)
     args = ", ".join(fn.args)
+    tabled = table is not None and fn is not table and table.args[-1] in fn.args
+    core = f"{fn.name}_{table.args[-1]}" if tabled else fn.name
     lines = []
     names = []
     for k, chunk in enumerate(chunks):
@@ -163,8 +170,10 @@ def emit(fn: Function) -> str:
         lines.append("")
         lines.append("")
     lines.append("@njit(cache=True)")
-    lines.append(f"def {fn.name}({args}):")
+    lines.append(f"def {core}({args}):")
     lines.append(f'    """{fn.doc}')
+    if tabled:
+        lines += ["", f"    {_table_note(table)}"]
     lines.append("")
     lines.append(f"    Operations: {counts['mul']} multiplications, {counts['add']} additions, "
                  f"{counts['call']} function calls.")
@@ -177,7 +186,37 @@ def emit(fn: Function) -> str:
         else:
             lines.append(f"    {call}")
     lines.extend("    " + line for line in _postlude(fn))
+    if tabled:
+        lines += ["", ""] + _table_wrapper(fn, core, table)
     return "\n".join(lines) + "\n"
+
+
+def straight_lines(fn: Function) -> list:
+    """The statements of a short function in one piece: inputs, assignments, stores."""
+    body, stores = listing(fn)
+    inputs = _used_inputs(fn.rec, body, stores)
+    return ([f"{sym.name} = {fn.rec.inputs[sym]}" for sym in inputs]
+            + [f"{line.target} = {line.text}" for line in body + stores])
+
+
+def _table_note(table: Function) -> str:
+    out = table.args[-1]
+    return f"{out}: {tuple(table.shapes[out])} table written by {table.name}({', '.join(table.args)})."
+
+
+def _table_wrapper(fn: Function, core: str, table: Function) -> list:
+    """``fn.name`` without the table argument: fills a new table (table's lines), calls
+    the core function with it."""
+    out = table.args[-1]
+    shape = ", ".join(str(n) for n in table.shapes[out])
+    public = [a for a in fn.args if a != out]
+    return (["@njit(cache=True)", f"def {fn.name}({', '.join(public)}):",
+             f'    """{fn.doc}', "",
+             f"    Computes its table {out} ({table.name}); the simulation loop computes it once",
+             f"    per evaluation and calls {core}.", '    """',
+             f"    {out} = np.zeros(({shape}))"]
+            + ["    " + line for line in straight_lines(table)]
+            + [f"    {core}({', '.join(fn.args)})"])
 
 
 def _used_inputs(rec, chunk, stores):

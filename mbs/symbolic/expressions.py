@@ -35,6 +35,9 @@ class Recorder:
         self._names: set[str] = set()
         self.inputs: dict[sp.Symbol, str] = {}  # symbol -> source text, e.g. "q[3]"
         self._by_source: dict[str, sp.Symbol] = {}
+        # True: the joints' cos q and sin q are read from the argument ``trig`` (the
+        # table of mbs.symbolic.kinematics.trig_table) instead of computed
+        self.trig_table = False
 
     def reserve(self, names, sources: dict):
         """Take `names` (not handed out again) and add `sources` (symbol -> text) as inputs."""

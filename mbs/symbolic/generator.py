@@ -22,7 +22,7 @@ from .codegen import Function, emit
 from .constraints import constraint_rows, link_rows
 from .crba import mass_matrix_lower
 from .expressions import ZERO
-from .kinematics import coordinate_inputs, recorder
+from .kinematics import coordinate_inputs, recorder, trig_table
 from .llvm_writer import WRITER_VERSION, kernel_ir
 from .rnea import rnea
 from .sensors import point_kinematics
@@ -32,9 +32,29 @@ FORMAT_VERSION = 1
 XYZ = "xyz"
 
 
-def mass_matrix(tree: Tree) -> Function:
+#: table argument of the functions the simulation loop calls in every evaluation
+TRIG = "trig"
+TRIG_DOC = ("trig: (2, nq) sines (row 0) and cosines (row 1) of the rotation coordinates,\n"
+            "    as joint_trig(q, trig) writes them.")
+
+
+def joint_trig(tree: Tree) -> Function:
+    """The table of sin q and cos q that mass_matrix, nonlinear_terms and point_kinematics
+    read (their ``_trig`` variants): computed once per evaluation of the loop instead of
+    once in each of them."""
     rec = recorder(tree)
-    fn = Function("mass_matrix", ["q", "params", "M"],
+    fn = Function("joint_trig", ["q", TRIG],
+                  "Sines and cosines of the rotation coordinates written into trig (2, nq):\n"
+                  "    trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are.",
+                  rec)
+    for (row, i), sym in trig_table(tree, rec).items():
+        fn.store(f"{TRIG}[{row}, {i}]", sym)
+    return fn
+
+
+def mass_matrix(tree: Tree) -> Function:
+    rec = recorder(tree, trig_table=True)
+    fn = Function("mass_matrix", ["q", TRIG, "params", "M"],
                   "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
     fn.zero.append("M")
     for (i, j), expr in mass_matrix_lower(tree, rec).items():
@@ -46,8 +66,8 @@ def mass_matrix(tree: Tree) -> Function:
 
 
 def nonlinear_terms(tree: Tree) -> Function:
-    rec = recorder(tree)
-    fn = Function("nonlinear_terms", ["q", "qd", "frc", "trq", "params", "c"],
+    rec = recorder(tree, trig_table=True)
+    fn = Function("nonlinear_terms", ["q", TRIG, "qd", "frc", "trq", "params", "c"],
                   "Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.\n\n"
                   "    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.", rec)
     for i, expr in enumerate(rnea(tree, rec, coordinate_inputs(tree, rec), None)):
@@ -72,7 +92,7 @@ def _store_vec(fn, target, vec):
 
 
 def sensors(tree: Tree, jacobian=True) -> Function:
-    rec = recorder(tree)
+    rec = recorder(tree, trig_table=not jacobian)  # point_kinematics: in every evaluation
     if jacobian:
         fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
                       "Kinematics of every named point, inertial frame.\n\n"
@@ -81,7 +101,7 @@ def sensors(tree: Tree, jacobian=True) -> Function:
                       "    (V; OM) = J qd; JdQd: (npt, 6) = dJ/dt qd (accelerations at qdd = 0).", rec)
         fn.zero.append("J")
     else:
-        fn = Function("point_kinematics", ["q", "qd", "params", "P", "R", "V", "OM"],
+        fn = Function("point_kinematics", ["q", TRIG, "qd", "params", "P", "R", "V", "OM"],
                       "Position, orientation, velocity and angular velocity of every named point\n"
                       "    (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.", rec)
     pts = point_kinematics(tree, rec, coordinate_inputs(tree, rec), jacobian=jacobian,
@@ -139,6 +159,7 @@ def constraints(tree: Tree) -> Function:
 
 
 FUNCTIONS = {
+    "joint_trig": joint_trig,
     "mass_matrix": mass_matrix,
     "nonlinear_terms": nonlinear_terms,
     "inverse_dynamics": inverse_dynamics,
@@ -155,7 +176,7 @@ def array_shapes(tree: Tree) -> dict:
     nl = len(tree.model.links)
     nh = sum(c.n_equations for c in tree.model.constraints)
     vec = (nq,)
-    return {"q": vec, "qd": vec, "qdd": vec, "params": (len(tree.params.names),),
+    return {"q": vec, TRIG: (2, nq), "qd": vec, "qdd": vec, "params": (len(tree.params.names),),
             "frc": (nb, 3), "trq": (nb, 3), "M": (nq, nq), "c": vec, "Q": vec,
             "P": (npt, 3), "R": (npt, 3, 3), "V": (npt, 3), "OM": (npt, 3),
             "J": (npt, 6, nq), "JdQd": (npt, 6), "Z": (nl,), "Zd": (nl,), "JZ": (nl, nq),
@@ -219,6 +240,7 @@ description sha256 {hash}. Do not edit: regenerate instead.
 """
 from math import cos, sin, sqrt  # noqa: F401
 
+import numpy as np  # noqa: F401
 from numba import njit
 
 '''
@@ -238,17 +260,41 @@ from mbs.kernels import declare
 '''
 
 
+def _takes_table(kernel: dict) -> bool:
+    """True for a kernel reading the table ``trig`` (not joint_trig, which writes it)."""
+    return kernel["args"][-1] != TRIG and TRIG in kernel["args"]
+
+
+def _tabled(kernel: dict, text: str) -> str:
+    """text if the kernel reads the table ``trig``, else ''."""
+    return text if _takes_table(kernel) else ""
+
+
 def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
     """Text of kernels.py: one njit wrapper per kernel (callable from Python and njit code;
-    numba caches it with the kernel's machine code inside)."""
+    numba caches it with the kernel's machine code inside). A kernel taking the table
+    ``trig`` has two: <name>_trig(..., trig, ...) and <name>(...), whose call fills a
+    table on the stack with the joint_trig kernel first (mbs.kernels.declare)."""
     text = KERNELS_HEADER.format(name=model.name, writer=WRITER_VERSION, fmt=FORMAT_VERSION,
                                  hash=model.description_hash())
     for name, k in kernels.items():
         text += f"_{name} = declare(__file__, {name!r}, {k['symbol']!r})\n"
+        text += _tabled(k, f"_{name}_own_{TRIG} = declare(__file__, {name!r}, {k['symbol']!r}, "
+                           "own_table=True)\n")
     for name, k in kernels.items():
         args = ", ".join(k["args"])
-        text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
-                 f"    _{name}(({args},))\n")
+        if not _takes_table(k):
+            text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
+                     f"    _{name}(({args},))\n")
+            continue
+        public = ", ".join(a for a in k["args"] if a != TRIG)
+        text += (f"\n\n@njit(cache=True)\ndef {name}_{TRIG}({args}):\n"
+                 f"    \"\"\"{docs[name]}\n\n    {TRIG_DOC}\"\"\"\n"
+                 f"    _{name}(({args},))\n"
+                 f"\n\n@njit(cache=True)\ndef {name}({public}):\n"
+                 f"    \"\"\"{docs[name]}\n\n    The table {TRIG} is computed on the stack "
+                 f"(joint_trig).\"\"\"\n"
+                 f"    _{name}_own_{TRIG}(({public},))\n")
     return text
 
 
@@ -278,6 +324,7 @@ def _generate(model: Model, out_dir, verbose) -> dict:
     tree = Tree(model)
     shapes = array_shapes(tree)
     files, ops, timings, kernels, docs = {}, {}, {}, {}, {}
+    table = None  # joint_trig, built first: the table the others may take
     for name, build in FUNCTIONS.items():
         if name == "link_kinematics" and not model.links:
             continue
@@ -286,7 +333,9 @@ def _generate(model: Model, out_dir, verbose) -> dict:
         t = time.perf_counter()
         fn = build(tree)
         fn.shapes = {a: shapes[a] for a in fn.args}
-        text = emit(fn)
+        if name == "joint_trig":
+            table = fn
+        text = emit(fn, table)
         ops[name] = fn.ops
         header = HEADER.format(title=f"{name} of '{model.name}'", fmt=FORMAT_VERSION,
                                name=model.name, hash=model.description_hash())
@@ -299,7 +348,8 @@ def _generate(model: Model, out_dir, verbose) -> dict:
     names = sorted(ops)
     init = HEADER.format(title=f"Generated equations of '{model.name}'", fmt=FORMAT_VERSION,
                          name=model.name, hash=model.description_hash()).split("from math")[0]
-    init += "".join(f"from .{n} import {n}  # noqa: F401\n" for n in names)
+    init += "".join(f"from .{n} import {n}{_tabled(kernels[n], f', {n}_{TRIG}')}  # noqa: F401\n"
+                    for n in names)
     init += f"\nDESCRIPTION_HASH = {model.description_hash()!r}\nFUNCTIONS = {tuple(names)!r}\n"
     files["__init__.py"] = init
     files["kernels.py"] = kernels_module(model, kernels, docs)

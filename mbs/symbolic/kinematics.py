@@ -43,11 +43,13 @@ def unit(axis):
     return e
 
 
-def recorder(tree: Tree) -> Recorder:
+def recorder(tree: Tree, trig_table: bool = False) -> Recorder:
     """A recorder for one generated function of `tree`: the parameter symbols are inputs
-    (read from ``params``) and their names are taken."""
+    (read from ``params``) and their names are taken. trig_table: the function reads the
+    sines and cosines of the joint angles from its argument ``trig`` (:func:`trig_table`)."""
     rec = Recorder()
     rec.reserve(tree.params.identifiers, tree.params.sources)
+    rec.trig_table = trig_table
     return rec
 
 
@@ -62,10 +64,39 @@ def joint_position(tree: Tree, rec: Recorder, i: int):
     return rec.input(f"q_{node_id(tree, i)}", f"q[{i}]")
 
 
+#: rows of the table ``trig`` (2, nq): trig[TRIG_SIN, i] = sin q[i], trig[TRIG_COS, i] = cos q[i]
+TRIG_SIN, TRIG_COS = 0, 1
+
+
+def trig_sources(i: int) -> tuple[str, str]:
+    """(cos q[i], sin q[i]) as computed from q: the source text of the table's entries."""
+    return f"cos(q[{i}])", f"sin(q[{i}])"
+
+
 def joint_trig(tree: Tree, rec: Recorder, i: int):
-    """(cos q[i], sin q[i]) as two input symbols, each computed once per function."""
+    """(cos q[i], sin q[i]) as two input symbols, each computed once per function, or
+    read from the table ``trig`` when the recorder says so (rec.trig_table)."""
     n = node_id(tree, i)
-    return rec.input(f"C_{n}", f"cos(q[{i}])"), rec.input(f"S_{n}", f"sin(q[{i}])")
+    if rec.trig_table:
+        cos_src, sin_src = f"trig[{TRIG_COS}, {i}]", f"trig[{TRIG_SIN}, {i}]"
+    else:
+        cos_src, sin_src = trig_sources(i)
+    return rec.input(f"C_{n}", cos_src), rec.input(f"S_{n}", sin_src)
+
+
+def trig_table(tree: Tree, rec: Recorder) -> dict:
+    """{(row, i): input symbol} of the table ``trig`` for every rotation coordinate i:
+    sin q[i] in row TRIG_SIN, cos q[i] in row TRIG_COS, computed from q as the functions
+    without a table compute them (same source text, hence the same bits). The entries of
+    other coordinates are not written."""
+    table = {}
+    for i in range(tree.nq):
+        if tree.nodes[i].is_rotation:
+            n = node_id(tree, i)
+            cos_src, sin_src = trig_sources(i)
+            table[(TRIG_SIN, i)] = rec.input(f"S_{n}", sin_src)
+            table[(TRIG_COS, i)] = rec.input(f"C_{n}", cos_src)
+    return table
 
 
 def coordinate_inputs(tree: Tree, rec: Recorder, array: str = "qd") -> list:
