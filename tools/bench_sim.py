@@ -78,11 +78,13 @@ def joint_pd(t, q, qd, ux, user, Qq):
 
 
 @njit(cache=True)
-def _dynamics_loop(mm, nl, pk, n, q, qd, params, M, c, frc, trq, P, R, V, OM, parent, x):
+def _dynamics_loop(tr, mm, nl, pk, n, q, trig, qd, params, M, c, frc, trq, P, R, V, OM,
+                   parent, x):
     for _ in range(n):
-        pk(q, qd, params, P, R, V, OM)
-        mm(q, params, M)
-        nl(q, qd, frc, trq, params, c)
+        tr(q, trig)  # the table of sin q, cos q, once, as mbs.loop._evaluate
+        pk(q, trig, qd, params, P, R, V, OM)
+        mm(q, trig, params, M)
+        nl(q, trig, qd, frc, trq, params, c)
         for i in range(q.shape[0]):
             x[i] = -c[i]
         ltl_factor(M, parent, q.shape[0])
@@ -90,11 +92,11 @@ def _dynamics_loop(mm, nl, pk, n, q, qd, params, M, c, frc, trq, P, R, V, OM, pa
 
 
 def dynamics_cost(eq, repeat=20000):
-    """Seconds per (point kinematics + M + c + tree solve), compiled loop."""
+    """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop."""
     m = eq.compiled
     q, qd = eq.q0.copy(), np.zeros(eq.nq)
-    args = (m.mass_matrix, m.nonlinear_terms, m.point_kinematics)
-    arrays = (q, qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
+    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig, m.point_kinematics_trig)
+    arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
               np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
               np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), eq.parent, np.zeros(eq.nq))
     _dynamics_loop(*args, 10, *arrays)

@@ -8,7 +8,8 @@ pieces are the ones the compiled loop (mbs.loop) calls, with the counts per step
 RK4 step (4 evaluations, one post-step update, the controller every controller period,
 a record every save_every steps):
 
-* generated kernels: point kinematics, M (mass_matrix), c (nonlinear_terms), and the
+* generated kernels: the sin/cos table (joint_trig), point kinematics, M (mass_matrix),
+  c (nonlinear_terms) (their _trig variants, as the loop calls them), and the
   solve for the accelerations (mbs.loop._solve_tree or _solve_accelerations: LTL
   factor + solve);
 * loop bookkeeping: state load/store, clears, force transfer to the bodies, NaN checks,
@@ -170,11 +171,14 @@ def profile(args):
     # 4 per step: with a step_update hook, the 4 evaluations and the post-step update
     # less the first evaluation's (it reuses the post-step kinematics); without, the 4
     n_pk = ev
-    add("kernels", "point kinematics", timed(m.point_kinematics, w.q, w.qd, w.params, w.P, w.R,
-                                              w.V, w.OM), n_pk)
-    add("kernels", "M (mass_matrix)", timed(m.mass_matrix, w.q, w.params, w.M), ev)
-    add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms, w.q, w.qd, w.frc, w.trq,
-                                                 w.params, w.c), ev)
+    # as mbs.loop: the sin/cos table once per evaluation (and with the post-step kinematics,
+    # reused by the first), read by the _trig kernels
+    add("kernels", "sin/cos table (joint_trig)", timed(m.joint_trig, w.q, w.trig), n_pk)
+    add("kernels", "point kinematics", timed(m.point_kinematics_trig, w.q, w.trig, w.qd,
+                                              w.params, w.P, w.R, w.V, w.OM), n_pk)
+    add("kernels", "M (mass_matrix)", timed(m.mass_matrix_trig, w.q, w.trig, w.params, w.M), ev)
+    add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms_trig, w.q, w.trig, w.qd, w.frc,
+                                                 w.trq, w.params, w.c), ev)
     if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:  # M factorised in place: restored each call
         solve = timed_restoring(lp["_solve_tree"], w.M.reshape(-1), w.M, w.c, w.Qq, w.parent_u,
                                 w.qdd)
