@@ -3,7 +3,10 @@
 The generator writes each function three ways into generated/<model>/: Python source
 (<function>.py, the reference and the ``jit=False`` path), LLVM IR (<function>.ll,
 :mod:`mbs.symbolic.llvm_writer`) and an njit wrapper in kernels.py that calls the kernel
-through :func:`declare`. The wrapper is what ``eq.compiled`` holds.
+through :func:`declare`. The wrapper is what ``eq.compiled`` holds. The kernels of the
+point kinematics, M and c read the table ``trig`` of sin q and cos q that the kernel
+joint_trig writes (the loop fills it once per evaluation); their wrappers come in two
+forms, ``<name>_trig`` taking the table and ``<name>`` filling one on the stack.
 
 :func:`declare` makes a numba ``@intrinsic`` that checks the arrays (float64, C order and
 number of dimensions when typed; the shapes at run time, raising ValueError) and calls

@@ -102,8 +102,9 @@ def test_loop_key_follows_the_hooks_and_their_sources(tmp_path, monkeypatch):
     monkeypatch.syspath_prepend(str(tmp_path))
     import stalepkg.hook as h
     from mbs import hooks as defaults
-    model = types.SimpleNamespace(mass_matrix=defaults.no_record, nonlinear_terms=defaults.no_record,
-                                  point_kinematics=defaults.no_record)
+    model = types.SimpleNamespace(joint_trig=defaults.no_record, mass_matrix_trig=defaults.no_record,
+                                  nonlinear_terms_trig=defaults.no_record,
+                                  point_kinematics_trig=defaults.no_record)
     eq = types.SimpleNamespace(name="m", compiled=model)
     base = dirdyn.loop_key(eq, Hooks())
     with_hook = dirdyn.loop_key(eq, Hooks(joint_forces=h.hook))
@@ -124,7 +125,8 @@ def test_loop_is_a_real_module():
     def local_hook(t, q, qd, ux, user, Qq):
         pass
     eq = types.SimpleNamespace(name="m", compiled=types.SimpleNamespace(
-        mass_matrix=loop.no_record, nonlinear_terms=loop.no_record, point_kinematics=loop.no_record))
+        joint_trig=loop.no_record, mass_matrix_trig=loop.no_record,
+        nonlinear_terms_trig=loop.no_record, point_kinematics_trig=loop.no_record))
     with pytest.raises(dirdyn.ModelError, match="hook joint_forces must be a module-level"):
         dirdyn.loop_key(eq, Hooks(joint_forces=local_hook))
 
