@@ -37,7 +37,7 @@ class Recorder:
         self._by_source: dict[str, sp.Symbol] = {}
         # True: the joints' cos q and sin q are read from the argument ``trig`` (the
         # table of mbs.symbolic.kinematics.trig_table) instead of computed
-        self.trig_table = False
+        self.reads_trig = False
 
     def reserve(self, names, sources: dict):
         """Take `names` (not handed out again) and add `sources` (symbol -> text) as inputs."""

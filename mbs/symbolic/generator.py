@@ -53,7 +53,7 @@ def joint_trig(tree: Tree) -> Function:
 
 
 def mass_matrix(tree: Tree) -> Function:
-    rec = recorder(tree, trig_table=True)
+    rec = recorder(tree, reads_trig=True)
     fn = Function("mass_matrix", ["q", TRIG, "params", "M"],
                   "Joint-space mass matrix M(q) written into M (nq x nq).", rec)
     fn.zero.append("M")
@@ -66,7 +66,7 @@ def mass_matrix(tree: Tree) -> Function:
 
 
 def nonlinear_terms(tree: Tree) -> Function:
-    rec = recorder(tree, trig_table=True)
+    rec = recorder(tree, reads_trig=True)
     fn = Function("nonlinear_terms", ["q", TRIG, "qd", "frc", "trq", "params", "c"],
                   "Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.\n\n"
                   "    frc, trq: (nbody, 3) force and torque on each body at its CoM, body frame.", rec)
@@ -92,7 +92,7 @@ def _store_vec(fn, target, vec):
 
 
 def sensors(tree: Tree, jacobian=True) -> Function:
-    rec = recorder(tree, trig_table=not jacobian)  # point_kinematics: in every evaluation
+    rec = recorder(tree, reads_trig=not jacobian)  # point_kinematics: in every evaluation
     if jacobian:
         fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
                       "Kinematics of every named point, inertial frame.\n\n"

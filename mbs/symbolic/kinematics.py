@@ -43,13 +43,13 @@ def unit(axis):
     return e
 
 
-def recorder(tree: Tree, trig_table: bool = False) -> Recorder:
+def recorder(tree: Tree, reads_trig: bool = False) -> Recorder:
     """A recorder for one generated function of `tree`: the parameter symbols are inputs
-    (read from ``params``) and their names are taken. trig_table: the function reads the
+    (read from ``params``) and their names are taken. reads_trig: the function reads the
     sines and cosines of the joint angles from its argument ``trig`` (:func:`trig_table`)."""
     rec = Recorder()
     rec.reserve(tree.params.identifiers, tree.params.sources)
-    rec.trig_table = trig_table
+    rec.reads_trig = reads_trig
     return rec
 
 
@@ -75,9 +75,9 @@ def trig_sources(i: int) -> tuple[str, str]:
 
 def joint_trig(tree: Tree, rec: Recorder, i: int):
     """(cos q[i], sin q[i]) as two input symbols, each computed once per function, or
-    read from the table ``trig`` when the recorder says so (rec.trig_table)."""
+    read from the table ``trig`` when the recorder says so (rec.reads_trig)."""
     n = node_id(tree, i)
-    if rec.trig_table:
+    if rec.reads_trig:
         cos_src, sin_src = f"trig[{TRIG_COS}, {i}]", f"trig[{TRIG_SIN}, {i}]"
     else:
         cos_src, sin_src = trig_sources(i)
