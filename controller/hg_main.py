@@ -37,7 +37,6 @@ import math
 import numba
 import numpy as np
 
-from . import io as _io
 from .layout import Offsets
 from .io import (IN_TIME, IN_Q, IN_QD, IN_GRF, IN_GRF_R, IN_GRF_L, IN_THETA, IN_DTHETA,
                  N_IN, N_OUT, ControllerInputs, ControllerOutputs)
