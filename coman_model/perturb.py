@@ -11,8 +11,8 @@ model point (default ``trunk_com``, the trunk's centre of mass):
   reference that ramps linearly from 0 to ``speed`` over ``t_accel``, with force
   ``share * gain * (v_ref - v_x)``, and holds the point's body (the trunk) at the pitch
   ``pitch`` with the torque ``-share * (k_pitch * (theta - pitch) + d_pitch * omega_y)``;
-  it holds until ``t_release`` and then lets go linearly over ``fade``. ``share`` = 1 is the full hand, 0 no hand: a home start that
-  the controller must manage alone.
+  it holds until ``t_release`` and then lets go linearly over ``fade``. ``share`` = 1
+  is the full hand, 0 no hand: a home start that the controller must manage alone.
 
 Both settings sit in one block appended to the walking ``user`` array (:data:`LAYOUT`;
 its fields: :data:`FORCES`, the push's first, :data:`PUSH`), so the compiled hook takes
@@ -102,8 +102,6 @@ def setup_push(user, eq, push: dict | None, hand: dict | None = None) -> None:
     if push is not None and h is not None and p["point"] != h["point"]:
         raise ValueError(f"push on {p['point']!r} and hand on {h['point']!r}: both must act on one point")
     point = h["point"] if push is None and h is not None else p["point"]
-    if point not in eq.points:
-        raise ValueError(f"push: model {eq.name} has no point {point!r}")
     if user.size < LAYOUT.size:
         raise ValueError("user array too small for the push block")
     user[PUSH0:PUSH0 + PUSH_W] = 0.0

@@ -97,8 +97,8 @@ def main(argv=None):
     if not args.out:
         build_parser().error("--out DIR is required")
     from dataclasses import replace
-    from coman_model.optimize.continuation import (SCHEDULES, final_gait, ramp_schedule,
-                                                   run_continuation)
+    from coman_model.optimize.continuation import (SCHEDULES, final_gait, parse_sets,
+                                                   ramp_schedule, run_continuation)
     from coman_model.optimize.gaitfile import save_gait
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.space import get_space
@@ -117,7 +117,7 @@ def main(argv=None):
         try:
             path, vals = args.ramp.split("=", 1)
             values = [json.loads(v) for v in vals.split(",")]
-            fixed = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
+            fixed = parse_sets(args.set)
             schedule = ramp_schedule(base, path, values, fixed)
             replace(base, **schedule[0].settings)   # checks the fields
         except (ValueError, TypeError) as exc:

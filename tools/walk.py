@@ -221,28 +221,6 @@ def write_walk_plots(run, out, summary, eq=None):
     return pngs
 
 
-def apply_sets(settings, sets):
-    """WalkSettings `settings` with each 'PATH=JSON' of `sets` applied (ValueError names
-    the bad one)."""
-    import json
-    from coman_model.optimize.continuation import set_path
-    from coman_model.optimize.evaluate import WalkSettings
-    fields = settings.to_dict()
-    for item in sets:
-        path, sep, value = item.partition("=")
-        if not sep or not path:
-            raise ValueError(f"{item!r} is not PATH=VALUE")
-        try:
-            fields = set_path(fields, path, json.loads(value))
-        except json.JSONDecodeError as exc:
-            raise ValueError(f"{item!r}: the value is not JSON ({exc}); quote strings "
-                             "as '\"home\"'") from None
-    try:
-        return WalkSettings(**fields)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{' '.join(sets)}: {exc}") from None
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description="Simulate the CoMan walking (GroundWalker, Hill-Geyer "
                                  "reflex controller) and write plots.",
@@ -278,7 +256,7 @@ def main(argv=None):
     ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
                     help="gait files only: change the walk the file describes, a WalkSettings "
                          "field by dotted path with a JSON value, e.g. 'bridge.start=\"home\"' "
-                         "bridge.initial_speed=0 (coman_model.optimize.continuation.set_path)")
+                         "bridge.initial_speed=0 (coman_model.optimize.continuation.apply_sets)")
     ap.add_argument("--no-plots", action="store_true", help="write the run folder only")
     args = ap.parse_args(argv)
 
@@ -313,6 +291,7 @@ def main(argv=None):
             ap.error(f"{', '.join(only)}: only with --gait table5.2 (a gait file fixes its walk; "
                      "--set changes it)")
         from dataclasses import replace
+        from coman_model.optimize.continuation import apply_sets
         from coman_model.optimize.evaluate import build_walk
         from coman_model.optimize.gaitfile import SHIPPED, load_gait, rules_of
         path = SHIPPED if gait == "shipped" else Path(gait)

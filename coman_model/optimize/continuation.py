@@ -240,6 +240,34 @@ def set_path(settings: dict, path: str, value) -> dict:
     return out
 
 
+def parse_sets(items) -> dict:
+    """{dotted path: value} of command-line changes 'PATH=JSON' (ValueError names the bad
+    one), e.g. ``['bridge.start="home"', 'bridge.initial_speed=0']``."""
+    out = {}
+    for item in items:
+        path, sep, value = item.partition("=")
+        if not sep or not path:
+            raise ValueError(f"{item!r} is not PATH=VALUE")
+        try:
+            out[path] = json.loads(value)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"{item!r}: the value is not JSON ({exc}); quote strings "
+                             "as '\"home\"'") from None
+    return out
+
+
+def apply_sets(settings: WalkSettings, items) -> WalkSettings:
+    """`settings` with each 'PATH=JSON' of `items` applied (:func:`parse_sets`,
+    :func:`set_path`); ValueError names what is wrong."""
+    fields = settings.to_dict()
+    for path, value in parse_sets(items).items():
+        fields = set_path(fields, path, value)
+    try:
+        return WalkSettings(**fields)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{' '.join(items)}: {exc}") from None
+
+
 def ramp_schedule(base: WalkSettings, path: str, values, fixed=None):
     """Stages that set the dotted WalkSettings `path` to each of `values` in turn (on top
     of `base` and of the `fixed` {path: value} changes), e.g. the target speed

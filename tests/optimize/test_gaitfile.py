@@ -47,18 +47,8 @@ def test_unreadable(tmp_path):
         load_gait(tmp_path / "bad.json")
 
 
-def _walk_tool():
-    import importlib.util
-    from pathlib import Path
-    path = Path(__file__).resolve().parents[2] / "tools" / "walk.py"
-    spec = importlib.util.spec_from_file_location("walk_tool", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 def test_walk_tool_set_changes_the_gait_files_walk():
-    apply_sets = _walk_tool().apply_sets
+    from coman_model.optimize.continuation import apply_sets
     s = WalkSettings(walker="coman-morph", bridge=dict(actuation="ideal", tau_max=50))
     out = apply_sets(s, ['bridge.start="home"', "bridge.initial_speed=0",
                          'bridge.config_changes={"double_support": "latched_start"}', "t_end=3"])
