@@ -597,7 +597,7 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
                tau_max=math.inf, start_blend=0.0, push=None, soft_limits=None,
                sea_stiffness_scale=1.0, sea_ideal_share=0.0, soft_controller_share=None,
-               scale_time=True, hand=None):
+               scale_time=True, hand=None, start_servo=None):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -619,7 +619,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     overrides soft_limits. The last three are homotopies from Geyer's ideal actuators to
     the robot's. scale_time: the controller's time constants scaled (the bridge's
     finding, :func:`coman_gh2010_config`); hand: a helping hand on the trunk for a home
-    start (:func:`coman_model.perturb.hand_spec` arguments; walking.walk)."""
+    start (:func:`coman_model.perturb.hand_spec` arguments; walking.walk); start_servo:
+    the report's start servo of the sagittal joints (walking.walk)."""
     import mbs
     from . import plant, walking
     morph = dict(morph or {})
@@ -648,7 +649,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                                      actuation=actuation, model_params=p,
                                      ideal_tau_max=tau_max, start_blend=start_blend,
                                      push=push, sea_stiffness_scale=sea_stiffness_scale,
-                                     sea_ideal_share=sea_ideal_share, hand=hand)
+                                     sea_ideal_share=sea_ideal_share, hand=hand,
+                                     start_servo=start_servo)
     plant.set_soft_limits(hooks.user, eq, limits)
     meta["bridge"] = dict(morph=morph, actuation=actuation, soft_controller_share=w,
                           sea_stiffness_scale=sea_stiffness_scale,

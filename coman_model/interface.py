@@ -56,7 +56,7 @@ from controller.params import N_PARAMS, N_MUSCLES
 
 from . import plant, sea
 from .plant import ACT0, U_GRF
-from .sea import ACT_W, A_DP, A_KP, A_MODE, A_TFF, MODE_TORQUE, MODE_POSITION
+from .sea import ACT_W, A_DP, A_KP, A_MODE, A_QREF, A_TFF, MODE_TORQUE, MODE_POSITION
 
 N_STATE = _ctrl.N_STATE
 
@@ -88,6 +88,16 @@ SEN0 = WALK.block("sensors", N_SEN, doc="robot sensors of the period "
                   "(controller.io SEN_*)").offset
 GRF_OFF0 = WALK.block("grf_offset", 2, doc="foot force sensor offsets (zero: the simulated "
                       "sensors have none)").offset
+#: the start servo (:func:`start_servo_spec`): a joint PD servo of the six sagittal
+#: joints from the initial posture to a start pose, handing over to the reflexes
+SERVO = WALK.block("start_servo", fields=("on", "t_ramp", "t_release", "fade", "kp", "dp"),
+                   doc="start servo settings (on: 1 while it acts) [s], [N m/rad], [N m s/rad]")
+SV_ON, SV_T_RAMP, SV_T_RELEASE, SV_FADE, SV_KP, SV_DP = (
+    SERVO[n] for n in ("on", "t_ramp", "t_release", "fade", "kp", "dp"))
+SV_Q_START = WALK.block("start_servo_q_start", 6, doc="servo start posture of robot joint j "
+                        "(its model coordinate) [rad]").offset
+SV_Q_POSE = WALK.block("start_servo_q_pose", 6, doc="servo target pose of robot joint j "
+                       "[rad]").offset
 RECORD = WALK.block("record_columns", fields=CHANNELS,
                     doc="first record column of each controller channel of record_walk")
 (R_TAU_REF_ROBOT, R_STIM, R_ACT, R_F_MTU, R_STANCE, R_DS, R_CTRL_IN, R_CTRL_OUT,
@@ -168,7 +178,65 @@ def setup_user(user, eq, params, seed=0, hold_t=-1.0):
     user[O0:O0 + N_OUT] = 0.0
     user[SEN0:SEN0 + N_SEN] = 0.0
     user[GRF_OFF0:GRF_OFF0 + 2] = 0.0
+    user[SERVO.slice] = 0.0
+    user[SV_Q_START:SV_Q_START + 6] = 0.0
+    user[SV_Q_POSE:SV_Q_POSE + 6] = 0.0
     set_record_columns(user)
+
+
+#: start servo defaults: gains [N m/rad], [N m s/rad] and times [s]
+SERVO_KP = 300.0
+SERVO_DP = 10.0
+
+
+def start_servo_spec(pose, t_ramp=0.4, t_release=0.6, fade=0.1, kp=SERVO_KP, dp=SERVO_DP):
+    """Checked start-servo settings: the report's first walk initiation (s.3.2.1: "a
+    position controller on the sagittal joints ... Geyer's model at the same time. After
+    a short time (0.6 s), we stopped the position controller"), with a target pose that
+    need not be the start posture. The six sagittal joints servo from the initial
+    posture to ``pose`` ({robot joint name: angle [rad]}, model coordinates, all six of
+    controller.io.ROBOT_JOINTS) along a smoothstep of duration ``t_ramp`` [s] with gains
+    ``kp`` [N m/rad], ``dp`` [N m s/rad], while the reflex controller already runs; from
+    ``t_release`` [s] the servo hands over to the reflex torques linearly over ``fade``
+    [s] (:func:`start_servo`). The actuators' torque limit applies to the sum. The PD
+    acts inside the RK4 step, so its damping must suit the step: on the GroundWalker's
+    light feet D_p = 10 N m s/rad is stable at 0.25 ms with the 50 N m limit, and
+    diverges within 10 ms at 0.5 ms without it (2 N m s/rad is stable there)."""
+    if not isinstance(pose, dict):
+        raise ValueError(f"start servo: pose must be a dict {{joint: angle}}, got {type(pose).__name__}")
+    unknown = sorted(set(pose) - set(ROBOT_JOINTS))
+    missing = [j for j in ROBOT_JOINTS if j not in pose]
+    if unknown or missing:
+        raise ValueError(f"start servo: pose joints must be {ROBOT_JOINTS}; unknown {unknown}, "
+                         f"missing {missing}")
+    t_ramp, t_release, fade, kp, dp = (float(v) for v in (t_ramp, t_release, fade, kp, dp))
+    bad = [n for n, v in (("t_ramp", t_ramp), ("t_release", t_release), ("fade", fade),
+                          ("kp", kp), ("dp", dp)) if not (v >= 0.0 and np.isfinite(v))]
+    if bad or fade <= 0.0 or t_ramp <= 0.0:
+        raise ValueError(f"start servo: need t_ramp > 0, fade > 0 and t_release, kp, dp >= 0, "
+                         f"all finite (bad: {bad or ['t_ramp' if t_ramp <= 0 else 'fade']})")
+    out = {}
+    for j in ROBOT_JOINTS:
+        v = float(pose[j])
+        if not np.isfinite(v):
+            raise ValueError(f"start servo: pose of {j} is not finite ({pose[j]!r})")
+        out[j] = v
+    return dict(pose=out, t_ramp=t_ramp, t_release=t_release, fade=fade, kp=kp, dp=dp)
+
+
+def setup_start_servo(user, q0, servo: dict | None):
+    """Switch on the start servo of a walk's user array (after :func:`setup_user`) from
+    the initial state's q0; servo: :func:`start_servo_spec` arguments (None: off)."""
+    if servo is None:
+        user[SV_ON] = 0.0
+        return
+    sp = start_servo_spec(**servo)
+    user[SV_ON] = 1.0
+    user[SV_T_RAMP], user[SV_T_RELEASE], user[SV_FADE] = sp["t_ramp"], sp["t_release"], sp["fade"]
+    user[SV_KP], user[SV_DP] = sp["kp"], sp["dp"]
+    for j, name in enumerate(ROBOT_JOINTS):
+        user[SV_Q_START + j] = q0[int(user[C_IQ + j])]
+        user[SV_Q_POSE + j] = sp["pose"][name]
 
 
 @njit(cache=True)
@@ -243,9 +311,42 @@ def walk_controller(t, q, qd, ux, user):
             user[a + A_MODE] = MODE_TORQUE
             user[a + A_KP] = 0.0
             user[a + A_DP] = 0.0
+    if user[SV_ON] > 0.0:
+        start_servo(t, user, tau)
+        return
     for j in range(6):
         if not holding:
             user[ACT0 + int(user[C_IACT + j]) * ACT_W + A_TFF] = tau[j]
+
+
+@njit(cache=True)
+def start_servo(t, user, tau):
+    """One controller period of the start servo (:func:`start_servo_spec`) on the six
+    sagittal actuators: joint PD about q_ref(t) = q_start + s(t) (q_pose - q_start), s
+    the smoothstep 3r^2 - 2r^3 of r = t / t_ramp (clipped to 1), with gains (1 - w) K_p,
+    (1 - w) D_p, plus the share w of the reflex torques ``tau`` (robot convention); w
+    rises linearly from 0 to 1 over [t_release, t_release + fade]. From then on the
+    reflexes alone drive the joints, and the servo switches itself off."""
+    t_rel = user[SV_T_RELEASE]
+    fade = user[SV_FADE]
+    w = 1.0
+    if t < t_rel:
+        w = 0.0
+    elif t < t_rel + fade:
+        w = (t - t_rel) / fade
+    r = 1.0
+    if t < user[SV_T_RAMP]:
+        r = t / user[SV_T_RAMP]
+    s = r * r * (3.0 - 2.0 * r)
+    if w >= 1.0:
+        user[SV_ON] = 0.0
+    for j in range(6):
+        a = ACT0 + int(user[C_IACT + j]) * ACT_W
+        q0 = user[SV_Q_START + j]
+        user[a + A_QREF] = q0 + s * (user[SV_Q_POSE + j] - q0)
+        user[a + A_KP] = (1.0 - w) * user[SV_KP]
+        user[a + A_DP] = (1.0 - w) * user[SV_DP]
+        user[a + A_TFF] = w * tau[j]
 
 
 @njit(cache=True)

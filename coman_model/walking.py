@@ -162,7 +162,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
          initial_speed=None, hold=0.0, config=None, ground_kind="coman",
          fall_z=plant.FALL_Z, step_angle=0.2, actuation="sea", ground_overrides=None,
          push=None, model_params=None, ideal_tau_max=np.inf, start_blend=0.0,
-         sea_stiffness_scale=1.0, sea_ideal_share=0.0, hand=None):
+         sea_stiffness_scale=1.0, sea_ideal_share=0.0, hand=None, start_servo=None):
     """(data, hooks, meta) of a reflex-controlled walk (see the module docstring).
 
     reflex: dict of the 27 reflex parameters (None: Table 5.2), e.g. from
@@ -191,12 +191,20 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
     of its (clipped) reference instead of by its spring (0: the robot; a homotopy);
     hand: a helping hand on the trunk that starts the walk and lets go
     (:func:`coman_model.perturb.hand_spec` arguments; its ``share`` is the homotopy from
-    an assisted to an unassisted home start).
+    an assisted to an unassisted home start); start_servo: the report's first walk
+    initiation, a joint PD servo of the sagittal joints from the initial posture to a
+    start pose that hands over to the reflexes
+    (:func:`coman_model.interface.start_servo_spec` arguments; not with ``hold``).
     """
     if start not in STARTS:
         raise ValueError(f"start must be one of {STARTS}")
     if actuation not in ACTUATIONS:
         raise ValueError(f"actuation must be one of {ACTUATIONS}")
+    if start_servo is not None:
+        start_servo = interface.start_servo_spec(**start_servo)
+        if hold > 0.0:
+            raise ValueError("start_servo and hold exclude each other: both drive the "
+                             "sagittal joints at the start")
     eq = model if isinstance(model, mbs.GeneratedModel) else mbs.load(model)
     missing = [n for n in ROBOT_JOINTS + ("FB_T1", "FB_T3", "FB_R2") if n not in eq.joints]
     if missing:
@@ -250,6 +258,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                       sea_ideal_share)
     data, hooks = assemble(eq, acts, contacts, gp, params, q0, qd0, seed=seed, hold=hold,
                            fall_z=fall_z, controller_dt=cfg.dt, push=push, hand=hand)
+    interface.setup_start_servo(hooks.user, q0, start_servo)
     if model_params is not None:
         data.params[:] = model_params
     meta = dict(scenario="walk", model_name=eq.name, total_mass=mass, control="torque",
@@ -261,6 +270,7 @@ def walk(model="coman_groundwalker", reflex=None, seed=0, noise=True, start="hom
                           actuation=actuation,
                           push=None if push is None else perturb.push_spec(**push),
                           hand=None if hand is None else perturb.hand_spec(**hand),
+                          start_servo=start_servo,
                           hold=float(hold), step_angle=step_angle if start == "step" else None,
                           start_blend=float(start_blend) if start == "blend" else None,
                           initial_q=q0.tolist(), initial_qd=qd0.tolist()),

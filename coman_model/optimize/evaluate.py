@@ -40,7 +40,11 @@ class WalkSettings:
     fields overriding the defaults; space: parameter space name; dt: RK4 step [s]
     (report Table 5.1: 0.5 ms); record_dt: record spacing [s]; noise: stimulation noise
     (report Table 5.1: 5 %, 10 Hz, the ControllerConfig defaults); push: optional trunk
-    push (dict of :func:`coman_model.perturb.push_spec` arguments).
+    push (dict of :func:`coman_model.perturb.push_spec` arguments); walker: the walk
+    builder (:data:`WALKERS`), bridge: its arguments; start_servo: the sagittal joints'
+    start servo (:func:`coman_model.interface.start_servo_spec` arguments, any walker);
+    fixed_reflex: the reflex parameters of a space that searches something else (the
+    start servo's, :func:`coman_model.optimize.space.start_servo_space`).
     """
     t_end: float = 15.0
     fitness: str = "report"
@@ -58,6 +62,8 @@ class WalkSettings:
     push: dict | None = None
     walker: str = "coman"
     bridge: dict = field(default_factory=dict)
+    start_servo: dict | None = None
+    fixed_reflex: dict | None = None
 
     def __post_init__(self):
         if self.walker not in WALKERS:
@@ -66,6 +72,9 @@ class WalkSettings:
         get_space(self.space)
         self.controller_config()
         fit.FitnessSettings(**self.fitness_settings)
+        if self.start_servo is not None:
+            from coman_model.interface import start_servo_spec
+            start_servo_spec(**self.start_servo)
 
     def controller_config(self):
         import controller
@@ -116,6 +125,8 @@ def build_walk(reflex, settings: WalkSettings, seed):
         from coman_model import human
         make = getattr(human, _BRIDGE_WALKERS[settings.walker])
         kw = dict(settings.bridge)
+        if settings.start_servo is not None:
+            kw["start_servo"] = settings.start_servo
         if settings.push is not None:
             if settings.walker != "coman-morph":
                 raise ValueError(f"walker {settings.walker!r} takes no push")
@@ -126,14 +137,15 @@ def build_walk(reflex, settings: WalkSettings, seed):
                              noise=settings.noise, start=settings.start,
                              initial_speed=settings.initial_speed, hold=settings.hold,
                              config=settings.controller_config(),
-                             step_angle=settings.step_angle, push=settings.push)
+                             step_angle=settings.step_angle, push=settings.push,
+                             start_servo=settings.start_servo)
     return data, hooks, meta, settings.dt
 
 
 def simulate_walk(x, settings: WalkSettings, seed):
     """(Run or None, crashed, error text) of one walk of parameter vector x."""
     from mbs.dirdyn import SimulationError, simulate
-    reflex = get_space(settings.space).to_dict(x)
+    reflex, settings = get_space(settings.space).walk_inputs(x, settings)
     data, hooks, meta, dt = build_walk(reflex, settings, seed)
     save_every = max(1, int(round(settings.record_dt / dt)))
     try:

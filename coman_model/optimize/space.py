@@ -29,7 +29,10 @@ class ParameterSpace:
     names: parameter names (tuple of str); lower, upper, defaults: float arrays of the
     same length, in the parameters' own units; validate: optional function of a
     ``{name: value}`` dict returning a clean copy or raising
-    :class:`controller.ParameterError` (the rule set's own checks).
+    :class:`controller.ParameterError` (the rule set's own checks); apply: optional
+    function ``(values dict, settings) -> (reflex dict, settings)`` for a space that
+    searches something else than the reflex parameters (default: the values are the
+    reflex parameters, the settings unchanged).
     """
     name: str
     names: tuple
@@ -37,6 +40,7 @@ class ParameterSpace:
     upper: np.ndarray
     defaults: np.ndarray
     validate_dict: object = None
+    apply: object = None
 
     def __post_init__(self):
         n = len(self.names)
@@ -77,6 +81,13 @@ class ParameterSpace:
             d, {n: (lo, hi) for n, lo, hi in zip(self.names, self.lower, self.upper)},
             f"{self.name} parameters")
 
+    def walk_inputs(self, x, settings):
+        """(reflex parameters, walk settings) of one candidate x of this space."""
+        values = self.to_dict(x)
+        if self.apply is None:
+            return values, settings
+        return self.apply(values, settings)
+
     def vector(self, d: dict) -> np.ndarray:
         clean = self.validate(d)
         return np.array([clean[n] for n in self.names])
@@ -113,8 +124,56 @@ def reflex_space(rules: str = "coman2013") -> ParameterSpace:
         validate_dict=partial(cparams.validate_reflex_params, rules=rules))
 
 
-#: rule set name -> space builder; the walk evaluation and tools/optimize.py use this
-SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010")}
+#: the start servo's searched quantities: the target pose of the six sagittal joints
+#: (model coordinates [rad]; the GroundWalker's hips flex with q < 0, its knees with
+#: q > 0) and its times [s] (coman_model.interface.start_servo_spec)
+SERVO_JOINT_BOUNDS = {"Hip": (-1.2, 0.5), "Knee": (0.0, 1.4), "Ank": (-0.6, 0.6)}
+SERVO_TIME_BOUNDS = {"t_ramp": (0.1, 1.0), "t_release": (0.1, 1.5), "fade": (0.02, 0.5)}
+SERVO_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")
+
+
+def _servo_bounds(joint):
+    return next(b for k, b in SERVO_JOINT_BOUNDS.items() if k in joint)
+
+
+def servo_values(spec: dict) -> dict:
+    """The start servo space's {name: value} of a start servo spec."""
+    out = {f"pose_{j}": float(spec["pose"][j]) for j in SERVO_JOINTS}
+    out.update({k: float(spec[k]) for k in SERVO_TIME_BOUNDS})
+    return out
+
+
+def _apply_servo(values, settings):
+    """(the settings' fixed reflex parameters, settings with the candidate's start servo;
+    its gains from the settings' own start servo)."""
+    import dataclasses
+    if settings.fixed_reflex is None:
+        raise ValueError("the start_servo space searches the start servo of fixed reflex "
+                         "parameters: set WalkSettings.fixed_reflex")
+    base = dict(settings.start_servo or {})
+    servo = {**base, "pose": {j: values[f"pose_{j}"] for j in SERVO_JOINTS},
+             **{k: values[k] for k in SERVO_TIME_BOUNDS}}
+    return settings.fixed_reflex, dataclasses.replace(settings, start_servo=servo)
+
+
+def start_servo_space() -> ParameterSpace:
+    """The start servo of a fixed gait (report s.3.2.1's first walk initiation, the
+    report's s.5.2 wish: "optimize only for parameters giving a stable gait and ...
+    not care about the initiation"): the six sagittal joints' target pose and the
+    servo's ramp, release and fade times, with a neutral default (mid-range pose)."""
+    bounds = {f"pose_{j}": _servo_bounds(j) for j in SERVO_JOINTS}
+    bounds.update(SERVO_TIME_BOUNDS)
+    names = tuple(bounds)
+    lo = [bounds[n][0] for n in names]
+    hi = [bounds[n][1] for n in names]
+    return ParameterSpace(name="start_servo", names=names, lower=lo, upper=hi,
+                          defaults=[(a + b) / 2 for a, b in zip(lo, hi)],
+                          apply=_apply_servo)
+
+
+#: space name -> space builder; the walk evaluation and tools/optimize.py use this
+SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010"),
+          "start_servo": start_servo_space}
 DEFAULT_SPACE = "reflex"
 
 
