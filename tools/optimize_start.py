@@ -20,8 +20,12 @@ fitness and --evals noise seeds (the worst counts), through the same optimisatio
 driver as tools/optimize.py (history.csv, evaluations.csv, best_params.json, atomic
 checkpoints, --resume).
 
---ship writes the gait file of the best start found: the gait's own reflex parameters
-and settings, with the home start and the start servo, and the search's provenance.
+--with-reflex searches the 27 reflex parameters and the start servo together (36
+numbers), from the gait's values: a polish of a gait and its start as one.
+
+--ship writes the gait file of the best start found: the gait's reflex parameters (or
+the polished ones) and settings, with the home start and the start servo, and the
+search's provenance.
 """
 from __future__ import annotations
 
@@ -69,20 +73,21 @@ def ship(folder, to):
     from coman_model.optimize.space import get_space
     best = json.loads((Path(folder) / "best_params.json").read_text())
     prov = best["provenance"]
-    s = dict(prov["settings"])
-    reflex = s.pop("fixed_reflex")
-    base = prov["gait_settings"]
     from coman_model.optimize.evaluate import WalkSettings
-    settings = WalkSettings(**{**s, "space": base["space"]})
-    space = get_space("start_servo")
-    _, settings = space.walk_inputs([best["params"][n] for n in space.names],
-                                    dataclasses.replace(settings, fixed_reflex=reflex))
-    settings = dataclasses.replace(settings, fixed_reflex=None)
+    settings = WalkSettings(**prov["settings"])
+    space = get_space(settings.space)
+    reflex, settings = space.walk_inputs([best["params"][n] for n in space.names], settings)
+    settings = dataclasses.replace(settings, fixed_reflex=None,
+                                   space=prov["gait_settings"]["space"],
+                                   t_end=prov["gait_settings"]["t_end"])
     keep = ("command", "method", "seed", "iterations", "evaluations", "runs_per_candidate",
             "wall_time", "gait")
-    provenance = dict(start_search={k: prov[k] for k in keep if k in prov},
-                      start_fitness=best["fitness"], start_runs=best["runs"],
-                      gait_provenance=prov.get("gait_provenance"))
+    start = dict({k: prov[k] for k in keep if k in prov}, folder=Path(folder).name,
+                 space=best["space"], fitness=best["fitness"], runs=best["runs"])
+    gait = dict(prov.get("gait_provenance") or {})
+    provenance = dict(gait, start=start,
+                      evaluations=gait.get("evaluations", 0) + start.get("evaluations", 0),
+                      wall_time=round(gait.get("wall_time", 0.0) + start.get("wall_time", 0.0), 1))
     return save_gait(to, reflex, settings, provenance)
 
 
@@ -105,6 +110,9 @@ def build_parser():
     ap.add_argument("--init", metavar="FILE",
                     help="start from the start servo of this gait file or best_params.json "
                          "(default: the mid-stride pose, 0.4 s ramp, release at 0.6 s)")
+    ap.add_argument("--with-reflex", action="store_true",
+                    help="search the gait's 27 reflex parameters together with its start "
+                         "servo (a polish of both, from the gait's values and --init)")
     ap.add_argument("--target", type=float, default=None,
                     help="stop when the best worst-of-seeds fitness reaches this")
     ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
@@ -157,12 +165,14 @@ def main(argv=None):
         except (ParameterError, ValueError, OSError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
-        settings = dataclasses.replace(home_settings(gait_settings, args.t_end),
-                                       space="start_servo", start_servo=servo,
-                                       fixed_reflex=reflex)
-        space = get_space("start_servo")
+        name = f"{gait_settings.space}+start_servo" if args.with_reflex else "start_servo"
+        settings = dataclasses.replace(home_settings(gait_settings, args.t_end), space=name,
+                                       start_servo=servo,
+                                       fixed_reflex=None if args.with_reflex else reflex)
+        space = get_space(name)
         try:
-            x0 = space.to_unit(space.vector(servo_values(servo)))
+            x0 = space.to_unit(space.vector({**(reflex if args.with_reflex else {}),
+                                             **servo_values(servo)}))
         except ParameterError as exc:
             print(f"error: the initial start servo is outside the search box: {exc}",
                   file=sys.stderr)

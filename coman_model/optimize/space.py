@@ -171,9 +171,37 @@ def start_servo_space() -> ParameterSpace:
                           apply=_apply_servo)
 
 
+def _apply_reflex_and_servo(values, settings, reflex_names=()):
+    """(the candidate's reflex parameters, settings with its start servo)."""
+    import dataclasses
+    reflex = {n: values[n] for n in reflex_names}
+    return _apply_servo(values, dataclasses.replace(settings, fixed_reflex=reflex))
+
+
+def _validate_reflex_and_servo(d, reflex=None, servo=None):
+    clean = reflex.validate({n: d[n] for n in reflex.names if n in d} | {
+        n: v for n, v in d.items() if n not in servo.names})
+    clean.update(servo.validate({n: d[n] for n in servo.names if n in d}))
+    return clean
+
+
+def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
+    """The 27 reflex parameters of a rule set and the start servo together (a gait and
+    its start, polished as one)."""
+    r, s = reflex_space(rules), start_servo_space()
+    return ParameterSpace(
+        name=f"{r.name}+start_servo", names=r.names + s.names,
+        lower=np.r_[r.lower, s.lower], upper=np.r_[r.upper, s.upper],
+        defaults=np.r_[r.defaults, s.defaults],
+        validate_dict=partial(_validate_reflex_and_servo, reflex=r, servo=s),
+        apply=partial(_apply_reflex_and_servo, reflex_names=r.names))
+
+
 #: space name -> space builder; the walk evaluation and tools/optimize.py use this
 SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010"),
-          "start_servo": start_servo_space}
+          "start_servo": start_servo_space,
+          "reflex+start_servo": partial(reflex_start_servo_space, "coman2013"),
+          "gh2010+start_servo": reflex_start_servo_space}
 DEFAULT_SPACE = "reflex"
 
 

@@ -20,7 +20,13 @@ def test_shipped_gait_loads_with_provenance():
     assert settings.bridge.get("morph", {}) in ({}, {"foot": 1.0, "trunk": 1.0})  # the real CoMan
     legs = doc["provenance"]["legs"]
     assert legs and all(leg["command"] for leg in legs)
-    assert doc["provenance"]["evaluations"] == sum(leg["evaluations"] for leg in legs)
+    start = doc["provenance"].get("start", {})
+    assert doc["provenance"]["evaluations"] == (sum(leg["evaluations"] for leg in legs)
+                                                + start.get("evaluations", 0))
+    # issue 12: the gait starts from home position, motionless, through its start servo
+    # (report s.3.2.1), its search recorded
+    assert settings.bridge.get("start") == "home" and settings.bridge.get("initial_speed") == 0.0
+    assert settings.start_servo is not None and start["command"].startswith("python tools/")
 
 
 def test_shipped_gait_stays_upright_and_moves_forward_3s():
