@@ -293,17 +293,20 @@ def summarize(run, min_stance=0.05, min_swing=0.05):
     for leg in range(2):
         on = st[:, leg] > 0.5
         edges = np.flatnonzero(np.diff(on.astype(int)))
-        # runs of constant state
-        starts = np.r_[0, edges + 1]
-        ends = np.r_[edges + 1, len(on)]
-        last_swing_ok = False
-        for a, b in zip(starts, ends):
+        # runs of constant state; a run shorter than its minimum (a flicker of the flag
+        # at lift-off, a bounce at touch-down) belongs to the state before it. A strike
+        # is the touch-down that ends the last full swing before a full stance.
+        clean = []                        # [stance?, end of its last full swing run]
+        for a, b in zip(np.r_[0, edges + 1], np.r_[edges + 1, len(on)]):
             dur = t[min(b, len(t) - 1)] - t[a]
-            if not on[a]:
-                last_swing_ok = dur >= min_swing
-            elif a > 0 and last_swing_ok and (dur >= min_stance or b == len(on)):
-                strikes.append((float(t[a]), leg, int(a)))
-                last_swing_ok = False
+            short = dur < (min_stance if on[a] else min_swing) and b < len(on)
+            if not clean or not (short or clean[-1][0] == on[a]):
+                clean.append([bool(on[a]), None])
+            if not on[a] and not short:
+                clean[-1][1] = int(b)
+        for (was_stance, swing_end), (stance, _) in zip(clean[:-1], clean[1:]):
+            if stance and not was_stance and swing_end is not None and swing_end < len(on):
+                strikes.append((float(t[swing_end]), leg, swing_end))
     strikes.sort()
     step_len = float("nan")
     if len(strikes) >= 2 and "q" in dir(run):
