@@ -17,8 +17,8 @@ the target pose of the six sagittal joints, the ramp time to it, the release tim
 the fade from the servo to the reflexes (9 numbers, coman_model.optimize.space
 start_servo_space). Every candidate walks from home, motionless, with the gait's
 fitness and --evals noise seeds (the worst counts), through the same optimisation
-driver as tools/optimize.py (history.csv, evaluations.csv, best_params.json, atomic
-checkpoints, --resume).
+driver as tools/optimize.py (history.csv, evaluations.csv, best_params.json,
+fitness.png, atomic checkpoints, --resume).
 
 --with-reflex searches the 27 reflex parameters and the start servo together (36
 numbers), from the gait's values: a polish of a gait and its start as one.
@@ -35,6 +35,10 @@ import json
 import shlex
 import sys
 from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -151,7 +155,8 @@ def main(argv=None):
     from coman_model.interface import start_servo_spec
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.gaitfile import load_gait
-    from coman_model.optimize.run import Optimization, make_optimizer
+    from coman_model.optimize.plots import plot_fitness
+    from coman_model.optimize.run import HISTORY, Optimization, make_optimizer
     from coman_model.optimize.space import get_space, servo_values
     if args.resume:
         opt = Optimization.resume(args.resume)
@@ -186,13 +191,16 @@ def main(argv=None):
     executor = make_executor(args.workers, args.scheduler)
     print(f"start servo search, {opt.evals} seeds per candidate, {executor.description} "
           f"-> {opt.out}")
+    png = opt.out / "fitness.png"
+    title = f"start servo, CMA-ES, worst of {opt.evals}, fitness {opt.settings.fitness}"
     try:
         opt.run(args.iterations, executor, progress=not args.no_progress, target=args.target)
     finally:
         executor.close()
+        plot_fitness(opt.out / HISTORY, png, title)
     b = opt.best
     print(f"best worst-of-{opt.evals} fitness {b['fitness']:.1f} (stage {b['stage']}) after "
-          f"{opt.iteration} iterations, {opt.n_evaluations} walks; {opt.out / 'best_params.json'}")
+          f"{opt.iteration} iterations, {opt.n_evaluations} walks; {opt.out / 'best_params.json'}, {png}")
     return 0
 
 
