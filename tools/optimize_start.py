@@ -6,6 +6,7 @@ the gait, its reflex parameters fixed (report s.3.2.1, s.5.2).
         --iterations 120 --evals 3 --t-end 10 --out runs/start
     python tools/optimize_start.py --resume runs/start --iterations 200   # go on
     python tools/optimize_start.py --ship runs/start --to walk_home.json  # a gait file
+    python tools/optimize_start.py --ship runs/start runs/start2 --to walk_home.json
 
 The report started its robot in two ways (s.3.2.1): a position controller on the
 sagittal joints for 0.6 s with Geyer's model already running, and, later, the reflexes
@@ -25,7 +26,7 @@ numbers), from the gait's values: a polish of a gait and its start as one.
 
 --ship writes the gait file of the best start found: the gait's reflex parameters (or
 the polished ones) and settings, with the home start and the start servo, and the
-search's provenance.
+provenance of the search (of each search of a chain).
 """
 from __future__ import annotations
 
@@ -71,27 +72,41 @@ def initial_servo(settings):
                 t_ramp=0.4, t_release=0.6, fade=0.1)
 
 
-def ship(folder, to):
-    """Write the gait file of an optimisation folder's best start servo."""
-    from coman_model.optimize.gaitfile import save_gait
-    from coman_model.optimize.space import get_space
+def _start_leg(folder):
+    """(best_params.json document, provenance summary) of one start search folder."""
     best = json.loads((Path(folder) / "best_params.json").read_text())
     prov = best["provenance"]
+    keep = ("command", "method", "seed", "iterations", "evaluations", "runs_per_candidate",
+            "wall_time", "gait")
+    return best, dict({k: prov[k] for k in keep if k in prov}, folder=Path(folder).name,
+                      space=best["space"], fitness=best["fitness"],
+                      found_at_iteration=best["found_at_iteration"], runs=best["runs"])
+
+
+def ship(folders, to):
+    """Write the gait file of the best start servo of the last of the start search
+    `folders` (a chain: each started from the previous one's best, --init), with every
+    search's provenance."""
     from coman_model.optimize.evaluate import WalkSettings
+    from coman_model.optimize.gaitfile import save_gait
+    from coman_model.optimize.space import get_space
+    folders = [folders] if isinstance(folders, (str, Path)) else list(folders)
+    legs = [_start_leg(f) for f in folders]
+    best, _ = legs[-1]
+    prov = best["provenance"]
     settings = WalkSettings(**prov["settings"])
     space = get_space(settings.space)
     reflex, settings = space.walk_inputs([best["params"][n] for n in space.names], settings)
     settings = dataclasses.replace(settings, fixed_reflex=None,
                                    space=prov["gait_settings"]["space"],
                                    t_end=prov["gait_settings"]["t_end"])
-    keep = ("command", "method", "seed", "iterations", "evaluations", "runs_per_candidate",
-            "wall_time", "gait")
-    start = dict({k: prov[k] for k in keep if k in prov}, folder=Path(folder).name,
-                 space=best["space"], fitness=best["fitness"], runs=best["runs"])
+    start = dict(legs[-1][1], legs=[leg for _, leg in legs],
+                 evaluations=sum(leg.get("evaluations", 0) for _, leg in legs),
+                 wall_time=round(sum(leg.get("wall_time", 0.0) for _, leg in legs), 1))
     gait = dict(prov.get("gait_provenance") or {})
     provenance = dict(gait, start=start,
-                      evaluations=gait.get("evaluations", 0) + start.get("evaluations", 0),
-                      wall_time=round(gait.get("wall_time", 0.0) + start.get("wall_time", 0.0), 1))
+                      evaluations=gait.get("evaluations", 0) + start["evaluations"],
+                      wall_time=round(gait.get("wall_time", 0.0) + start["wall_time"], 1))
     return save_gait(to, reflex, settings, provenance)
 
 
@@ -123,8 +138,10 @@ def build_parser():
     ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ap.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address")
     ap.add_argument("--no-progress", action="store_true", help="no tqdm bar")
-    ap.add_argument("--ship", metavar="DIR", help="do not optimise: write the gait file of "
-                    "DIR's best start servo to --to")
+    ap.add_argument("--ship", metavar="DIR", nargs="+",
+                    help="do not optimise: write the gait file of the best start servo of the "
+                         "last DIR to --to; several DIRs: a chain of searches, each started "
+                         "from the previous one's best (--init), all in the provenance")
     ap.add_argument("--to", metavar="GAIT.json", help="with --ship: the gait file to write")
     return ap
 
