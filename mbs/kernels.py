@@ -107,11 +107,17 @@ def _add_kernel(context, path: str, symbol: str) -> None:
 TABLE, TABLE_KERNEL = "trig", "joint_trig"   # mbs.symbolic.generator.TRIG, joint_trig
 
 
-def _call_kernel(context, builder, path: str, symbol: str, pointers: list) -> None:
-    """Call kernel `symbol` (IR in `path`) with these double pointers."""
-    fnty = ir.FunctionType(ir.VoidType(), [ir.DoubleType().as_pointer()] * len(pointers))
-    builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
+#: what a kernel may return (metadata "returns"; none: void): numba type, LLVM type
+RETURNS = {"bool": (types.boolean, ir.IntType(1))}
+
+
+def _call_kernel(context, builder, path: str, symbol: str, pointers: list, ret=None):
+    """Call kernel `symbol` (IR in `path`) with these double pointers; its result (ret: an
+    LLVM return type, None for void)."""
+    fnty = ir.FunctionType(ret or ir.VoidType(), [ir.DoubleType().as_pointer()] * len(pointers))
+    result = builder.call(cgutils.get_or_insert_function(builder.module, fnty, symbol), pointers)
     _add_kernel(context, path, symbol)
+    return result
 
 
 def declare(module_file, name: str, symbol: str, own_table: bool = False):
@@ -121,7 +127,9 @@ def declare(module_file, name: str, symbol: str, own_table: bool = False):
     argument order (a tuple: one intrinsic for any number of arrays). own_table: the
     kernel takes the table ``trig`` (sines and cosines of the joint angles); the
     intrinsic then takes the other arrays, and its call first fills a table on the stack
-    with the kernel joint_trig (from q), then passes it: no allocation.
+    with the kernel joint_trig (from q), then passes it: no allocation. A kernel whose
+    metadata says "returns" (RETURNS: "bool" for tree_solve) gives that value; others
+    return nothing.
     """
     folder = Path(module_file).resolve().parent
     spec = _kernel_spec(folder, name)
@@ -130,6 +138,11 @@ def declare(module_file, name: str, symbol: str, own_table: bool = False):
                            f"'{name}' (edited or stale generated files): run "
                            "`python -m mbs.generate`")
     kernel_args = spec["args"]
+    if spec.get("returns", "void") not in ("void", *RETURNS):
+        raise RuntimeError(f"{folder / 'metadata.json'}: kernel '{name}' returns "
+                           f"{spec['returns']!r}, not one of {', '.join(RETURNS)}: run "
+                           "`python -m mbs.generate`")
+    result_type, result_ir = RETURNS.get(spec.get("returns"), (types.void, None))
     args, shapes = spec["args"], [tuple(s) for s in spec["shapes"]]
     label = f"{name} of '{spec['model']}'"
     ll_path = str(folder / f"{name}.ll")
@@ -152,7 +165,7 @@ def declare(module_file, name: str, symbol: str, own_table: bool = False):
                     and ty.ndim == len(shape) and ty.layout == "C"):
                 raise TypingError(f"{label}: argument {arg} must be a C-contiguous float64 "
                                   f"array of {len(shape)} dimension(s), got {ty}")
-        return types.void(arrays), codegen
+        return result_type(arrays), codegen
 
     def codegen(context, builder, sig, call_args):
         (arrays,) = sig.args
@@ -173,8 +186,8 @@ def declare(module_file, name: str, symbol: str, own_table: bool = False):
             _call_kernel(context, builder, table_ll, table["symbol"],
                          [by_name[a] for a in table["args"]])
             pointers = [by_name[a] for a in kernel_args]
-        _call_kernel(context, builder, ll_path, symbol, pointers)
-        return context.get_dummy_value()
+        result = _call_kernel(context, builder, ll_path, symbol, pointers, result_ir)
+        return context.get_dummy_value() if result_ir is None else result
 
     typer.__name__ = f"kernel_{name}" + ("_own_table" if own_table else "")
     return intrinsic(typer)

@@ -11,7 +11,7 @@ only between steps (:func:`_post_step`), never inside RK4 stages.
 
 **Where the model and the hooks come from.** The loop calls the model's functions
 (``joint_trig``, ``mass_matrix_trig``, ``nonlinear_terms_trig``,
-``point_kinematics_trig``, ``link_kinematics``, ``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
+``point_kinematics_trig``, ``tree_solve``, ``link_kinematics``, ``constraints``) and the hooks (``hook_joint_forces`` ... ``hook_stop``, the roles of
 :mod:`mbs.hooks`) as module globals. :func:`mbs.dirdyn.loop_module` executes this file
 once per model and hook set as module ``mbs_loop_<key>``, binds those globals, and gives
 its compiled functions a numba cache entry keyed on that copy (see :mod:`mbs.cache`):
@@ -97,7 +97,7 @@ NR_MAX_ITER = 20
 # The model's functions and the hooks, rebound in each specialised copy of this module
 # (mbs.dirdyn.loop_module). The model's are None here: this plain module has no model.
 joint_trig = mass_matrix_trig = nonlinear_terms_trig = point_kinematics_trig = None
-link_kinematics = constraints = None
+tree_solve = link_kinematics = constraints = None
 hook_joint_forces = no_joint_forces
 hook_ext_forces = no_ext_forces
 hook_link_forces = no_link_forces
@@ -109,20 +109,21 @@ hook_record = no_record
 hook_stop = never_stop
 #: the globals a specialised copy binds: model function names, then hook_<role>
 #: (the _trig variants read the table w.trig of sin q and cos q that joint_trig writes once
-#: per evaluation, instead of each computing them: the same values)
+#: per evaluation, instead of each computing them: the same values; tree_solve is the
+#: model's LTL factorisation and solve as straight-line code, mbs.symbolic.tree_solve)
 MODEL_FUNCTIONS = ("joint_trig", "mass_matrix_trig", "nonlinear_terms_trig",
-                   "point_kinematics_trig", "link_kinematics", "constraints")
+                   "point_kinematics_trig", "tree_solve", "link_kinematics", "constraints")
 #: The larger functions that call no hook are called, not inlined, by the loop of each
 #: hook set, which then compiles only what calls hooks. GENERIC_PIECES call no model
 #: function either: compiled once (in this module itself) for every model.
 #: MODEL_PIECES call the model's functions: compiled once per model (its copy of this
 #: module, mbs.dirdyn.model_loop). A call passes its arguments one machine word at a
 #: time, and the workspace w is some 400 of them (49 arrays): the pieces called in every
-#: evaluation take the few arrays they use (_apply_point_forces, _solve_tree), the
+#: evaluation take the few arrays they use (_apply_point_forces), the
 #: smallest are inlined (inline="always"), and those with nothing to do for a model
 #: (driven joints, loop closure) are not called at all.
 GENERIC_PIECES = ("_set_driven", "_apply_point_forces", "_apply_link_forces", "_stage_input",
-                  "_combine", "_nonfinite_index", "_solve_accelerations", "_solve_tree")
+                  "_combine", "_nonfinite_index", "_solve_accelerations")
 MODEL_PIECES = ("_close_loops",)
 
 
@@ -496,22 +497,22 @@ def _solve_accelerations(w):
     return True
 
 
-@njit(cache=True, _nrt=False)
-def _solve_tree(M, c, Qq, parent, qdd):
-    """qdd = M^-1 (Qq - c) by the tree LTL factorisation (mbs.linalg), when every
-    coordinate is independent (no loops, nothing locked or driven): the same operations
-    in the same order as :func:`_solve_accelerations` then does, without its copy of M
-    (M's lower triangle becomes the factor: the factorisation and the solve read nothing
-    else, and the evaluation needs M no more). False if M is not positive definite
-    (qdd then 0, as _solve_accelerations leaves it)."""
-    n = M.shape[0]
-    for i in range(n):
+@njit(cache=True, inline="always", _nrt=False)
+def _solve_tree(M, c, Qq, qdd):
+    """qdd = M^-1 (Qq - c) by the model's tree_solve (the tree LTL factorisation and
+    solve of mbs.linalg written out for its parent array, mbs.symbolic.tree_solve), when
+    every coordinate is independent (no loops, nothing locked or driven): the same
+    operations in the same order as :func:`_solve_accelerations` then does with
+    ltl_factor and ltl_solve, without its copy of M (M's lower triangle becomes the
+    factor: the factorisation and the solve read nothing else, and the evaluation needs
+    M no more). False if M is not positive definite (qdd then 0, as
+    _solve_accelerations leaves it)."""
+    for i in range(qdd.shape[0]):
         qdd[i] = Qq[i] - c[i]
-    if not ltl_factor(M, parent, n):
-        for i in range(n):
+    if not tree_solve(M, qdd):
+        for i in range(qdd.shape[0]):
             qdd[i] = 0.0
         return False
-    ltl_solve(M, parent, n, qdd)
     return True
 
 
@@ -523,7 +524,7 @@ def _accelerations(w):
     mass_matrix_trig(w.q, w.trig, w.params, w.M)
     nonlinear_terms_trig(w.q, w.trig, w.qd, w.frc, w.trq, w.params, w.c)
     if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
-        return _solve_tree(w.M, w.c, w.Qq, w.parent_u, w.qdd)
+        return _solve_tree(w.M, w.c, w.Qq, w.qdd)
     return _solve_accelerations(w)
 
 

@@ -11,6 +11,7 @@ from .mass_matrix import mass_matrix, mass_matrix_trig  # noqa: F401
 from .nonlinear_terms import nonlinear_terms, nonlinear_terms_trig  # noqa: F401
 from .point_kinematics import point_kinematics, point_kinematics_trig  # noqa: F401
 from .sensors import sensors  # noqa: F401
+from .tree_solve import tree_solve  # noqa: F401
 
 DESCRIPTION_HASH = 'fea3fe17e9cdbd7190f197b9bc24e7915017a0a2a928b3464127a8b156250a22'
-FUNCTIONS = ('constraints', 'inverse_dynamics', 'joint_trig', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors')
+FUNCTIONS = ('constraints', 'inverse_dynamics', 'joint_trig', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors', 'tree_solve')

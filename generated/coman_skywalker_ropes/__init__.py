@@ -10,6 +10,7 @@ from .mass_matrix import mass_matrix, mass_matrix_trig  # noqa: F401
 from .nonlinear_terms import nonlinear_terms, nonlinear_terms_trig  # noqa: F401
 from .point_kinematics import point_kinematics, point_kinematics_trig  # noqa: F401
 from .sensors import sensors  # noqa: F401
+from .tree_solve import tree_solve  # noqa: F401
 
 DESCRIPTION_HASH = 'ffd304d015032b584ccd268b1e340483f94b269cc9a162a23e625edd759f0ded'
-FUNCTIONS = ('inverse_dynamics', 'joint_trig', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors')
+FUNCTIONS = ('inverse_dynamics', 'joint_trig', 'link_kinematics', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors', 'tree_solve')

@@ -9,6 +9,7 @@ from .mass_matrix import mass_matrix, mass_matrix_trig  # noqa: F401
 from .nonlinear_terms import nonlinear_terms, nonlinear_terms_trig  # noqa: F401
 from .point_kinematics import point_kinematics, point_kinematics_trig  # noqa: F401
 from .sensors import sensors  # noqa: F401
+from .tree_solve import tree_solve  # noqa: F401
 
 DESCRIPTION_HASH = '5c2808b67f5b77bfebc86ef93f4e32efef343b8121dae0e41d9b042390092773'
-FUNCTIONS = ('inverse_dynamics', 'joint_trig', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors')
+FUNCTIONS = ('inverse_dynamics', 'joint_trig', 'mass_matrix', 'nonlinear_terms', 'point_kinematics', 'sensors', 'tree_solve')

@@ -27,6 +27,7 @@ from .llvm_writer import WRITER_VERSION, kernel_ir
 from .rnea import rnea
 from .sensors import point_kinematics
 from .tree import Tree, identifier
+from . import tree_solve as _tree_solve
 
 FORMAT_VERSION = 1
 XYZ = "xyz"
@@ -195,6 +196,15 @@ def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
     return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
 
 
+def tree_solve_kernel(model: Model, parent) -> tuple[str, str]:
+    """(symbol, IR text) of the model's tree_solve kernel (mbs.symbolic.tree_solve), its
+    symbol named like llvm_kernel's."""
+    text = _tree_solve.kernel_ir(parent, _PLACEHOLDER)
+    digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+    symbol = f"mbs_{identifier(model.name)}_{_tree_solve.NAME}_{digest}"
+    return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
+
+
 def metadata(model: Model, tree: Tree, ops: dict, kernels: dict) -> dict:
     coords = [model.joint(n.name) for n in tree.nodes]
     pindex = {n: i for i, n in enumerate(tree.params.names)}
@@ -284,8 +294,9 @@ def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
     for name, k in kernels.items():
         args = ", ".join(k["args"])
         if not _takes_table(k):
+            ret = "return " if k.get("returns") else ""
             text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
-                     f"    _{name}(({args},))\n")
+                     f"    {ret}_{name}(({args},))\n")
             continue
         public = ", ".join(a for a in k["args"] if a != TRIG)
         text += (f"\n\n@njit(cache=True)\ndef {name}_{TRIG}({args}):\n"
@@ -345,6 +356,18 @@ def _generate(model: Model, out_dir, verbose) -> dict:
                          "shapes": [list(fn.shapes[a]) for a in fn.args]}
         docs[name] = fn.doc
         timings[name] = time.perf_counter() - t
+    # the tree solve: straight-line code from the parent array, no symbolic algebra
+    t = time.perf_counter()
+    parent, name = tree.parent_coords(), _tree_solve.NAME
+    header = HEADER.format(title=f"{name} of '{model.name}'", fmt=FORMAT_VERSION,
+                           name=model.name, hash=model.description_hash())
+    files[f"{name}.py"] = header + "\n" + _tree_solve.python_source(parent)
+    symbol, files[f"{name}.ll"] = tree_solve_kernel(model, parent)
+    kernels[name] = {"symbol": symbol, "args": list(_tree_solve.ARGS),
+                     "shapes": [[tree.nq, tree.nq], [tree.nq]], "returns": "bool"}
+    ops[name] = _tree_solve.operation_counts(_tree_solve.program(parent))
+    docs[name] = _tree_solve.DOC
+    timings[name] = time.perf_counter() - t
     names = sorted(ops)
     init = HEADER.format(title=f"Generated equations of '{model.name}'", fmt=FORMAT_VERSION,
                          name=model.name, hash=model.description_hash()).split("from math")[0]

@@ -15,16 +15,38 @@ from strategies import random_trees
 pytestmark = pytest.mark.skipif(not available(), reason="numba/llvmlite not the pinned series")
 
 
+def tree_spd(parent, rng):
+    """A random symmetric positive definite matrix with the tree sparsity of `parent`:
+    L^T L for a random L whose row i holds i and its ancestors (diagonal in [0.5, 2]),
+    which has no fill-in (Featherstone 2005); the other entries random too, as the
+    factorisation must not read them (non-tree entries of the lower triangle, the upper
+    triangle), and the matrix is returned with them."""
+    n = len(parent)
+    L = np.zeros((n, n))
+    for i in range(n):
+        L[i, i] = rng.uniform(0.5, 2.0)
+        j = parent[i]
+        while j >= 0:
+            L[i, j] = rng.normal()
+            j = parent[j]
+    M = L.T @ L
+    tree = M != 0.0
+    return np.where(tree, M, rng.normal(size=(n, n)))
+
+
 def _arguments(eq, name, rng, table=True):
     """Random arrays for every argument of generated function `name` (outputs prefilled
     with random values too: every output element the Python code writes must match).
-    table=False: without the table trig (the functions' public form computes it)."""
+    table=False: without the table trig (the functions' public form computes it).
+    tree_solve: a positive definite M with the model's tree sparsity (tree_spd)."""
     spec = eq.meta["kernels"][name]
     arrays = []
     for arg, shape in zip(spec["args"], spec["shapes"]):
         if arg == "trig" and not table:
             continue
-        if arg == "params":  # the description's values, perturbed, signs kept
+        if name == "tree_solve" and arg == "M":
+            arrays.append(tree_spd(eq.parent, rng))
+        elif arg == "params":  # the description's values, perturbed, signs kept
             arrays.append(eq.params * rng.uniform(0.5, 1.5, eq.params.shape))
         elif arg == "q":
             arrays.append(rng.uniform(-np.pi, np.pi, shape))
@@ -52,12 +74,15 @@ def assert_bit_identical(kernels, plain, seeds=3):
             rng = np.random.default_rng(seed)
             a = _arguments(plain, base, rng, table)
             b = [x.copy() for x in a]
-            getattr(kernels.compiled, name)(*b)
+            got = getattr(kernels.compiled, name)(*b)
             try:
-                getattr(plain.compiled, name)(*a)
+                want = getattr(plain.compiled, name)(*a)
             except ZeroDivisionError:  # a zero-length link: the kernel gives IEEE inf/nan
                 assert not all(np.isfinite(y).all() for y in b), f"{plain.name}.{name}"
                 continue
+            assert got == want, f"{plain.name}.{name}: returned {got}, Python {want}"
+            if name == "tree_solve":
+                assert got is True or plain.nq == 0, f"{plain.name}: M not positive definite"
             for arg, x, y in zip(args, a, b):
                 assert np.array_equal(x.view(np.uint64), y.view(np.uint64)), \
                     f"{plain.name}.{name}: {arg} differs (seed {seed}), max |diff| {np.nanmax(abs(x - y))}"
@@ -126,3 +151,73 @@ def test_trig_table(jit):
     m.point_kinematics(q, qd, eq.params, *k1)
     m.point_kinematics_trig(q, trig, qd, eq.params, *k2)
     assert all(np.array_equal(x, y) for x, y in zip(k1, k2))
+
+
+def _reference_solve(M, parent, x):
+    """mbs.linalg's loops over the parent array: ltl_factor, then ltl_solve."""
+    from mbs.linalg import ltl_factor, ltl_solve
+    n = M.shape[0]
+    if not ltl_factor(M, parent, n):
+        return False
+    ltl_solve(M, parent, n, x)
+    return True
+
+
+@pytest.mark.parametrize("name", ["coman", "coman_groundwalker", "coman_skywalker"])
+@pytest.mark.parametrize("jit", [True, False])
+def test_tree_solve_is_the_ltl_loops(name, jit):
+    """The generated tree_solve (LLVM kernel, or the Python source with jit=False) gives
+    the bits of mbs.linalg.ltl_factor + ltl_solve on the model's parent array: for its
+    mass matrix at random states and for random tree-sparse SPD matrices (factor in M,
+    solution in x), solves M x = b (numpy's dense solve, to rounding); when a pivot is
+    not positive it returns False with x unchanged, M unchanged by the kernel and as the
+    loops leave it by the Python source; a NaN in M passes the pivot tests, as in the
+    loops."""
+    eq = mbs.load(name, jit=jit)
+    ref = mbs.load(name)
+    n, parent = eq.nq, eq.parent
+    rng = np.random.default_rng(11)
+    cases = []
+    for k in range(4):
+        cases.append(("M(q)", ref.mass_matrix(rng.uniform(-1.5, 1.5, n))))
+        cases.append(("tree SPD", tree_spd(parent, rng)))
+    for k in (n - 1, n // 2, 0):  # row k negated: pivot k fails (the pivots before it,
+        # of k's descendants, do not read row k)
+        M = ref.mass_matrix(rng.uniform(-1.5, 1.5, n))
+        M[k, :k + 1] *= -1.0
+        M[k, k] = -abs(M[k, k])
+        cases.append((f"negative pivot {k}", M))
+    M = ref.mass_matrix(rng.uniform(-1.5, 1.5, n))
+    M[n // 2, 0] = np.nan
+    cases.append(("NaN", M))
+    for label, M in cases:
+        b = rng.normal(size=n)
+        M1, x1, M2, x2 = M.copy(), b.copy(), M.copy(), b.copy()
+        want = _reference_solve(M1, parent, x1)
+        got = eq.compiled.tree_solve(M2, x2)
+        assert got == want, f"{name} {label}: returned {got}, the loops {want}"
+        assert np.array_equal(x1, x2, equal_nan=True), f"{name} {label}: x differs"
+        if label.startswith("negative"):
+            assert not got and np.array_equal(x2, b), f"{name} {label}"
+            assert np.array_equal(M2, M if jit else M1), f"{name} {label}: M"
+            continue
+        assert got, f"{name} {label}"
+        assert np.array_equal(M1, M2, equal_nan=True), f"{name} {label}: factor differs"
+        if label == "NaN":
+            assert np.isnan(x2).all()
+        else:
+            np.testing.assert_allclose(x2, np.linalg.solve(_sym(M, parent), b), rtol=1e-9,
+                                       atol=1e-9 * np.abs(x2).max())
+
+
+def _sym(M, parent):
+    """The symmetric matrix tree_solve factorises: M's tree entries (i and its ancestors
+    in row i, mirrored); the others zero."""
+    n = len(parent)
+    S = np.zeros((n, n))
+    for i in range(n):
+        j = i
+        while j >= 0:
+            S[i, j] = S[j, i] = M[i, j]
+            j = parent[j]
+    return S

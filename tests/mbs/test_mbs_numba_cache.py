@@ -104,7 +104,8 @@ def test_loop_key_follows_the_hooks_and_their_sources(tmp_path, monkeypatch):
     from mbs import hooks as defaults
     model = types.SimpleNamespace(joint_trig=defaults.no_record, mass_matrix_trig=defaults.no_record,
                                   nonlinear_terms_trig=defaults.no_record,
-                                  point_kinematics_trig=defaults.no_record)
+                                  point_kinematics_trig=defaults.no_record,
+                                  tree_solve=defaults.no_record)
     eq = types.SimpleNamespace(name="m", compiled=model)
     base = dirdyn.loop_key(eq, Hooks())
     with_hook = dirdyn.loop_key(eq, Hooks(joint_forces=h.hook))
@@ -126,7 +127,8 @@ def test_loop_is_a_real_module():
         pass
     eq = types.SimpleNamespace(name="m", compiled=types.SimpleNamespace(
         joint_trig=loop.no_record, mass_matrix_trig=loop.no_record,
-        nonlinear_terms_trig=loop.no_record, point_kinematics_trig=loop.no_record))
+        nonlinear_terms_trig=loop.no_record, point_kinematics_trig=loop.no_record,
+        tree_solve=loop.no_record))
     with pytest.raises(dirdyn.ModelError, match="hook joint_forces must be a module-level"):
         dirdyn.loop_key(eq, Hooks(joint_forces=local_hook))
 

@@ -1,0 +1,199 @@
+"""The tree LTL factorisation and solve of one model, written out as straight-line code.
+
+:func:`mbs.linalg.ltl_factor` and :func:`mbs.linalg.ltl_solve` (Featherstone, "Efficient
+factorization of the joint-space inertia matrix for branched kinematic trees", IJRR
+2005, algorithms LTL and the two back-substitutions of section 5) walk the parent array
+with data-dependent loops. The parent array of a generated model is fixed, so the same
+operations can be listed once at generation: :func:`program` runs those loops over the
+parent array and records each floating-point operation in the order the loops perform
+it. The listing is written as Python source (the ``jit=False`` path and the reference,
+:func:`python_source`) and as one LLVM kernel (:func:`kernel_ir`). Every array element
+goes through the same operations with the same operands in the same order (the same
+``sqrt``, divisions kept as divisions), so the results are bit-identical to the loops';
+only their loop and branch overhead is gone.
+
+The generated function is ``tree_solve(M, x)``: M (nq, nq) holds the mass matrix (only
+its lower triangle's tree entries are read) and becomes its factor L in place, M = L^T L;
+x holds the right-hand side b and becomes the solution of M x = b. It returns False, as
+ltl_factor does, at the first pivot that is not positive (NaN passes the test, as there),
+with x unchanged and M not to be used (the LLVM kernel leaves it unchanged, the Python
+source as far as the factorisation got, as the loops do).
+"""
+from __future__ import annotations
+
+NAME = "tree_solve"
+ARGS = ["M", "x"]
+DOC = ("Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its factor L in place\n"
+       "    (M = L^T L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x. Returns\n"
+       "    False at the first pivot that is not positive (x unchanged, M not to be used),\n"
+       "    else True. The operations of mbs.linalg.ltl_factor and ltl_solve for this model's\n"
+       "    parent array, in their order: the same bits.")
+#: operations per function of the Python source (numba's compile time grows faster than
+#: linearly with a function's length, see mbs.symbolic.codegen)
+CHUNK_OPS = 250
+WRITER_VERSION = 1
+
+
+def _ancestors(parent, k):
+    out = []
+    i = parent[k]
+    while i >= 0:
+        out.append(i)
+        i = parent[i]
+    return out
+
+
+def program(parent) -> list:
+    """The operations of ltl_factor followed by ltl_solve on this parent array, in order.
+
+    Each is a tuple whose operands are elements ``("M", i, j)`` or ``("x", i)``:
+    ``("check", a)`` (return False if a <= 0), ``("sqrt", d, a)`` (d = sqrt(a)),
+    ``("div", d, a, b)`` (d = a / b), ``("fms", d, a, b, c)`` (d = a - b * c).
+    """
+    parent = [int(p) for p in parent]
+    n = len(parent)
+    for k, p in enumerate(parent):
+        if not -1 <= p < k:
+            raise ValueError(f"parent[{k}] = {p}: a parent coordinate must come before its child")
+    ops = []
+    for k in range(n - 1, -1, -1):  # ltl_factor
+        kk = ("M", k, k)
+        ops.append(("check", kk))
+        ops.append(("sqrt", kk, kk))
+        anc = _ancestors(parent, k)
+        for i in anc:
+            ops.append(("div", ("M", k, i), ("M", k, i), kk))
+        for i in anc:
+            for j in [i] + _ancestors(parent, i):
+                ops.append(("fms", ("M", i, j), ("M", i, j), ("M", k, i), ("M", k, j)))
+    for i in range(n - 1, -1, -1):  # ltl_solve: L^T y = b, leaves first
+        ops.append(("div", ("x", i), ("x", i), ("M", i, i)))
+        for j in _ancestors(parent, i):
+            ops.append(("fms", ("x", j), ("x", j), ("M", i, j), ("x", i)))
+    for i in range(n):  # L x = y, root first
+        for j in _ancestors(parent, i):
+            ops.append(("fms", ("x", i), ("x", i), ("M", i, j), ("x", j)))
+        ops.append(("div", ("x", i), ("x", i), ("M", i, i)))
+    return ops
+
+
+def operation_counts(ops) -> dict:
+    """Multiplications, additions (subtractions), divisions and calls (sqrt) of a program."""
+    counts = {"mul": 0, "add": 0, "div": 0, "call": 0}
+    for op in ops:
+        if op[0] == "fms":
+            counts["mul"] += 1
+            counts["add"] += 1
+        elif op[0] == "div":
+            counts["div"] += 1
+        elif op[0] == "sqrt":
+            counts["call"] += 1
+    return counts
+
+
+def _py(e) -> str:
+    return f"{e[0]}[{', '.join(str(i) for i in e[1:])}]"
+
+
+def _py_line(op) -> list:
+    kind = op[0]
+    if kind == "check":
+        return [f"if {_py(op[1])} <= 0.0:", "    return False"]
+    if kind == "sqrt":
+        return [f"{_py(op[1])} = sqrt({_py(op[2])})"]
+    if kind == "div":
+        return [f"{_py(op[1])} = {_py(op[2])} / {_py(op[3])}"]
+    return [f"{_py(op[1])} = {_py(op[2])} - {_py(op[3])} * {_py(op[4])}"]
+
+
+def python_source(parent) -> str:
+    """Source text of tree_solve (and its chunk functions) for this parent array."""
+    ops = program(parent)
+    counts = operation_counts(ops)
+    chunks = [ops[i:i + CHUNK_OPS] for i in range(0, len(ops), CHUNK_OPS)] or [[]]
+    args = ", ".join(ARGS)
+    lines = []
+    for k, chunk in enumerate(chunks):
+        lines += ["@njit(cache=True)", f"def _{NAME}_{k + 1}({args}):"]
+        lines += ["    " + line for op in chunk for line in _py_line(op)]
+        lines += ["    return True", "", ""]
+    lines += ["@njit(cache=True)", f"def {NAME}({args}):", f'    """{DOC}', "",
+              f"    Operations: {counts['mul']} multiplications, {counts['add']} additions, "
+              f"{counts['div']} divisions, {counts['call']} square roots.", '    """']
+    for k in range(len(chunks)):
+        lines += [f"    if not _{NAME}_{k + 1}({args}):", "        return False"]
+    lines.append("    return True")
+    return "\n".join(lines) + "\n"
+
+
+def kernel_ir(parent, symbol: str) -> str:
+    """LLVM IR text of the kernel ``i1 @symbol(double* M, double* x)`` (no target triple:
+    set when loaded, mbs.kernels): the program's operations on SSA values, each element
+    loaded once, where first used, and each result stored once, at the end (storing
+    every intermediate value took 10 to 20 % longer); a pivot test branches to
+    ``ret i1 0``, so a failed factorisation leaves M and x unchanged (the Python source
+    and the loops leave M partly factorised: M is not to be used then, x is unchanged
+    in all three). As in mbs.symbolic.llvm_writer, no fast-math flags:
+    fsub, fmul and fdiv round as numba's code does, and ``llvm.sqrt`` is correctly rounded
+    like the C library's ``sqrt``."""
+    n = len(parent)
+    ops = program(parent)
+    shapes = {"M": (n, n), "x": (n,)}
+    body = []
+    pointers, values, versions = {}, {}, {}
+    count = [0]
+
+    def label(e):
+        return "_".join([e[0]] + [str(i) for i in e[1:]])
+
+    def flat(e):
+        if e[0] == "M":
+            return e[1] * shapes["M"][1] + e[2]
+        return e[1]
+
+    def pointer(e):
+        if e not in pointers:
+            pointers[e] = f'%"p{label(e)}"'
+            body.append(f"  {pointers[e]} = getelementptr inbounds double, double* %\"{e[0]}\", "
+                        f"i64 {flat(e)}")
+        return pointers[e]
+
+    def value(e):
+        if e not in values:
+            values[e] = f'%"{label(e)}"'
+            body.append(f"  {values[e]} = load double, double* {pointer(e)}")
+        return values[e]
+
+    def assign(e, text):
+        versions[e] = versions.get(e, 0) + 1
+        reg = f'%"{label(e)}.{versions[e]}"'
+        body.append(f"  {reg} = {text}")
+        values[e] = reg
+
+    for op in ops:
+        kind = op[0]
+        if kind == "check":
+            count[0] += 1
+            test = f'%"bad{count[0]}"'
+            body.append(f"  {test} = fcmp ole double {value(op[1])}, 0.0")
+            body.append(f'  br i1 {test}, label %"fail", label %"pivot{count[0]}"')
+            body.append(f'pivot{count[0]}:')
+        elif kind == "sqrt":
+            assign(op[1], f'call double @"llvm.sqrt.f64"(double {value(op[2])})')
+        elif kind == "div":
+            assign(op[1], f"fdiv double {value(op[2])}, {value(op[3])}")
+        else:
+            a, b, c = value(op[2]), value(op[3]), value(op[4])
+            prod = f'%"t{len(body)}"'
+            body.append(f"  {prod} = fmul double {b}, {c}")
+            assign(op[1], f"fsub double {a}, {prod}")
+    # every result stored once, after the last pivot test: an early return stores nothing
+    body += [f"  store double {values[e]}, double* {pointer(e)}" for e in versions]
+    args = ", ".join(f'double* noalias %"{a}"' for a in ARGS)
+    out = [f'; ModuleID = "{symbol}"', 'target triple = "unknown-unknown-unknown"',
+           'target datalayout = ""', "",
+           f'define i1 @"{symbol}"({args}) noinline nounwind', "{", "entry:"]
+    out += body
+    out += ["  ret i1 1", "fail:", "  ret i1 0", "}", "",
+            'declare double @"llvm.sqrt.f64"(double %".1")']
+    return "\n".join(out) + "\n"
