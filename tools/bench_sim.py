@@ -49,7 +49,6 @@ import mbs  # noqa: E402
 from mbs.data import MbsData  # noqa: E402
 from mbs.dirdyn import simulate  # noqa: E402
 from mbs.hooks import Hooks  # noqa: E402
-from mbs.linalg import ltl_factor, ltl_solve  # noqa: E402
 
 
 @njit(cache=True)
@@ -78,8 +77,7 @@ def joint_pd(t, q, qd, ux, user, Qq):
 
 
 @njit(cache=True)
-def _dynamics_loop(tr, mm, nl, pk, n, q, trig, qd, params, M, c, frc, trq, P, R, V, OM,
-                   parent, x):
+def _dynamics_loop(tr, mm, nl, pk, ts, n, q, trig, qd, params, M, c, frc, trq, P, R, V, OM, x):
     for _ in range(n):
         tr(q, trig)  # the table of sin q, cos q, once, as mbs.loop._evaluate
         pk(q, trig, qd, params, P, R, V, OM)
@@ -87,18 +85,18 @@ def _dynamics_loop(tr, mm, nl, pk, n, q, trig, qd, params, M, c, frc, trq, P, R,
         nl(q, trig, qd, frc, trq, params, c)
         for i in range(q.shape[0]):
             x[i] = -c[i]
-        ltl_factor(M, parent, q.shape[0])
-        ltl_solve(M, parent, q.shape[0], x)
+        ts(M, x)  # the model's tree_solve (LTL factor + solve), as mbs.loop._solve_tree
 
 
 def dynamics_cost(eq, repeat=20000):
     """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop."""
     m = eq.compiled
     q, qd = eq.q0.copy(), np.zeros(eq.nq)
-    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig, m.point_kinematics_trig)
+    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig, m.point_kinematics_trig,
+            m.tree_solve)
     arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
               np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
-              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), eq.parent, np.zeros(eq.nq))
+              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq))
     _dynamics_loop(*args, 10, *arrays)
     best = np.inf
     for _ in range(5):

@@ -10,8 +10,8 @@ a record every save_every steps):
 
 * generated kernels: the sin/cos table (joint_trig), point kinematics, M (mass_matrix),
   c (nonlinear_terms) (their _trig variants, as the loop calls them), and the
-  solve for the accelerations (mbs.loop._solve_tree or _solve_accelerations: LTL
-  factor + solve);
+  solve for the accelerations (mbs.loop._solve_tree: the model's tree_solve, the LTL
+  factorisation and solve written out; or _solve_accelerations);
 * loop bookkeeping: state load/store, clears, force transfer to the bodies, NaN checks,
   RK4 stage inputs and combination;
 * plant hooks (coman_model.plant, sea, ground): contact law, SEA/ideal torques and
@@ -180,8 +180,7 @@ def profile(args):
     add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms_trig, w.q, w.trig, w.qd, w.frc,
                                                  w.trq, w.params, w.c), ev)
     if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:  # M factorised in place: restored each call
-        solve = timed_restoring(lp["_solve_tree"], w.M.reshape(-1), w.M, w.c, w.Qq, w.parent_u,
-                                w.qdd)
+        solve = timed_restoring(lp["_solve_tree"], w.M.reshape(-1), w.M, w.c, w.Qq, w.qdd)
     else:
         solve = timed(lp["_solve_accelerations"], w)
     add("kernels", "solve for qdd (LTL factor + solve)", solve, ev)
