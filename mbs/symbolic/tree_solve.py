@@ -2,7 +2,7 @@
 
 :func:`mbs.linalg.ltl_factor` and :func:`mbs.linalg.ltl_solve` (Featherstone, "Efficient
 factorization of the joint-space inertia matrix for branched kinematic trees", IJRR
-2005, algorithms LTL and the two back-substitutions of section 5) walk the parent array
+2005: the LTL factorisation and the back-substitutions with L^T and L) walk the parent array
 with data-dependent loops. The parent array of a generated model is fixed, so the same
 operations can be listed once at generation: :func:`program` runs those loops over the
 parent array and records each floating-point operation in the order the loops perform
@@ -17,7 +17,7 @@ its lower triangle's tree entries are read) and becomes its factor L in place, M
 x holds the right-hand side b and becomes the solution of M x = b. It returns False, as
 ltl_factor does, at the first pivot that is not positive (NaN passes the test, as there),
 with x unchanged and M not to be used (the LLVM kernel leaves it unchanged, the Python
-source as far as the factorisation got, as the loops do).
+source and the loops partly factorised).
 """
 from __future__ import annotations
 
@@ -29,9 +29,10 @@ DOC = ("Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its fact
        "    else True. The operations of mbs.linalg.ltl_factor and ltl_solve for this model's\n"
        "    parent array, in their order: the same bits.")
 #: operations per function of the Python source (numba's compile time grows faster than
-#: linearly with a function's length, see mbs.symbolic.codegen)
+#: linearly with a function's length, see mbs.symbolic.codegen). Written on local
+#: variables, the CoMan's 1,863 operations compile in about 40 s with numba (the
+#: MBS_BACKEND=numba path; 120 s written on array elements), the LLVM kernel in 1 s.
 CHUNK_OPS = 250
-WRITER_VERSION = 1
 
 
 def _ancestors(parent, k):
@@ -91,19 +92,43 @@ def operation_counts(ops) -> dict:
     return counts
 
 
-def _py(e) -> str:
+def _local(e) -> str:
+    return "_".join([e[0]] + [str(i) for i in e[1:]])
+
+
+def _element(e) -> str:
     return f"{e[0]}[{', '.join(str(i) for i in e[1:])}]"
 
 
-def _py_line(op) -> list:
-    kind = op[0]
-    if kind == "check":
-        return [f"if {_py(op[1])} <= 0.0:", "    return False"]
-    if kind == "sqrt":
-        return [f"{_py(op[1])} = sqrt({_py(op[2])})"]
-    if kind == "div":
-        return [f"{_py(op[1])} = {_py(op[2])} / {_py(op[3])}"]
-    return [f"{_py(op[1])} = {_py(op[2])} - {_py(op[3])} * {_py(op[4])}"]
+def _chunk_lines(chunk) -> list:
+    """The statements of one chunk function: its operations on local variables, each
+    element read where first used and written back once at the end (numba compiles
+    scalar statements much faster than array-element ones); a failed pivot test
+    returns before any write-back."""
+    lines, loaded, changed = [], set(), {}
+
+    def read(e):
+        if e not in loaded:
+            loaded.add(e)
+            lines.append(f"{_local(e)} = {_element(e)}")
+        return _local(e)
+
+    for op in chunk:
+        kind = op[0]
+        if kind == "check":
+            lines += [f"if {read(op[1])} <= 0.0:", "    return False"]
+            continue
+        if kind == "sqrt":
+            text = f"sqrt({read(op[2])})"
+        elif kind == "div":
+            text = f"{read(op[2])} / {read(op[3])}"
+        else:
+            text = f"{read(op[2])} - {read(op[3])} * {read(op[4])}"
+        loaded.add(op[1])
+        changed[op[1]] = True
+        lines.append(f"{_local(op[1])} = {text}")
+    lines += [f"{_element(e)} = {_local(e)}" for e in changed]
+    return lines
 
 
 def python_source(parent) -> str:
@@ -115,7 +140,7 @@ def python_source(parent) -> str:
     lines = []
     for k, chunk in enumerate(chunks):
         lines += ["@njit(cache=True)", f"def _{NAME}_{k + 1}({args}):"]
-        lines += ["    " + line for op in chunk for line in _py_line(op)]
+        lines += ["    " + line for line in _chunk_lines(chunk)]
         lines += ["    return True", "", ""]
     lines += ["@njit(cache=True)", f"def {NAME}({args}):", f'    """{DOC}', "",
               f"    Operations: {counts['mul']} multiplications, {counts['add']} additions, "

@@ -170,9 +170,9 @@ def test_tree_solve_is_the_ltl_loops(name, jit):
     the bits of mbs.linalg.ltl_factor + ltl_solve on the model's parent array: for its
     mass matrix at random states and for random tree-sparse SPD matrices (factor in M,
     solution in x), solves M x = b (numpy's dense solve, to rounding); when a pivot is
-    not positive it returns False with x unchanged, M unchanged by the kernel and as the
-    loops leave it by the Python source; a NaN in M passes the pivot tests, as in the
-    loops."""
+    not positive it returns False with x unchanged (and M unchanged by the kernel; the
+    Python source leaves it partly factorised); a NaN in M passes the pivot tests, as in
+    the loops."""
     eq = mbs.load(name, jit=jit)
     ref = mbs.load(name)
     n, parent = eq.nq, eq.parent
@@ -199,7 +199,8 @@ def test_tree_solve_is_the_ltl_loops(name, jit):
         assert np.array_equal(x1, x2, equal_nan=True), f"{name} {label}: x differs"
         if label.startswith("negative"):
             assert not got and np.array_equal(x2, b), f"{name} {label}"
-            assert np.array_equal(M2, M if jit else M1), f"{name} {label}: M"
+            if jit:
+                assert np.array_equal(M2, M), f"{name} {label}: the kernel changed M"
             continue
         assert got, f"{name} {label}"
         assert np.array_equal(M1, M2, equal_nan=True), f"{name} {label}: factor differs"
