@@ -27,6 +27,11 @@ simulates the whole time; best of --repeat runs after a compiling warm-up.
 shipped coman_model/params/walk.json runs at 0.25 ms, 60,000 steps in 15 s).
 
     python tools/bench_sim.py --walk --gait coman_model/params/walk.json
+
+--clock cpu: time the runs and the dynamics loop by the CPU time of this thread
+(time.thread_time) instead of the wall clock: on a shared machine the wall time of a
+short run also counts the time the process waits for a core (compile and first-call
+times stay wall times).
 """
 from __future__ import annotations
 
@@ -88,6 +93,11 @@ def _dynamics_loop(tr, mm, nl, pk, ts, n, q, trig, qd, params, M, c, frc, trq, P
         ts(M, x)  # the model's tree_solve (LTL factor + solve), as mbs.loop._solve_tree
 
 
+#: the clock of the timed runs and of dynamics_cost (--clock)
+CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
+clock = CLOCKS["wall"]
+
+
 def dynamics_cost(eq, repeat=20000):
     """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop."""
     m = eq.compiled
@@ -100,9 +110,9 @@ def dynamics_cost(eq, repeat=20000):
     _dynamics_loop(*args, 10, *arrays)
     best = np.inf
     for _ in range(5):
-        t = time.perf_counter()
+        t = clock()
         _dynamics_loop(*args, repeat, *arrays)
-        best = min(best, (time.perf_counter() - t) / repeat)
+        best = min(best, (clock() - t) / repeat)
     return best
 
 
@@ -123,9 +133,9 @@ def run_case(name, t_end, dt, python_hooks):
     jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
     hooks = Hooks(joint_forces=jf, ext_forces=ef, user=user)
     simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)  # compile / warm up
-    wall = time.perf_counter()
+    wall = clock()
     run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
-    wall = time.perf_counter() - wall
+    wall = clock() - wall
     steps = run.meta["steps"]
     return eq, wall, steps, run
 
@@ -199,11 +209,12 @@ def main_walk(args):
     save_every = max(1, int(round(2e-3 / dt)))
     for _ in range(args.repeat):
         data, hooks, dt, _ = walk_case(args)
+        t = clock()
         run = simulate(data, hooks, t_end=args.t_end, dt=dt, save_every=save_every,
                        progress=False)
-        walls.append(run.meta["wall_time"])
+        walls.append(run.meta["wall_time"] if args.clock == "wall" else clock() - t)
     best = min(walls)
-    row = dict(case="walk", gait=args.gait, t_end=args.t_end, dt=dt, first_simulate_s=first,
+    row = dict(case="walk", clock=args.clock, gait=args.gait, t_end=args.t_end, dt=dt, first_simulate_s=first,
                walls_s=walls, best_s=best, rtf=args.t_end / best, steps=run.meta["steps"],
                step_us=best / run.meta["steps"] * 1e6, stop_reason=run.meta["stop_reason"])
     print("| walk | simulated [s] | RK4 step [ms] | first simulate() [s] | best wall [s] | "
@@ -233,8 +244,13 @@ def main(argv=None):
     ap.add_argument("--gait", metavar="FILE", help="--walk: a gait file's walk (e.g. "
                     "coman_model/params/walk.json) instead of walking.walk()")
     ap.add_argument("--seed", type=int, default=3, help="--walk --gait: noise seed (default 3)")
+    ap.add_argument("--clock", choices=list(CLOCKS), default="wall",
+                    help="timed runs and dynamics loop: wall clock (default) or this "
+                    "thread's CPU time")
     ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    global clock
+    clock = CLOCKS[args.clock]
     if args.cold_worker:
         return cold_worker(args.cold_worker, args.dt)
     if args.cold:
@@ -248,7 +264,7 @@ def main(argv=None):
         overhead = wall / steps - 4 * per_eval
         _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, python_hooks=True)
         scale = steps / steps_py
-        rows.append(dict(case=case, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
+        rows.append(dict(case=case, clock=args.clock, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
                          wall_numba=wall, rtf_numba=args.t_end / wall, wall_python=wall_py * scale,
                          rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
                          step_us=wall / steps * 1e6, loop_overhead_us=overhead * 1e6,
