@@ -187,22 +187,23 @@ def array_shapes(tree: Tree) -> dict:
 _PLACEHOLDER = "mbs.kernel.symbol"
 
 
-def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
-    """(symbol, IR text) of fn's LLVM kernel; the symbol ends with a digest of the IR, so
-    that two different kernels never share a name in one process."""
-    text = kernel_ir(fn, _PLACEHOLDER)
+def _named(model: Model, name: str, text: str) -> tuple[str, str]:
+    """(symbol, IR text) of a kernel whose IR names itself _PLACEHOLDER: the symbol ends
+    with a digest of the IR, so that two different kernels never share a name in one
+    process."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
-    symbol = f"mbs_{identifier(model.name)}_{fn.name}_{digest}"
+    symbol = f"mbs_{identifier(model.name)}_{name}_{digest}"
     return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
+
+
+def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
+    """(symbol, IR text) of fn's LLVM kernel (see _named)."""
+    return _named(model, fn.name, kernel_ir(fn, _PLACEHOLDER))
 
 
 def tree_solve_kernel(model: Model, parent) -> tuple[str, str]:
-    """(symbol, IR text) of the model's tree_solve kernel (mbs.symbolic.tree_solve), its
-    symbol named like llvm_kernel's."""
-    text = _tree_solve.kernel_ir(parent, _PLACEHOLDER)
-    digest = hashlib.sha256(text.encode()).hexdigest()[:16]
-    symbol = f"mbs_{identifier(model.name)}_{_tree_solve.NAME}_{digest}"
-    return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
+    """(symbol, IR text) of the model's tree_solve kernel (mbs.symbolic.tree_solve)."""
+    return _named(model, _tree_solve.NAME, _tree_solve.kernel_ir(parent, _PLACEHOLDER))
 
 
 def metadata(model: Model, tree: Tree, ops: dict, kernels: dict) -> dict:
