@@ -5,6 +5,12 @@ The joint-space mass matrix of a tree has the branch-induced sparsity pattern: e
 Factorising M = L^T L leaf-first along the parent array has no fill-in (Featherstone,
 "Efficient factorization of the joint-space inertia matrix for branched kinematic
 trees", IJRR 2005), which is much cheaper than a dense Cholesky for a humanoid.
+
+Each generated model also has these two loops written out for its parent array,
+``tree_solve(M, x)`` (:mod:`mbs.symbolic.tree_solve`, what the simulation loop calls for a
+tree of independent coordinates): the same operations in the same order, so a change of
+the order here must be made there too (tests/mbs/test_mbs_llvm.py compares them bit for
+bit). The loops serve the reduced trees of a partition (locked or driven coordinates).
 """
 from __future__ import annotations
 
