@@ -27,6 +27,7 @@ from .llvm_writer import WRITER_VERSION, kernel_ir
 from .rnea import rnea
 from .sensors import point_kinematics
 from .tree import Tree, identifier
+from . import tree_solve as _tree_solve
 
 FORMAT_VERSION = 1
 XYZ = "xyz"
@@ -186,13 +187,23 @@ def array_shapes(tree: Tree) -> dict:
 _PLACEHOLDER = "mbs.kernel.symbol"
 
 
-def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
-    """(symbol, IR text) of fn's LLVM kernel; the symbol ends with a digest of the IR, so
-    that two different kernels never share a name in one process."""
-    text = kernel_ir(fn, _PLACEHOLDER)
+def _named(model: Model, name: str, text: str) -> tuple[str, str]:
+    """(symbol, IR text) of a kernel whose IR names itself _PLACEHOLDER: the symbol ends
+    with a digest of the IR, so that two different kernels never share a name in one
+    process."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:16]
-    symbol = f"mbs_{identifier(model.name)}_{fn.name}_{digest}"
+    symbol = f"mbs_{identifier(model.name)}_{name}_{digest}"
     return symbol, text.replace(f'"{_PLACEHOLDER}"', f'"{symbol}"')
+
+
+def llvm_kernel(model: Model, fn: Function) -> tuple[str, str]:
+    """(symbol, IR text) of fn's LLVM kernel (see _named)."""
+    return _named(model, fn.name, kernel_ir(fn, _PLACEHOLDER))
+
+
+def tree_solve_kernel(model: Model, parent) -> tuple[str, str]:
+    """(symbol, IR text) of the model's tree_solve kernel (mbs.symbolic.tree_solve)."""
+    return _named(model, _tree_solve.NAME, _tree_solve.kernel_ir(parent, _PLACEHOLDER))
 
 
 def metadata(model: Model, tree: Tree, ops: dict, kernels: dict) -> dict:
@@ -284,8 +295,9 @@ def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
     for name, k in kernels.items():
         args = ", ".join(k["args"])
         if not _takes_table(k):
+            ret = "return " if k.get("returns") else ""
             text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
-                     f"    _{name}(({args},))\n")
+                     f"    {ret}_{name}(({args},))\n")
             continue
         public = ", ".join(a for a in k["args"] if a != TRIG)
         text += (f"\n\n@njit(cache=True)\ndef {name}_{TRIG}({args}):\n"
@@ -345,6 +357,18 @@ def _generate(model: Model, out_dir, verbose) -> dict:
                          "shapes": [list(fn.shapes[a]) for a in fn.args]}
         docs[name] = fn.doc
         timings[name] = time.perf_counter() - t
+    # the tree solve: straight-line code from the parent array, no symbolic algebra
+    t = time.perf_counter()
+    parent, name = tree.parent_coords(), _tree_solve.NAME
+    header = HEADER.format(title=f"{name} of '{model.name}'", fmt=FORMAT_VERSION,
+                           name=model.name, hash=model.description_hash())
+    files[f"{name}.py"] = header + "\n" + _tree_solve.python_source(parent)
+    symbol, files[f"{name}.ll"] = tree_solve_kernel(model, parent)
+    kernels[name] = {"symbol": symbol, "args": list(_tree_solve.ARGS),
+                     "shapes": [[tree.nq, tree.nq], [tree.nq]], "returns": "bool"}
+    ops[name] = _tree_solve.operation_counts(_tree_solve.program(parent))
+    docs[name] = _tree_solve.DOC
+    timings[name] = time.perf_counter() - t
     names = sorted(ops)
     init = HEADER.format(title=f"Generated equations of '{model.name}'", fmt=FORMAT_VERSION,
                          name=model.name, hash=model.description_hash()).split("from math")[0]
