@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from numba import njit
 
-import mbs
 from coman_model import ground, plant, scenarios
 from mbs.dirdyn import simulate
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import mbs
-from coman_model import ground, plant, scenarios, sea
+from coman_model import ground, plant, scenarios
 from mbs.dirdyn import simulate
 
 ROOT = Path(__file__).resolve().parents[2]

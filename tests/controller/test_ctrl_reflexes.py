@@ -9,7 +9,7 @@ import pytest
 
 from controller import reflexes as rf
 from controller import hg_main as hm
-from controller.io import N_IN, IN_Q, IN_QD, IN_GRF_R, IN_GRF_L, IN_THETA, IN_DTHETA, IN_TIME
+from controller.io import N_IN, IN_Q, IN_QD, IN_GRF_R, IN_GRF_L, IN_THETA, IN_TIME
 from controller.params import (ControllerConfig, build_params, default_reflex_params,
                                SOL, TA, GAS, VAS, HAM, GLU, HFL, P_MUSCLE, N_MD, MD_FMAX,
                                MD_LOPT, MD_LSLACK)

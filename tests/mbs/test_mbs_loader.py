@@ -8,7 +8,6 @@ import mbs.generate as cli
 import mbs.loader as loader
 from helpers import assert_close, load_interpreted, reference_for
 from mbs import ModelError, StaleEquationsError
-from mbs.symbolic import generate
 import models
 from models import double_pendulum
 
