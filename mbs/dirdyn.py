@@ -86,17 +86,36 @@ def _loop_bindings(eq, hooks: Hooks) -> dict:
     return bound
 
 
-def loop_key(eq, hooks: Hooks | None = None) -> str:
-    """The key of the compiled loop for this model and these hooks (None: the model's
-    own copy, no hooks): the functions it binds (by name) and the digest of every source
-    they and the loop depend on (mbs.cache.source_digest), so that an edit of any of
-    them gives a new key."""
+def loop_structure(w: Workspace) -> dict:
+    """{mbs.loop.STRUCTURE flag: bool}: what the runs of this workspace need of an
+    evaluation (dependent coordinates, driven joints, the reduced equations, link
+    forces), bound in the loop copy so that it compiles nothing else (mbs.loop)."""
+    return {"LOOPS": w.iv.shape[0] > 0, "DRIVEN": w.idrv.shape[0] > 0,
+            "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0, "LINKS": bool(w.flags[F_LINK])}
+
+
+def _structure_text(structure: dict | None) -> str:
+    if structure is None:
+        return "general"
+    if set(structure) != set(_loop.STRUCTURE):
+        raise ValueError(f"a loop structure has the flags {', '.join(_loop.STRUCTURE)}, "
+                         f"got {', '.join(sorted(structure))}")
+    return ",".join(f"{k}={bool(structure[k])}" for k in _loop.STRUCTURE)
+
+
+def loop_key(eq, hooks: Hooks | None = None, structure: dict | None = None) -> str:
+    """The key of the compiled loop for this model, these hooks (None: the model's own
+    copy, no hooks) and this structure (:func:`loop_structure`; None: general, the
+    run-time tests alone decide): the functions it binds (by name), the structure and the
+    digest of every source they and the loop depend on (mbs.cache.source_digest), so
+    that an edit of any of them gives a new key."""
     bound = _loop_bindings(eq, hooks or Hooks())
     if hooks is None:
         bound = {g: f for g, f in bound.items() if not g.startswith("hook_")}
     names = [f"{g}={_hook_name(f, g.removeprefix('hook_'))}" for g, f in bound.items()]
     roots = [sys.modules[f.__module__] for f in bound.values()] + [_loop, sys.modules[__name__]]
-    text = "\n".join([eq.name] + names + [_cache.source_digest(roots)])
+    text = "\n".join([eq.name] + names + [_structure_text(structure),
+                                          _cache.source_digest(roots)])
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -123,7 +142,7 @@ def _keyed_copy(name: str, bound: dict, key: str):
     keyed on their sources (mbs.cache.key_caches). Once per process."""
     if name in sys.modules:
         return sys.modules[name]
-    _cache.key_caches([sys.modules[f.__module__] for f in bound.values()])
+    _cache.key_caches([sys.modules[f.__module__] for f in bound.values() if callable(f)])
     module = _load_loop_copy(name, bound)
     for d in _own_dispatchers(module).values():
         d._cache = _cache.KeyedCache(d.py_func, key)
@@ -140,15 +159,16 @@ def model_loop(eq):
     return _keyed_copy(f"mbs_loop_model_{key}", bound, key)
 
 
-def loop_module(eq, hooks: Hooks):
-    """The compiled loop for this model and these (numba) hooks: mbs/loop.py loaded as
-    module ``mbs_loop_<key>`` with the model's functions, the hooks, the model copy's
-    MODEL_PIECES (:func:`model_loop`) and mbs.loop's own GENERIC_PIECES bound as its
-    globals (:func:`loop_key`). Its numba cache entries are keyed on that key, the
-    hooks' and the model's own cached functions on their sources (mbs.cache), so the
-    cache holds across processes and an edit of any source involved is never served
-    stale."""
-    key = loop_key(eq, hooks)
+def loop_module(eq, hooks: Hooks, structure: dict | None = None):
+    """The compiled loop for this model, these (numba) hooks and this structure
+    (:func:`loop_structure` of the run's workspace; None: general, for any workspace):
+    mbs/loop.py loaded as module ``mbs_loop_<key>`` with the model's functions, the
+    hooks, the structure flags, the model copy's MODEL_PIECES (:func:`model_loop`) and
+    mbs.loop's own GENERIC_PIECES bound as its globals (:func:`loop_key`). Its numba
+    cache entries are keyed on that key, the hooks' and the model's own cached functions
+    on their sources (mbs.cache), so the cache holds across processes and an edit of any
+    source involved is never served stale."""
+    key = loop_key(eq, hooks, structure)
     name = f"mbs_loop_{key}"
     if name in sys.modules:
         return sys.modules[name]
@@ -156,6 +176,8 @@ def loop_module(eq, hooks: Hooks):
     bound = _loop_bindings(eq, hooks)
     bound.update({n: getattr(pieces, n) for n in _loop.MODEL_PIECES})
     bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
+    if structure is not None:
+        bound.update({k: bool(structure[k]) for k in _loop.STRUCTURE})
     return _keyed_copy(name, bound, key)
 
 
@@ -324,7 +346,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
     _check_hooks(hooks)
     w = make_workspace(data, hooks)
     compiled = hooks.compiled if python_hooks is None else not python_hooks
-    loop = loop_module(eq, hooks) if compiled else python_loop(eq, hooks)
+    loop = loop_module(eq, hooks, loop_structure(w)) if compiled else python_loop(eq, hooks)
     if data.step > 0 and abs(data.t_origin + data.step * dt - data.t) <= 1e-12 * max(1.0, abs(data.t)):
         t_origin, step0 = data.t_origin, data.step
     else:
@@ -602,7 +624,7 @@ class Stepper:
         self.dt = float(dt)
         self.method = 0 if integrator == "rk4" else 1
         self.w = make_workspace(data, self.hooks)
-        self.loop = loop_module(self.eq, self.hooks)
+        self.loop = loop_module(self.eq, self.hooks, loop_structure(self.w))
         self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
         self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
         self._stage, self._K = np.zeros_like(self.y), np.zeros((4, self.y.size))

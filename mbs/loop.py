@@ -107,6 +107,17 @@ hook_controller = no_controller
 hook_step_update = no_step_update
 hook_record = no_record
 hook_stop = never_stop
+#: What a run's model and partition can need, bound in each specialised copy from the
+#: run's workspace (:func:`mbs.dirdyn.loop_structure`, part of the copy's key): LOOPS,
+#: dependent coordinates (loop closure); DRIVEN, driven joints; REDUCED, dependent or
+#: locked/driven coordinates (the reduced equations, else the tree solve alone); LINKS,
+#: link forces. numba prunes a branch on a False global before typing it, so a copy
+#: compiles none of what its runs never call (for a tree: the loop closure, the reduced
+#: solve and their LU and Cholesky factorisations, some 10 s of a cold compile). The
+#: run-time tests stay behind each flag. This plain module (the Python-hook loop, copies
+#: built without a structure) keeps them all True: the run-time tests alone decide.
+LOOPS = DRIVEN = REDUCED = LINKS = True
+STRUCTURE = ("LOOPS", "DRIVEN", "REDUCED", "LINKS")
 #: the globals a specialised copy binds: model function names, then hook_<role>
 #: (the _trig variants read the table w.trig of sin q and cos q that joint_trig writes once
 #: per evaluation, instead of each computing them: the same values; tree_solve is the
@@ -375,11 +386,13 @@ def _driven_and_closed(t, w):
     where the model has driven joints or loops). Returns _close_loops' iterations
     (negative: not converged; 0 without loops)."""
     hook_driven_joints(t, w.user, w.qc, w.qdc, w.qddc)
-    if w.idrv.shape[0] > 0:
-        _set_driven(w)
-    if w.iv.shape[0] == 0:
-        return 0
-    return _close_loops(w)
+    if DRIVEN:
+        if w.idrv.shape[0] > 0:
+            _set_driven(w)
+    if LOOPS:
+        if w.iv.shape[0] > 0:
+            return _close_loops(w)
+    return 0
 
 
 @njit(cache=True, inline="always", _nrt=False)
@@ -523,9 +536,10 @@ def _accelerations(w):
     :func:`_solve_accelerations`). False if M is singular. w.trig must be that of w.q."""
     mass_matrix_trig(w.q, w.trig, w.params, w.M)
     nonlinear_terms_trig(w.q, w.trig, w.qd, w.frc, w.trq, w.params, w.c)
-    if w.iv.shape[0] == 0 and w.ic.shape[0] == 0:
-        return _solve_tree(w.M, w.c, w.Qq, w.qdd)
-    return _solve_accelerations(w)
+    if REDUCED:
+        if w.iv.shape[0] > 0 or w.ic.shape[0] > 0:
+            return _solve_accelerations(w)
+    return _solve_tree(w.M, w.c, w.Qq, w.qdd)
 
 
 @njit(cache=True, inline="always", _nrt=False)
@@ -550,11 +564,12 @@ def _evaluate(t, y, ydot, w):
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
         _apply_point_forces(w.F, w.R, w.params, w.point_body, w.point_dpt, w.body_com, w.frc,
                             w.trq)
-    if w.flags[F_LINK]:
-        _link_kinematics(w)
-        hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
-        _apply_link_forces(w.Fl, w.Z, w.P, w.link_pts, w.R, w.params, w.point_body,
-                           w.point_dpt, w.body_com, w.frc, w.trq)
+    if LINKS:
+        if w.flags[F_LINK]:
+            _link_kinematics(w)
+            hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
+            _apply_link_forces(w.Fl, w.Z, w.P, w.link_pts, w.R, w.params, w.point_body,
+                               w.point_dpt, w.body_com, w.frc, w.trq)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
     if not _accelerations(w):
         return SINGULAR_MASS

@@ -42,7 +42,7 @@ from numba import njit
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from mbs.dirdyn import loop_module, make_workspace, simulate  # noqa: E402
+from mbs.dirdyn import loop_module, loop_structure, make_workspace, simulate  # noqa: E402
 
 
 _RUNNERS = {}
@@ -128,7 +128,7 @@ def profile(args):
     t_first = time.perf_counter() - t_first
     # the state after t_state: data holds q, qd, ux; hooks.user the discrete state
     w = make_workspace(data, hooks)
-    loop = loop_module(eq, hooks)
+    loop = loop_module(eq, hooks, loop_structure(w))  # the loop simulate() ran
     lp = vars(loop)
     t = float(data.t)
     ny = 2 * w.iu.shape[0] + w.ux.shape[0]
