@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 
-import numba
+from .jit import jit
 import numpy as np
 
 from .layout import Offsets
@@ -60,7 +60,7 @@ from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
+_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 # ---- state layout -------------------------------------------------------------------
 STATE = Offsets("controller state")

@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
-import numba
+from .jit import jit
 import numpy as np
 
 from .layout import Offsets
@@ -78,7 +78,7 @@ assert len(SENSOR_NAMES) == N_SEN
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
+_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 
 @_jit

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-import numba
+from .jit import jit
 
 # Shape constants shared by all muscles [GM, TH, CO]; unchanged by scaling.
 W = 0.56            # width of the force-length bell [-]
@@ -32,7 +32,7 @@ ACT_MAX = 1.0
 
 # error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
 # 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = numba.njit(cache=True, error_model='numpy', fastmath={'contract'})
+_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 
 @_jit
