@@ -18,6 +18,14 @@ caches (NUMBA_CACHE_DIR, MBS_CACHE_DIR), once with the LLVM kernels (MBS_BACKEND
 the default) and once with the numba-compiled Python functions (MBS_BACKEND=numba);
 --backends llvm keeps the first only.
 
+--readme: the README's main command, ``tools/walk.py --t-end 10 --out DIR`` (the shipped
+gait, with its plots), in a fresh process with empty caches, --repeat times: the tool's
+own figures (its loop: the first simulate() with its compile; its total) and the
+process's wall and CPU time (user + system, of the process and its children). CPU time
+moves less than wall time on a shared machine; compare runs made in the same period.
+
+    python tools/bench_sim.py --readme --repeat 2
+
 --walk: the wall time of a 15 s (--t-end) GroundWalker walk under the reflex controller
 (coman_model.walking.walk: Table 5.2, seed 0, SEAs; 0.5 ms RK4, 1 ms controller with 20
 muscle sub-steps, records every 2 ms), with the fall stop disabled so that every run
@@ -185,6 +193,48 @@ def main_cold(args):
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
 
+def readme_command(t_end=10.0) -> dict:
+    """The README's main command (tools/walk.py --t-end T --out DIR) in a fresh process
+    with empty numba and loop caches: the tool's loop and total time [s] (what it
+    prints), the process wall and CPU time [s]."""
+    import re
+    import resource
+    root = Path(__file__).resolve().parent.parent
+    with tempfile.TemporaryDirectory(prefix="mbs_readme_") as tmp:
+        env = dict(os.environ, NUMBA_CACHE_DIR=f"{tmp}/numba", MBS_CACHE_DIR=f"{tmp}/mbs",
+                   PYTHONPATH=str(root))
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        proc = subprocess.run([sys.executable, str(root / "tools" / "walk.py"), "--t-end",
+                               str(t_end), "--out", f"{tmp}/run"], capture_output=True,
+                              text=True, env=env, cwd=root, timeout=3600)
+        wall = time.perf_counter() - t
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    found = re.search(r"loop ([0-9.]+) s, total ([0-9.]+) s", proc.stdout)
+    if proc.returncode or not found:
+        raise RuntimeError(f"tools/walk.py failed:\n{proc.stdout[-2000:]}{proc.stderr[-3000:]}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return dict(loop_s=float(found[1]), total_s=float(found[2]), process_s=wall, cpu_s=cpu)
+
+
+def main_readme(args):
+    rows = []
+    for k in range(args.repeat):
+        r = dict(readme_command(), load=os.getloadavg()[0])
+        print(f"run {k + 1}: loop {r['loop_s']:.1f} s, total {r['total_s']:.1f} s, process "
+              f"{r['process_s']:.1f} s wall, {r['cpu_s']:.1f} s CPU (load {r['load']:.1f})",
+              file=sys.stderr)
+        rows.append(r)
+    print("| run | tool loop (first simulate()) [s] | tool total [s] | process wall [s] | "
+          "process CPU [s] | load |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    for k, r in enumerate(rows):
+        print(f"| {k + 1} | {r['loop_s']:.1f} | {r['total_s']:.1f} | {r['process_s']:.1f} | "
+              f"{r['cpu_s']:.1f} | {r['load']:.1f} |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
 def walk_case(args):
     """(data, hooks, dt, label) of the walk to time, its fall stop disabled."""
     if args.gait is None:
@@ -240,7 +290,11 @@ def main(argv=None):
                     help="--cold: the backends to time (default both)")
     ap.add_argument("--walk", action="store_true",
                     help="time the 15 s GroundWalker walk with the reflex controller")
-    ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept (default 3)")
+    ap.add_argument("--readme", action="store_true",
+                    help="time the README's main command from empty caches (tools/walk.py "
+                         "--t-end 10), --repeat times")
+    ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept; "
+                    "--readme: runs (default 3)")
     ap.add_argument("--gait", metavar="FILE", help="--walk: a gait file's walk (e.g. "
                     "coman_model/params/walk.json) instead of walking.walk()")
     ap.add_argument("--seed", type=int, default=3, help="--walk --gait: noise seed (default 3)")
@@ -257,6 +311,8 @@ def main(argv=None):
         return main_cold(args)
     if args.walk:
         return main_walk(args)
+    if args.readme:
+        return main_readme(args)
     rows = []
     for case in args.cases:
         eq, wall, steps, run = run_case(case, args.t_end, args.dt, python_hooks=False)
