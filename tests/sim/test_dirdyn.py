@@ -116,6 +116,39 @@ def test_link_force_equals_jacobian_transpose(load):
     assert np.abs(free - qdd).max() > 1e-2  # the spring matters
 
 
+def test_loop_structure_follows_the_partition(load):
+    """Each compiled loop is specialised on what its runs can need (mbs.dirdyn.
+    loop_structure): a tree without links none of the four parts, a locked or driven joint
+    the reduced equations, a closed loop the loop closure, a link hook on a model with
+    links the link forces. The structure is part of the loop's key and is bound in its
+    copy of mbs.loop."""
+    from mbs.dirdyn import loop_key, loop_module, loop_structure, make_workspace
+    from mbs.hooks import Hooks
+
+    def structure(eq, change=None, hooks=None):
+        data = MbsData(eq)
+        if change is not None:
+            change(data)
+        return loop_structure(make_workspace(data, sm.hooks(sm.user()) if hooks is None else hooks))
+
+    off = dict(LOOPS=False, DRIVEN=False, REDUCED=False, LINKS=False)
+    tree = load(sm.spatial_tree("sim_tree_locked", locked=True))
+    assert structure(tree, lambda d: d.free("f3")) == off
+    assert structure(tree) == dict(off, REDUCED=True)
+    link = load(sm.linked_pendulum())
+    assert structure(link) == dict(off, LINKS=True)
+    assert structure(link, hooks=Hooks()) == off
+    assert structure(link, lambda d: d.drive("j1")) == dict(off, LINKS=True, DRIVEN=True,
+                                                            REDUCED=True)
+    assert structure(load(sm.rod_pendulum())) == dict(off, LOOPS=True, REDUCED=True)
+    hooks = sm.hooks(sm.user())
+    assert len({loop_key(tree, hooks, s) for s in (None, off, dict(off, REDUCED=True))}) == 3
+    copy = loop_module(tree, hooks, dict(off, REDUCED=True))
+    assert (copy.LOOPS, copy.DRIVEN, copy.REDUCED, copy.LINKS) == (False, False, True, False)
+    with pytest.raises(ValueError, match="LOOPS, DRIVEN, REDUCED, LINKS"):
+        loop_key(tree, hooks, dict(LOOPS=True))
+
+
 def test_numba_and_python_hooks_identical(load):
     eq = load(sm.linked_pendulum())
     out = []
