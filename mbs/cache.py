@@ -32,21 +32,85 @@ import pickle
 import shutil
 import sys
 import sysconfig
+import time
 import types
 from pathlib import Path
 
+from numba.core import event
 from numba.core.caching import FunctionCache, _CacheLocator
 from numba.core.registry import CPUDispatcher
 
 NUMBA_SUFFIXES = (".nbi", ".nbc")
+#: the compile lock beside a function's index file (KeyedCache)
+LOCK_SUFFIX = ".lock"
+#: the longest wait [s] for another process's compile of the same function; then this
+#: process compiles it too (a hung or very slow compile never blocks the others for good)
+LOCK_WAIT = 600.0
 #: what unpickling a cache index written by other code can raise
 UNREADABLE = (AttributeError, ImportError, EOFError, pickle.UnpicklingError)
+
+
+class _Compiling(event.Listener):
+    """How deep this process is in numba compiles (a call compiled while another is being
+    typed is nested); at the end of a failed outermost compile, its compile lock is let go."""
+
+    def __init__(self):
+        self.depth = 0
+        self.held = None  # (fd, path) of the compile lock an outermost compile holds
+
+    def on_start(self, ev):
+        self.depth += 1
+
+    def on_end(self, ev):
+        self.depth -= 1
+        # failed: no overload was added (numba 0.68's Event.is_failed has it backwards)
+        if self.depth == 0 and tuple(ev.data["args"]) not in ev.data["dispatcher"].overloads:
+            self.release()
+
+    def release(self):
+        if self.held is not None:
+            fd, self.held = self.held[0], None
+            os.close(fd)  # closing the descriptor drops its flock
+
+
+_compiling = _Compiling()
+event.register("numba:compile", _compiling)
+
+
+def _lock(path: str):
+    """The exclusive flock on `path` (created if needed): its descriptor, or None if
+    LOCK_WAIT passed first (or the folder cannot hold a lock file)."""
+    import fcntl
+    try:
+        fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o644)
+    except OSError:
+        return None
+    deadline = time.monotonic() + LOCK_WAIT
+    while True:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return fd
+        except BlockingIOError:
+            if time.monotonic() > deadline:
+                os.close(fd)
+                return None
+            time.sleep(0.05)
 
 
 class KeyedCache(FunctionCache):
     """numba's per-function cache with one more part in each entry's key (``key``, a
     string): entries of the same function under different keys live side by side in
-    its index file."""
+    its index file.
+
+    **One compile per machine.** Processes sharing a cache folder (the test workers,
+    an optimisation's evaluators) often need the same function at about the same time.
+    An outermost compile (one called from Python, e.g. a simulation loop) holds an
+    exclusive lock beside the function's index file from the cache miss until its entry
+    is saved: another process that misses the same function waits for it and then loads
+    the entry instead of compiling it again (it waits no longer than the compile it
+    saves would take). Compiles nested in another (its callees) take no lock, so no
+    process ever waits while holding one: no deadlock. A failed compile lets its lock go
+    at once, a dead process's lock goes with it, and no wait lasts beyond LOCK_WAIT."""
 
     def __init__(self, py_func, key: str):
         self.key = key
@@ -58,18 +122,36 @@ class KeyedCache(FunctionCache):
     # An index file written by older code can hold types that no longer exist (a renamed
     # class): numba unpickles it before it checks its stamp, and raises. Such an index
     # is read as empty and written afresh.
-    def load_overload(self, sig, target_context):
+    def _load(self, sig, target_context):
         try:
             return super().load_overload(sig, target_context)
         except UNREADABLE:
             return None
 
+    def load_overload(self, sig, target_context):
+        data = self._load(sig, target_context)
+        if data is not None or _compiling.depth > 0 or _compiling.held is not None:
+            return data
+        path = self._cache_file._index_path + LOCK_SUFFIX
+        fd = _lock(path)
+        if fd is None:
+            return None
+        _compiling.held = (fd, path)
+        data = self._load(sig, target_context)  # saved while this process waited?
+        if data is not None:
+            _compiling.release()
+        return data
+
     def save_overload(self, sig, data):
         try:
-            super().save_overload(sig, data)
-        except UNREADABLE:
-            self._cache_file.flush()
-            super().save_overload(sig, data)
+            try:
+                super().save_overload(sig, data)
+            except UNREADABLE:
+                self._cache_file.flush()
+                super().save_overload(sig, data)
+        finally:
+            if _compiling.depth == 0:  # the outermost compile's entry is written
+                _compiling.release()
 
 
 def _skipped_prefixes() -> tuple:
@@ -188,6 +270,12 @@ def cache_files() -> list:
     return sorted(f for d in numba_cache_dirs() for f in d.iterdir() if f.suffix in NUMBA_SUFFIXES)
 
 
+def lock_files() -> list:
+    """The compile locks beside the index files (KeyedCache), empty files."""
+    return sorted(f for d in numba_cache_dirs() for f in d.iterdir()
+                  if f.name.endswith(".nbi" + LOCK_SUFFIX))
+
+
 def info() -> str:
     """A few lines: each folder with numba cache files, its file count and size."""
     lines, total, size = [], 0, 0
@@ -213,6 +301,8 @@ def clear() -> int:
             n += 1
         except FileNotFoundError:  # another process removed it first
             pass
+    for f in lock_files():  # not counted: they hold no compiled code
+        f.unlink(missing_ok=True)
     for d in _legacy_dirs():
         n += sum(1 for _ in d.rglob("*") if _.is_file())
         shutil.rmtree(d, ignore_errors=True)

@@ -9,6 +9,7 @@ check runs in fresh processes with their own NUMBA_CACHE_DIR, as a user's runs d
 import os
 import subprocess
 import sys
+import time
 import types
 from pathlib import Path
 
@@ -83,6 +84,91 @@ def test_edited_dependency_of_a_cached_hook(tmp_path, keyed):
         assert _run(tmp_path, keyed) == (3.0, 1)  # the first entry is still there
     else:
         assert (value, hits) == (3.0, 1)       # stale: numba's known limitation
+
+
+HOLD = """
+import sys, time
+from pathlib import Path
+sys.path.insert(0, {tmp!r})
+import stalepkg.hook as h
+from mbs import cache
+cache.key_caches([h])
+save = cache.KeyedCache.save_overload
+
+def slow_save(self, sig, data):  # the compile is done and its lock held: wait, then save
+    if self.key == h.hook._cache.key and "hook" in self._name:
+        print("compiled", flush=True)
+        while not Path({release!r}).exists():
+            time.sleep(0.05)
+    save(self, sig, data)
+
+cache.KeyedCache.save_overload = slow_save
+print(h.hook(1.0), flush=True)
+"""
+WAIT = """
+import sys
+sys.path.insert(0, {tmp!r})
+import stalepkg.hook as h
+from mbs.cache import key_caches
+key_caches([h])
+from numba import njit
+njit(lambda x: x)(1.0)  # numba's compiler is set up: the next call looks into the cache at once
+print("calling", flush=True)
+print(h.hook(1.0), sum(h.hook.stats.cache_hits.values()), sum(h.hook.stats.cache_misses.values()))
+"""
+
+
+def test_a_compile_under_way_elsewhere_is_waited_for(tmp_path):
+    """Processes sharing a cache folder compile a function once: one that misses while
+    another is compiling it (and holds its compile lock, mbs.cache.KeyedCache) waits,
+    then loads the other's entry. Here the first process's entry is held back until the
+    second has missed; without the lock the second would compile it too (a miss)."""
+    _package(tmp_path, 2.0)
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"))
+    release = tmp_path / "release"
+    holder = subprocess.Popen([sys.executable, "-c", HOLD.format(tmp=str(tmp_path),
+                                                                 release=str(release))],
+                              cwd=ROOT, env=env, stdout=subprocess.PIPE, text=True)
+    waiter = None
+    try:
+        assert holder.stdout.readline().strip() == "compiled"
+        waiter = subprocess.Popen([sys.executable, "-c", WAIT.format(tmp=str(tmp_path))],
+                                  cwd=ROOT, env=env, stdout=subprocess.PIPE, text=True)
+        assert waiter.stdout.readline().strip() == "calling"
+        time.sleep(1.0)
+        release.write_text("")  # the holder saves its entry and lets go of the lock
+        out, _ = waiter.communicate(timeout=300)
+        assert waiter.returncode == 0 and out.split() == ["3.0", "1", "0"]  # a hit, no miss
+        assert holder.communicate(timeout=60)[0].split() == ["3.0"]
+    finally:
+        release.write_text("")
+        for proc in (holder, waiter):
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+
+
+def test_a_failed_compile_lets_its_lock_go(tmp_path):
+    """A compile that raises (here a typing error) lets its compile lock go at once: the
+    lock file is free again and the next call raises the same error, not a hang."""
+    code = (f"import sys; sys.path.insert(0, {str(tmp_path)!r})\n"
+            "import fcntl, os, badpkg, pytest\n"
+            "from mbs import cache\n"
+            "cache.key_caches([badpkg])\n"
+            "for _ in range(2):\n"
+            "    with pytest.raises(Exception, match='unknown_name'):\n"
+            "        badpkg.bad(1.0)\n"
+            "    assert cache._compiling.held is None\n"
+            "    path = badpkg.bad._cache._cache_file._index_path + cache.LOCK_SUFFIX\n"
+            "    fd = os.open(path, os.O_RDWR)\n"
+            "    fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)  # free: raises otherwise\n"
+            "    os.close(fd)\n"
+            "print('ok')\n")
+    (tmp_path / "badpkg.py").write_text("from numba import njit\n\n@njit(cache=True)\n"
+                                        "def bad(x):\n    return unknown_name(x)\n")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"))
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr
 
 
 def test_keying_after_a_stale_load_recompiles(tmp_path):
