@@ -94,6 +94,16 @@ def loop_structure(w: Workspace) -> dict:
             "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0, "LINKS": bool(w.flags[F_LINK])}
 
 
+def _widened(eq, structure: dict) -> dict:
+    """The structure a run's loop is compiled for: what the run needs, and what the
+    model's own joint natures need (locked or driven joints: the reduced equations), so
+    that the runs of a model that free or lock its joints as described, or as they are
+    in the model, share one loop."""
+    natures = set(eq.meta["joint_natures"])
+    return dict(structure, DRIVEN=structure["DRIVEN"] or "driven" in natures,
+                REDUCED=structure["REDUCED"] or bool(natures & {"locked", "driven"}))
+
+
 def _structure_text(structure: dict | None) -> str:
     if structure is None:
         return "general"
@@ -161,14 +171,23 @@ def model_loop(eq):
 
 def loop_module(eq, hooks: Hooks, structure: dict | None = None):
     """The compiled loop for this model, these (numba) hooks and this structure
-    (:func:`loop_structure` of the run's workspace; None: general, for any workspace):
+    (:func:`loop_structure` of the run's workspace, widened to what the model's joint
+    natures need; a copy built in this process that has every flag needed serves
+    instead; None: general, for any workspace):
     mbs/loop.py loaded as module ``mbs_loop_<key>`` with the model's functions, the
     hooks, the structure flags, the model copy's MODEL_PIECES (:func:`model_loop`) and
     mbs.loop's own GENERIC_PIECES bound as its globals (:func:`loop_key`). Its numba
     cache entries are keyed on that key, the hooks' and the model's own cached functions
     on their sources (mbs.cache), so the cache holds across processes and an edit of any
     source involved is never served stale."""
-    key = loop_key(eq, hooks, structure)
+    group = loop_key(eq, hooks)  # the general copy's key: this model, hooks and sources
+    if structure is not None:
+        need = _widened(eq, structure)
+        for have, module in _BUILT.get(group, ()):
+            if all(have[k] or not need[k] for k in _loop.STRUCTURE):
+                return module  # built in this process, needs nothing more: no new compile
+        structure = need
+    key = group if structure is None else loop_key(eq, hooks, structure)
     name = f"mbs_loop_{key}"
     if name in sys.modules:
         return sys.modules[name]
@@ -178,7 +197,15 @@ def loop_module(eq, hooks: Hooks, structure: dict | None = None):
     bound.update({n: getattr(_loop, n) for n in _loop.GENERIC_PIECES})
     if structure is not None:
         bound.update({k: bool(structure[k]) for k in _loop.STRUCTURE})
-    return _keyed_copy(name, bound, key)
+    module = _keyed_copy(name, bound, key)
+    _BUILT.setdefault(group, []).append(
+        (dict.fromkeys(_loop.STRUCTURE, True) if structure is None else structure, module))
+    return module
+
+
+#: {general loop key: [(structure, loop copy)]}: the copies built in this process, which
+#: serve any run whose structure needs no flag they lack (loop_module)
+_BUILT: dict = {}
 
 
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")

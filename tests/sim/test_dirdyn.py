@@ -120,8 +120,10 @@ def test_loop_structure_follows_the_partition(load):
     """Each compiled loop is specialised on what its runs can need (mbs.dirdyn.
     loop_structure): a tree without links none of the four parts, a locked or driven joint
     the reduced equations, a closed loop the loop closure, a link hook on a model with
-    links the link forces. The structure is part of the loop's key and is bound in its
-    copy of mbs.loop."""
+    links the link forces; widened to what the model's own joint natures need, and served
+    by a copy built before that has every flag needed. The structure is part of the
+    loop's key and is bound in its copy of mbs.loop."""
+    import mbs.dirdyn as dirdyn
     from mbs.dirdyn import loop_key, loop_module, loop_structure, make_workspace
     from mbs.hooks import Hooks
 
@@ -143,8 +145,17 @@ def test_loop_structure_follows_the_partition(load):
     assert structure(load(sm.rod_pendulum())) == dict(off, LOOPS=True, REDUCED=True)
     hooks = sm.hooks(sm.user())
     assert len({loop_key(tree, hooks, s) for s in (None, off, dict(off, REDUCED=True))}) == 3
-    copy = loop_module(tree, hooks, dict(off, REDUCED=True))
+    # the model locks f3: its runs with f3 freed share the loop of the runs that lock it
+    copy = loop_module(tree, hooks, off)
     assert (copy.LOOPS, copy.DRIVEN, copy.REDUCED, copy.LINKS) == (False, False, True, False)
+    assert loop_module(tree, hooks, dict(off, REDUCED=True)) is copy
+    # a copy built in this process serves every run that needs no flag it lacks
+    wide = loop_module(link, hooks, dict(off, LINKS=True, DRIVEN=True, REDUCED=True))
+    assert wide.LINKS and wide.DRIVEN and wide.REDUCED and not wide.LOOPS
+    built = len(dirdyn._BUILT[loop_key(link, hooks)])
+    assert loop_module(link, hooks, dict(off, LINKS=True)).LINKS
+    assert loop_module(link, hooks, off) is not None
+    assert len(dirdyn._BUILT[loop_key(link, hooks)]) == built
     with pytest.raises(ValueError, match="LOOPS, DRIVEN, REDUCED, LINKS"):
         loop_key(tree, hooks, dict(LOOPS=True))
 
