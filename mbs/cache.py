@@ -79,11 +79,12 @@ event.register("numba:compile", _compiling)
 
 def _lock(path: str):
     """The exclusive flock on `path` (created if needed): its descriptor, or None if
-    LOCK_WAIT passed first (or the folder cannot hold a lock file)."""
-    import fcntl
+    LOCK_WAIT passed first (or the folder cannot hold a lock file, or the system has
+    no flock: each process then compiles for itself, as numba alone does)."""
     try:
+        import fcntl
         fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o644)
-    except OSError:
+    except (ImportError, OSError):
         return None
     deadline = time.monotonic() + LOCK_WAIT
     while True:
