@@ -149,10 +149,8 @@ def build_parser():
 def _init_servo(path):
     d = json.loads(Path(path).read_text())
     if "params" in d and "pose_RHipSag" in d["params"]:
-        from coman_model.optimize.space import SERVO_JOINTS, SERVO_TIME_BOUNDS
-        p = d["params"]
-        return dict(pose={j: p[f"pose_{j}"] for j in SERVO_JOINTS},
-                    **{k: p[k] for k in SERVO_TIME_BOUNDS})
+        from coman_model.optimize.space import servo_spec
+        return servo_spec(d["params"])
     servo = d.get("settings", {}).get("start_servo")
     if servo is None:
         raise ValueError(f"{path}: neither a start-servo best_params.json nor a gait file "

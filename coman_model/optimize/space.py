@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from controller import params as cparams
+from controller.io import ROBOT_JOINTS
 
 
 @dataclass(frozen=True)
@@ -129,7 +130,8 @@ def reflex_space(rules: str = "coman2013") -> ParameterSpace:
 #: q > 0) and its times [s] (coman_model.interface.start_servo_spec)
 SERVO_JOINT_BOUNDS = {"Hip": (-1.2, 0.5), "Knee": (0.0, 1.4), "Ank": (-0.6, 0.6)}
 SERVO_TIME_BOUNDS = {"t_ramp": (0.1, 1.0), "t_release": (0.1, 1.5), "fade": (0.02, 0.5)}
-SERVO_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSag")
+#: the servoed joints: the six sagittal joints the start servo drives
+SERVO_JOINTS = ROBOT_JOINTS
 
 
 def _servo_bounds(joint):
@@ -143,6 +145,13 @@ def servo_values(spec: dict) -> dict:
     return out
 
 
+def servo_spec(values: dict, base: dict | None = None) -> dict:
+    """The start servo spec of the space's {name: value} (the inverse of
+    :func:`servo_values`), other settings (the gains) from ``base``."""
+    return {**(base or {}), "pose": {j: values[f"pose_{j}"] for j in SERVO_JOINTS},
+            **{k: values[k] for k in SERVO_TIME_BOUNDS}}
+
+
 def _apply_servo(values, settings):
     """(the settings' fixed reflex parameters, settings with the candidate's start servo;
     its gains from the settings' own start servo)."""
@@ -150,9 +159,7 @@ def _apply_servo(values, settings):
     if settings.fixed_reflex is None:
         raise ValueError("the start_servo space searches the start servo of fixed reflex "
                          "parameters: set WalkSettings.fixed_reflex")
-    base = dict(settings.start_servo or {})
-    servo = {**base, "pose": {j: values[f"pose_{j}"] for j in SERVO_JOINTS},
-             **{k: values[k] for k in SERVO_TIME_BOUNDS}}
+    servo = servo_spec(values, settings.start_servo)
     return settings.fixed_reflex, dataclasses.replace(settings, start_servo=servo)
 
 
@@ -179,8 +186,7 @@ def _apply_reflex_and_servo(values, settings, reflex_names=()):
 
 
 def _validate_reflex_and_servo(d, reflex=None, servo=None):
-    clean = reflex.validate({n: d[n] for n in reflex.names if n in d} | {
-        n: v for n, v in d.items() if n not in servo.names})
+    clean = reflex.validate({n: v for n, v in d.items() if n not in servo.names})
     clean.update(servo.validate({n: d[n] for n in servo.names if n in d}))
     return clean
 
