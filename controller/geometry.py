@@ -23,14 +23,10 @@ from __future__ import annotations
 
 import math
 
-from .jit import jit
+from .jit import jit as _jit  # the controller's njit options (controller.jit)
 
 from .params import (P_GEOM, P_MUSCLE, N_G, N_MD, G_R0, G_PHIMAX, G_PHIREF, G_RHO,
                      MD_LOPT, MD_LSLACK, SOL, TA, GAS, VAS, HAM, GLU, HFL)
-
-# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
-# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 # pair indices (see params.PAIR_NAMES)
 PR_SOL_A, PR_TA_A, PR_GAS_A, PR_GAS_K, PR_VAS_K, PR_HAM_K, PR_HAM_H, PR_GLU_H, PR_HFL_H = range(9)

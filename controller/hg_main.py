@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 
-from .jit import jit
+from .jit import jit as _jit  # the controller's njit options (controller.jit)
 import numpy as np
 
 from .layout import Offsets
@@ -57,10 +57,6 @@ from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA
                        double_support_latched, double_support_latched_start,
                        double_support_lower_force,
                        knee_overextension, leg_stimulation, leg_stimulation_gh2010)
-
-# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
-# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 # ---- state layout -------------------------------------------------------------------
 STATE = Offsets("controller state")

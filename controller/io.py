@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
-from .jit import jit
+from .jit import jit as _jit  # the controller's njit options (controller.jit)
 import numpy as np
 
 from .layout import Offsets
@@ -75,10 +75,6 @@ ROBOT_JOINTS = ("RHipSag", "RKneeSag", "RAnkSag", "LHipSag", "LKneeSag", "LAnkSa
 SENSOR_NAMES = (tuple(f"q_{j}" for j in ROBOT_JOINTS) + tuple(f"qd_{j}" for j in ROBOT_JOINTS)
                 + tuple(f"tau_{j}" for j in ROBOT_JOINTS) + ("grf_r", "grf_l", "pitch", "pitch_rate"))
 assert len(SENSOR_NAMES) == N_SEN
-
-# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
-# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 
 @_jit

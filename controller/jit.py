@@ -1,6 +1,9 @@
 """The controller's one numba decorator: ``numba.njit(cache=True, error_model='numpy',
 fastmath={'contract'})``, each function compiled once for plain argument types.
 
+error_model='numpy': no ZeroDivisionError branches (they block vectorisation, and a
+1 kHz loop must not raise); 'contract' allows fused multiply-add.
+
 numba types a constant argument of a call made in compiled code (a muscle index, a
 delay-line offset, a flag: ``rest_length(params, SOL)``) as a literal (``Literal[int](0)``)
 and compiles the callee once for every such value. The first compile of the walk made 40

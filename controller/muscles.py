@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from .jit import jit
+from .jit import jit as _jit  # the controller's njit options (controller.jit)
 
 # Shape constants shared by all muscles [GM, TH, CO]; unchanged by scaling.
 W = 0.56            # width of the force-length bell [-]
@@ -29,10 +29,6 @@ OVER_SLOPE = 0.01   # [SLX] slope of vbar vs f_v beyond f_v = N
 FL_MIN = 0.001
 ACT_MIN = 0.01      # [GM] preA, report s.3.1.1: activation/stimulation in [0.01, 1]
 ACT_MAX = 1.0
-
-# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
-# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 
 @_jit

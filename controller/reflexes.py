@@ -58,7 +58,7 @@ Choices where the sources differ (geyer_reflex.md s.4, s.10; coman_controller.md
 """
 from __future__ import annotations
 
-from .jit import jit
+from .jit import jit as _jit  # the controller's njit options (controller.jit)
 
 from .params import (P_S0_BAL, P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
                      P_G_SOL, P_G_TA, P_G_SOL_TA, P_G_GAS, P_G_VAS, P_G_HAM, P_G_GLU,
@@ -66,10 +66,6 @@ from .params import (P_S0_BAL, P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, 
                      P_L_OFF_HAM, P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN, P_DELTA_S,
                      P_THETA_REF, P_K_GLU, P_BODY_WEIGHT, P_F_STANCE,
                      P_LOAD_OFFSET, P_LOAD_NORM)
-
-# error_model='numpy': no ZeroDivisionError branches (they block vectorisation and a
-# 1 kHz loop must not raise); 'contract' allows fused multiply-add.
-_jit = jit  # numba.njit(cache=True, error_model='numpy', fastmath={'contract'}): controller.jit
 
 # ---- delay lines --------------------------------------------------------------------
 N_DELAY_BUF = 64   # slots per signal: delays up to 63 controller periods
