@@ -38,7 +38,8 @@ def build_parser():
                          "fitness_settings.v_ref or bridge.tau_max) to each value in turn; "
                          "the first value should walk already")
     ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
-                    help="fixed WalkSettings changes for every stage of a --ramp (JSON values)")
+                    help="fixed WalkSettings changes for every stage of a --ramp or of a "
+                         "--homotopy, e.g. fitness_settings.v_ref=0.4 (JSON values)")
     ap.add_argument("--target", type=float, default=100.0,
                     help="worst-of-seeds fitness that counts as walking (default 100: on pace "
                          "for the whole run; 180 with the paced fitness also means within "
@@ -97,8 +98,9 @@ def main(argv=None):
     if not args.out:
         build_parser().error("--out DIR is required")
     from dataclasses import replace
-    from coman_model.optimize.continuation import (SCHEDULES, final_gait, parse_sets,
-                                                   ramp_schedule, run_continuation)
+    from coman_model.optimize.continuation import (SCHEDULES, apply_sets, final_gait,
+                                                   parse_sets, ramp_schedule,
+                                                   run_continuation)
     from coman_model.optimize.gaitfile import save_gait
     from coman_model.optimize.executors import make_executor
     from coman_model.optimize.space import get_space
@@ -113,6 +115,12 @@ def main(argv=None):
     else:
         make_schedule, make_base = SCHEDULES[args.homotopy]
         base = make_base(args.t_end)
+        if args.set and not args.ramp:
+            try:
+                base = apply_sets(base, args.set)
+            except ValueError as exc:
+                print(f"error: --set: {exc}", file=sys.stderr)
+                return 2
     if args.ramp:
         try:
             path, vals = args.ramp.split("=", 1)
