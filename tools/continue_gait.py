@@ -30,9 +30,12 @@ def build_parser():
                          "the CoMan's (bridge B1b -> B2); coman-morph: the CoMan "
                          "GroundWalker's foot and trunk from B2's to its own (-> B3)")
     ap.add_argument("--steps", type=int, default=10, help="equal homotopy steps (default 10)")
-    ap.add_argument("--from", dest="from_", default=None, metavar="DIR",
-                    help="continue from the last stage of an earlier continuation folder "
-                         "(its settings and parameters; with --ramp)")
+    ap.add_argument("--from", dest="from_", default=None, metavar="DIR|GAIT.json",
+                    help="continue from the last stage of an earlier continuation folder, "
+                         "or from a gait file such as coman_model/params/walk.json (its "
+                         "settings and parameters; with --ramp). With --set "
+                         "'space=\"gh2010+start_servo\"' the corrector also re-tunes the "
+                         "gait's start servo")
     ap.add_argument("--ramp", default=None, metavar="PATH=V1,V2,...",
                     help="stages that set one WalkSettings field (dotted path, e.g. "
                          "fitness_settings.v_ref or bridge.tau_max) to each value in turn; "
@@ -101,12 +104,18 @@ def main(argv=None):
     from coman_model.optimize.continuation import (SCHEDULES, apply_sets, final_gait,
                                                    parse_sets, ramp_schedule,
                                                    run_continuation)
-    from coman_model.optimize.gaitfile import save_gait
+    from coman_model.optimize.gaitfile import load_gait, save_gait
     from coman_model.optimize.executors import make_executor
-    from coman_model.optimize.space import get_space
+    from coman_model.optimize.space import get_space, servo_values
     from controller import ParameterError
     from_reflex = None
-    if args.from_:
+    if args.from_ and Path(args.from_).is_file():
+        try:
+            from_reflex, base, _ = load_gait(args.from_)
+        except (OSError, ValueError, KeyError, ParameterError) as exc:
+            print(f"error: --from {args.from_}: {exc}", file=sys.stderr)
+            return 2
+    elif args.from_:
         try:
             from_reflex, base, _ = final_gait(args.from_)
         except (OSError, ValueError, KeyError) as exc:
@@ -115,12 +124,11 @@ def main(argv=None):
     else:
         make_schedule, make_base = SCHEDULES[args.homotopy]
         base = make_base(args.t_end)
-        if args.set and not args.ramp:
-            try:
-                base = apply_sets(base, args.set)
-            except ValueError as exc:
-                print(f"error: --set: {exc}", file=sys.stderr)
-                return 2
+    try:
+        base = apply_sets(base, args.set)
+    except ValueError as exc:
+        print(f"error: --set: {exc}", file=sys.stderr)
+        return 2
     if args.ramp:
         try:
             path, vals = args.ramp.split("=", 1)
@@ -138,7 +146,9 @@ def main(argv=None):
         schedule = make_schedule(args.steps)
     space = get_space(base.space)
     try:
-        if from_reflex is not None:
+        if from_reflex is not None and base.space.endswith("+start_servo"):
+            x0 = space.vector({**from_reflex, **servo_values(base.start_servo)})
+        elif from_reflex is not None:
             x0 = space.vector(from_reflex)
         elif args.init:
             x0 = space.load(args.init)

@@ -302,7 +302,19 @@ def final_gait(out):
                 fitness=last["fitness"], evaluations=state["evaluations"],
                 stages=[d["name"] for d in state["done"]],
                 command=cmd.read_text().splitlines()[-1] if cmd.exists() else None)
-    return space.to_dict(np.asarray(last["x"])), settings, prov
+    reflex, settings = gait_inputs(space, np.asarray(last["x"]), settings)
+    return reflex, settings, prov
+
+
+def gait_inputs(space, x, settings: WalkSettings):
+    """(reflex parameters, WalkSettings) that a gait file stores for a stage's x: for a
+    space that also searches the start servo (``gh2010+start_servo``) the servo goes into
+    the settings and the settings name the reflex rules' own space again."""
+    reflex, settings = space.walk_inputs(x, settings)
+    if settings.space.endswith("+start_servo"):
+        settings = replace(settings, fixed_reflex=None,
+                           space=settings.space.removesuffix("+start_servo"))
+    return reflex, settings
 
 
 def leg_wall_time(out) -> float:

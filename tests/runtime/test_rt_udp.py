@@ -44,9 +44,14 @@ def test_watchdog_zeroes_torques_within_one_period(tmp_path):
     assert s["watchdog_tripped"] and s["fault"].startswith("watchdog")
     k = int(np.argmax(log["fault"] > 0))
     age = log["sensor_age"]
+    # what a failure on a busy machine needs to be read: where the trip fell, the sensor
+    # ages around it, and when the robot went silent
+    where = (f"trip at period {k} of {len(age)}, sensor ages around it "
+             f"{np.round(age[max(k - 3, 0):k + 2], 4).tolist()} s, robot silent after "
+             f"{(robot.last_sensor_ns - robot.first_ns) / 1e9:.4f} s of its 0.3 s")
     # tripped in the first period whose newest sensor packet is older than the limit
-    assert age[k] > 0.01 and age[k - 1] <= 0.01
-    assert np.abs(log["torque_ref"][k - 1]).max() > 0.0
+    assert k > 0 and age[k] > 0.01 and age[k - 1] <= 0.01, where
+    assert np.abs(log["torque_ref"][k - 1]).max() > 0.0, where
     np.testing.assert_array_equal(log["torque_ref"][k:], 0.0)
     # on the wire: the robot's last nonzero command was sent before the trip, and it
     # was sent at most one period after the watchdog limit ran out
@@ -55,7 +60,9 @@ def test_watchdog_zeroes_torques_within_one_period(tmp_path):
     assert all(not np.abs(c.values).any() for _, c in cmds[last_nonzero + 1:])
     t_last_sensor = robot.last_sensor_ns
     t_last_nonzero = cmds[last_nonzero][0]
-    assert (t_last_nonzero - t_last_sensor) / 1e9 <= 0.01 + 1e-3 + 0.005  # limit + one period + delivery
+    assert (t_last_nonzero - t_last_sensor) / 1e9 <= 0.01 + 1e-3 + 0.005, (  # limit + one period + delivery
+        f"last nonzero command {(t_last_nonzero - t_last_sensor) / 1e9:.4f} s after the last "
+        f"sensor packet; {where}")
     assert log["torque_on"][k:].sum() == 0
 
 
