@@ -85,3 +85,28 @@ def test_midpoint_and_paths():
         dict(v_ref=0.6, v_margin=0.05), dict(v_ref=0.4, v_margin=0.05)]
     with pytest.raises(ValueError, match="walker"):
         WalkSettings(walker="robot")
+
+
+def test_a_stage_of_the_reflex_and_servo_space_is_stored_as_a_gait(tmp_path):
+    """A continuation from the shipped gait with space gh2010+start_servo: a stage's x
+    goes back into a gait file as the 27 reflex parameters and the settings' start
+    servo (gait_inputs), and loads again to the same walk inputs."""
+    import dataclasses
+    from coman_model.optimize.continuation import gait_inputs
+    from coman_model.optimize.gaitfile import SHIPPED, load_gait, save_gait
+    from coman_model.optimize.space import get_space, servo_values
+    reflex, settings, _ = load_gait(SHIPPED)
+    both = dataclasses.replace(settings, space="gh2010+start_servo")
+    space = get_space(both.space)
+    x = space.vector({**reflex, **servo_values(settings.start_servo)})
+    x[space.names.index("t_release")] += 0.01          # a stage moved the servo ...
+    x[space.names.index("k_p")] += 0.5                 # ... and a reflex gain
+    got, s = gait_inputs(space, x, both)
+    assert set(got) == set(reflex) and s.space == "gh2010" and s.fixed_reflex is None
+    assert got["k_p"] == reflex["k_p"] + 0.5
+    assert s.start_servo["t_release"] == settings.start_servo["t_release"] + 0.01
+    assert s.start_servo["pose"] == settings.start_servo["pose"]
+    assert s.start_servo["kp"] == settings.start_servo["kp"]
+    path = save_gait(tmp_path / "g.json", got, s, {"method": "test"})
+    again, s2, _ = load_gait(path)
+    assert again == got and s2.start_servo == s.start_servo and s2.space == "gh2010"
