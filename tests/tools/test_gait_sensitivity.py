@@ -1,0 +1,55 @@
+"""tools/gait_sensitivity.py: the one-at-a-time perturbations, the table it prints and
+plots, and one tiny run of the shipped gait through the tool."""
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from coman_model.optimize.space import get_space
+from test_tools_bad_input import tool
+
+sens = tool("gait_sensitivity")
+
+
+def test_perturbations_move_one_parameter_and_clip_to_the_cube():
+    space = get_space("gh2010")
+    u0 = np.full(space.dim, 0.5)
+    u0[0] = 0.97
+    cases = sens.perturbations(space, u0, [space.names[0], space.names[3]], [-0.1, 0.1])
+    assert [(n, s) for n, s, _ in cases] == [("gait", 0.0), (space.names[0], -0.1),
+                                             (space.names[0], 0.1), (space.names[3], -0.1),
+                                             (space.names[3], 0.1)]
+    np.testing.assert_array_equal(cases[0][2], u0)
+    assert cases[1][2][0] == pytest.approx(0.87) and cases[2][2][0] == 1.0   # clipped
+    assert cases[4][2][3] == pytest.approx(0.6)
+    for _, _, u in cases[1:]:
+        assert np.count_nonzero(u != u0) == 1
+    assert not np.shares_memory(cases[0][2], u0)
+
+
+def test_table_means_over_seeds_and_speed_only_of_walks_that_did_not_fall():
+    rows = [dict(param="a", step=0.1, walked=True, duration=10.0, mean_speed=0.6),
+            dict(param="a", step=0.1, walked=False, duration=4.0, mean_speed=0.2),
+            dict(param="a", step=-0.1, walked=False, duration=2.0, mean_speed=0.1)]
+    cells = sens.table(rows, ["a"], [-0.1, 0.1])
+    assert cells["a", 0.1] == (7.0, 0.6, 1, 2)
+    d, v, ok, n = cells["a", -0.1]
+    assert (d, ok, n) == (2.0, 0, 1) and math.isnan(v)
+
+
+def test_the_tool_runs_a_step_of_the_shipped_gait(tmp_path, capsys):
+    out = tmp_path / "s"
+    assert sens.main(["--params", "k_p", "--steps", "0.05", "--t-end", "0.3",
+                      "--workers", "1", "--out", str(out)]) == 0
+    rows = list(csv.DictReader(open(out / "sensitivity.csv")))
+    assert [(r["param"], float(r["step"])) for r in rows] == [("gait", 0.0), ("k_p", 0.05)]
+    space = get_space("gh2010")
+    lo, hi = space.lower[space.names.index("k_p")], space.upper[space.names.index("k_p")]
+    from coman_model.optimize.gaitfile import SHIPPED, load_gait
+    k_p = load_gait(SHIPPED)[0]["k_p"]
+    assert float(rows[1]["value"]) == pytest.approx(k_p + 0.05 * (hi - lo))
+    assert all(r["walked"] == "True" for r in rows)     # 0.3 s from home: standing, upright
+    assert (out / "sensitivity.png").stat().st_size > 0
+    assert sens.main(["--params", "k_q", "--out", str(out)]) == 2
+    assert "k_q" in capsys.readouterr().err
