@@ -189,8 +189,12 @@ def main(argv=None):
         v = [cells[n, s][1] for s in steps if cells[n, s][2] == cells[n, s][3]]
         span = f"{min(v):.3f} .. {max(v):.3f}" if v else "-"
         print(f"{n:16s} {('%+g' % cliff) if cliff is not None else 'none':>25s} {span:>32s}")
+    try:
+        shown = Path(path).resolve().relative_to(Path.cwd())
+    except ValueError:
+        shown = path
     png = plot(cells, names, steps, settings.t_end, v_gait, out / "sensitivity.png",
-               f"{path}: one parameter at a time, {settings.t_end:g} s walks, "
+               f"{shown}: one parameter at a time, {settings.t_end:g} s walks, "
                f"{args.seeds} noise seed(s)")
     print(f"-> {out / 'sensitivity.csv'}, {png}")
     return 0

@@ -307,10 +307,12 @@ def final_gait(out):
 
 
 def gait_inputs(space, x, settings: WalkSettings):
-    """(reflex parameters, WalkSettings) that a gait file stores for a stage's x: for a
-    space that also searches the start servo (``gh2010+start_servo``) the servo goes into
-    the settings and the settings name the reflex rules' own space again."""
+    """(reflex parameters, WalkSettings) that a gait file stores for a stage's x: pinned
+    parameters (WalkSettings.pinned) become the gait's own values; for a space that also
+    searches the start servo (``gh2010+start_servo``) the servo goes into the settings
+    and the settings name the reflex rules' own space again."""
     reflex, settings = space.walk_inputs(x, settings)
+    reflex, settings = {**reflex, **settings.pinned}, replace(settings, pinned={})
     if settings.space.endswith("+start_servo"):
         settings = replace(settings, fixed_reflex=None,
                            space=settings.space.removesuffix("+start_servo"))

@@ -44,7 +44,10 @@ class WalkSettings:
     builder (:data:`WALKERS`), bridge: its arguments; start_servo: the sagittal joints'
     start servo (:func:`coman_model.interface.start_servo_spec` arguments, any walker);
     fixed_reflex: the reflex parameters of a space that searches something else (the
-    start servo's, :func:`coman_model.optimize.space.start_servo_space`).
+    start servo's, :func:`coman_model.optimize.space.start_servo_space`); pinned: reflex
+    parameters held at these values whatever the candidate's (a continuation in one
+    reflex parameter: ``--ramp pinned.G_HAM_HFL=0.1,0.5,1``; the searched copy of a
+    pinned parameter has no effect).
     """
     t_end: float = 15.0
     fitness: str = "report"
@@ -64,6 +67,7 @@ class WalkSettings:
     bridge: dict = field(default_factory=dict)
     start_servo: dict | None = None
     fixed_reflex: dict | None = None
+    pinned: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.walker not in WALKERS:
@@ -75,6 +79,13 @@ class WalkSettings:
         if self.start_servo is not None:
             from coman_model.interface import start_servo_spec
             start_servo_spec(**self.start_servo)
+        if self.pinned:
+            reflex = get_space(self.space.removesuffix("+start_servo"))
+            unknown = sorted(set(self.pinned) - set(reflex.names))
+            if unknown:
+                raise ValueError(f"pinned: {', '.join(unknown)} not reflex parameters of "
+                                 f"space {self.space!r}")
+            reflex.validate({**dict(zip(reflex.names, reflex.defaults)), **self.pinned})
 
     def controller_config(self):
         import controller
@@ -120,7 +131,8 @@ def _model(name):
 def build_walk(reflex, settings: WalkSettings, seed):
     """(data, hooks, meta, dt) of one walk of the reflex parameters `reflex` (dict) under
     `settings` with noise seed `seed`: what an evaluation simulates, and what
-    tools/walk.py runs for a shipped gait."""
+    tools/walk.py runs for a shipped gait. settings.pinned replaces parameters of reflex."""
+    reflex = {**reflex, **settings.pinned}
     if settings.walker in _BRIDGE_WALKERS:
         from coman_model import human
         make = getattr(human, _BRIDGE_WALKERS[settings.walker])

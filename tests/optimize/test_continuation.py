@@ -110,3 +110,31 @@ def test_a_stage_of_the_reflex_and_servo_space_is_stored_as_a_gait(tmp_path):
     path = save_gait(tmp_path / "g.json", got, s, {"method": "test"})
     again, s2, _ = load_gait(path)
     assert again == got and s2.start_servo == s.start_servo and s2.space == "gh2010"
+
+
+def test_a_pinned_reflex_parameter_overrides_the_candidate_and_goes_into_the_gait(tmp_path):
+    """WalkSettings.pinned (a continuation in one reflex parameter): the walk of x with
+    G_HAM_HFL pinned to b is the walk of x with G_HAM_HFL = b, a stage's gait holds b,
+    and a bad name or an out-of-bounds value is refused by name."""
+    import dataclasses
+    from coman_model.optimize.continuation import gait_inputs
+    from coman_model.optimize.evaluate import evaluate
+    from coman_model.optimize.gaitfile import SHIPPED, load_gait
+    from coman_model.optimize.space import get_space
+    reflex, settings, _ = load_gait(SHIPPED)
+    short = dataclasses.replace(settings, t_end=0.8)
+    space = get_space(settings.space)
+    b = reflex["G_HAM_HFL"] + 2.0
+    pinned = dataclasses.replace(short, pinned={"G_HAM_HFL": b})
+    x = space.vector(reflex)
+    xb = space.vector({**reflex, "G_HAM_HFL": b})
+    keys = ("fitness", "distance", "duration", "total_activation", "torque_excess")
+    got, want, base = (evaluate(x, pinned, 3), evaluate(xb, short, 3), evaluate(x, short, 3))
+    assert [got[k] for k in keys] == [want[k] for k in keys]
+    assert got["total_activation"] != base["total_activation"]   # the pin does something
+    stored, s = gait_inputs(space, x, pinned)
+    assert stored["G_HAM_HFL"] == b and s.pinned == {}
+    with pytest.raises(ValueError, match="G_HAM_HFX"):
+        dataclasses.replace(short, pinned={"G_HAM_HFX": 1.0})
+    with pytest.raises(ValueError, match="G_HAM_HFL"):
+        dataclasses.replace(short, pinned={"G_HAM_HFL": 50.0})
