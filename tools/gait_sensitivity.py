@@ -120,8 +120,7 @@ def main(argv=None):
         ap.error("--steps are nonzero and within -1..1 (the unit cube)")
     from dataclasses import replace
     from controller import ParameterError
-    from coman_model.optimize.evaluate import run_task
-    from coman_model.optimize.executors import make_executor
+    from coman_model.optimize.executors import run_walks
     from coman_model.optimize.gaitfile import SHIPPED, load_gait
     from coman_model.optimize.space import get_space, servo_values
 
@@ -147,19 +146,7 @@ def main(argv=None):
     cases = perturbations(space, u0, names, args.steps)
     seeds = [SEED0 + k for k in range(args.seeds)]
     tasks = [(settings, space.from_unit(u), s) for _, _, u in cases for s in seeds]
-    executor = make_executor(args.workers, args.scheduler)
-    print(f"{len(tasks)} walks of {settings.t_end:g} s on {executor.description} "
-          f"(workers compile or load the walk loops first)", flush=True)
-    from tqdm import tqdm
-    results = []
-    try:
-        step = max(1, len(tasks) // 50)
-        with tqdm(total=len(tasks), unit="walk") as bar:
-            for a in range(0, len(tasks), step):
-                results += executor.map(run_task, tasks[a:a + step])
-                bar.update(len(tasks[a:a + step]))
-    finally:
-        executor.close()
+    results = run_walks(tasks, args.workers, args.scheduler, chunks=50)
     rows = []
     for k, (name, s, u) in enumerate(cases):
         value = float(space.from_unit(u)[space.names.index(name)]) if name != "gait" else float("nan")

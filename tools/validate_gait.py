@@ -103,8 +103,8 @@ def main(argv=None):
     if args.push_N and args.push_time >= args.t_end:
         ap.error("--push-time must be before --t-end")
     from controller import ParameterError
-    from coman_model.optimize.evaluate import WalkSettings, run_task
-    from coman_model.optimize.executors import make_executor
+    from coman_model.optimize.evaluate import WalkSettings
+    from coman_model.optimize.executors import run_walks
     from coman_model.optimize.space import get_space
     from optimize import parse_config  # tools/ is on sys.path as the script folder
 
@@ -147,19 +147,7 @@ def main(argv=None):
             s = WalkSettings(**{**base.to_dict(), "push": push})
             groups.append((name, sign * f, len(tasks), len(push_seeds)))
             tasks += [(s, x, k) for k in push_seeds]
-    executor = make_executor(args.workers, args.scheduler)
-    print(f"{len(tasks)} walks of {args.t_end:g} s on {executor.description} "
-          f"(workers compile or load the walk loops first)", flush=True)
-    from tqdm import tqdm
-    results = []
-    try:
-        step = max(1, len(tasks) // 20)
-        with tqdm(total=len(tasks), unit="walk") as bar:
-            for a in range(0, len(tasks), step):
-                results += executor.map(run_task, tasks[a:a + step])
-                bar.update(len(tasks[a:a + step]))
-    finally:
-        executor.close()
+    results = run_walks(tasks, args.workers, args.scheduler, chunks=20)
     rows = [_summary(name, f, results[a:a + n], args.t_end) for name, f, a, n in groups]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -82,3 +82,26 @@ def make_executor(workers=None, scheduler=None):
     if workers == 1:
         return SerialExecutor()
     return ProcessExecutor(workers)
+
+
+def run_walks(tasks, workers=None, scheduler=None, chunks=20, unit="walk"):
+    """Results of run_task over `tasks` ((settings, x, seed) each, in order) on a new
+    executor (:func:`make_executor`), closed at the end, with a tqdm bar advanced in
+    about `chunks` batches: what the analysis tools (validate_gait, gait_sensitivity)
+    run. Prints the number of walks and where they run first."""
+    from tqdm import tqdm
+    from .evaluate import run_task
+    executor = make_executor(workers, scheduler)
+    print(f"{len(tasks)} walks of {tasks[0][0].t_end:g} s on {executor.description} "
+          f"(workers compile or load the walk loops first)" if tasks else "no walks",
+          flush=True)
+    results = []
+    try:
+        step = max(1, len(tasks) // chunks)
+        with tqdm(total=len(tasks), unit=unit) as bar:
+            for a in range(0, len(tasks), step):
+                results += executor.map(run_task, tasks[a:a + step])
+                bar.update(len(tasks[a:a + step]))
+    finally:
+        executor.close()
+    return results
