@@ -28,6 +28,7 @@ robot's lock-step mode) steps once per fresh sensor packet instead of the wall c
 """
 from __future__ import annotations
 
+import gc
 import math
 import signal
 import time
@@ -77,6 +78,12 @@ class RuntimeConfig:
     seed: int = 0                   # controller noise seed
     lockstep: bool = False          # one period per fresh sensor packet (simulated robot)
     resend_after: float = 0.020     # lock-step: resend the last command after this wait [s]
+    # Python's cyclic garbage collector paused for the loop (collected and frozen just
+    # before): a full collection holds the interpreter for as long as it walks the heap,
+    # 24 ms for 200,000 container objects and 126 ms for 1,000,000 (measured on this
+    # project's 2-core machine), more than the 10 ms watchdog. The loop's own objects
+    # are freed by reference counting; collection resumes when the run ends.
+    pause_gc: bool = True
 
     def validate(self):
         errors = []
@@ -303,9 +310,18 @@ class Runtime:
         if install_signals:
             for sig in (signal.SIGINT, signal.SIGTERM):
                 old[sig] = signal.signal(sig, lambda s, f: self.stop(signal.Signals(s).name))
+        gc_was_enabled = gc.isenabled()
+        if self.cfg.pause_gc:
+            gc.collect()
+            gc.freeze()
+            gc.disable()
         try:
             self._loop()
         finally:
+            if self.cfg.pause_gc:
+                gc.unfreeze()
+                if gc_was_enabled:
+                    gc.enable()
             for sig, h in old.items():
                 signal.signal(sig, h)
             summary = self.summary()

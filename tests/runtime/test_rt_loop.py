@@ -214,3 +214,25 @@ def test_plot_run_reads_runtime_logs_and_compares(tmp_path):
     s = plot_run.series(load_run(folder))
     assert list(s["q"]) == list(controller.io.ROBOT_JOINTS) == list(s["tau"]) == list(s["ref"])
     np.testing.assert_array_equal(s["ref"]["RKneeSag"], load_run(folder)["torque_ref"][:, 1])
+
+
+@pytest.mark.parametrize("pause", [True, False])
+def test_the_garbage_collector_is_paused_for_the_loop_only(tmp_path, pause):
+    """RuntimeConfig.pause_gc: a full collection of a test worker's or an application's
+    heap takes longer than the watchdog, so the loop runs with the cyclic collector off
+    (and collects before), and the caller's collector state comes back after."""
+    import gc
+    seen = []
+
+    class Robot(MemoryRobot):
+        def read(self, timeout):
+            seen.append(gc.isenabled())
+            return super().read(timeout)
+
+    assert gc.isenabled()
+    robot = Robot(lambda k: posture())
+    rt = Runtime(robot, PARAMS, RuntimeConfig(duration=0.02, lockstep=True, pause_gc=pause),
+                 RunLog(tmp_path / "log"))
+    rt.run()
+    assert seen and all(s is (not pause) for s in seen)
+    assert gc.isenabled() and not gc.get_freeze_count() if pause else gc.isenabled()
