@@ -128,7 +128,8 @@ def build_parser():
                     help="CMA-ES initial step in the unit cube of the servo's box (default 0.15)")
     ap.add_argument("--init", metavar="FILE",
                     help="start from the start servo of this gait file or best_params.json "
-                         "(default: the mid-stride pose, 0.4 s ramp, release at 0.6 s)")
+                         "(default: GAIT's own start servo if it has one, else the "
+                         "mid-stride pose, 0.4 s ramp, release at 0.6 s)")
     ap.add_argument("--with-reflex", action="store_true",
                     help="search the gait's 27 reflex parameters together with its start "
                          "servo (a polish of both, from the gait's values and --init)")
@@ -144,6 +145,16 @@ def build_parser():
                          "from the previous one's best (--init), all in the provenance")
     ap.add_argument("--to", metavar="GAIT.json", help="with --ship: the gait file to write")
     return ap
+
+
+def first_servo(gait_settings, init=None) -> dict:
+    """The start servo a search starts from: --init's, else the gait's own (a polish),
+    else :func:`initial_servo`'s first guess."""
+    if init:
+        return _init_servo(init)
+    if gait_settings.start_servo is not None:
+        return gait_settings.start_servo
+    return initial_servo(gait_settings)
 
 
 def _init_servo(path):
@@ -180,8 +191,7 @@ def main(argv=None):
             ap.error("--out DIR is required (or --resume DIR)")
         try:
             reflex, gait_settings, doc = load_gait(args.gait)
-            servo = _init_servo(args.init) if args.init else initial_servo(gait_settings)
-            servo = start_servo_spec(**servo)
+            servo = start_servo_spec(**first_servo(gait_settings, args.init))
         except (ParameterError, ValueError, OSError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2

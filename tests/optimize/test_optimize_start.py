@@ -47,3 +47,18 @@ def test_bad_init_is_named(tmp_path, capsys):
     ost = tool("optimize_start")
     assert ost.main([str(SHIPPED), "--out", str(tmp_path / "o"), "--init", str(bad)]) == 2
     assert "bad.json" in capsys.readouterr().err
+
+
+def test_a_search_starts_from_the_gaits_own_servo_unless_told(tmp_path):
+    import dataclasses
+    ost = tool("optimize_start")
+    _, settings, _ = load_gait(SHIPPED)
+    assert ost.first_servo(settings) == settings.start_servo
+    bare = dataclasses.replace(settings, start_servo=None)
+    assert ost.first_servo(bare) == ost.initial_servo(bare)
+    other = dict(settings.start_servo, t_release=0.7)
+    path = tmp_path / "g.json"
+    doc = json.loads(SHIPPED.read_text())
+    doc["settings"]["start_servo"] = other
+    path.write_text(json.dumps(doc))
+    assert ost.first_servo(settings, str(path))["t_release"] == 0.7
