@@ -100,10 +100,17 @@ def ship(folders, to):
     settings = dataclasses.replace(settings, fixed_reflex=None,
                                    space=prov["gait_settings"]["space"],
                                    t_end=prov["gait_settings"]["t_end"])
-    start = dict(legs[-1][1], legs=[leg for _, leg in legs],
-                 evaluations=sum(leg.get("evaluations", 0) for _, leg in legs),
-                 wall_time=round(sum(leg.get("wall_time", 0.0) for _, leg in legs), 1))
     gait = dict(prov.get("gait_provenance") or {})
+    # a gait that was shipped with a start search of its own (this search polished it):
+    # that chain goes in front of this one, and its budget is counted once
+    earlier = gait.pop("start", None) or {}
+    if earlier:
+        gait["evaluations"] = gait.get("evaluations", 0) - earlier.get("evaluations", 0)
+        gait["wall_time"] = round(gait.get("wall_time", 0.0) - earlier.get("wall_time", 0.0), 1)
+    chain = list(earlier.get("legs", [])) + [leg for _, leg in legs]
+    start = dict(legs[-1][1], legs=chain,
+                 evaluations=sum(leg.get("evaluations", 0) for leg in chain),
+                 wall_time=round(sum(leg.get("wall_time", 0.0) for leg in chain), 1))
     provenance = dict(gait, start=start,
                       evaluations=gait.get("evaluations", 0) + start["evaluations"],
                       wall_time=round(gait.get("wall_time", 0.0) + start["wall_time"], 1))

@@ -39,6 +39,11 @@ def test_ship_keeps_the_gait_and_adds_the_start(search, tmp_path):
     assert settings.start_servo["t_release"] == best["t_release"]
     assert settings.start_servo["pose"]["RHipSag"] == best["pose_RHipSag"]
     assert doc["provenance"]["start"]["command"].startswith("python tools/optimize_start.py")
+    # the shipped gait's own start searches stay in front, and every walk counts once
+    start0, start = doc0["provenance"]["start"], doc["provenance"]["start"]
+    assert start["legs"][:-1] == start0["legs"] and start["legs"][-1]["folder"] == out.name
+    assert doc["provenance"]["evaluations"] == (doc0["provenance"]["evaluations"]
+                                                + start["legs"][-1]["evaluations"])
 
 
 def test_bad_init_is_named(tmp_path, capsys):
