@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -34,14 +35,29 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 SEED0 = 10**6
-COLUMNS = ("condition", "push_N", "runs", "successes", "success_rate", "mean_duration",
+COLUMNS = ("condition", "push_N", "runs", "successes", "success_rate", "success_low",
+           "success_high", "mean_duration",
            "mean_distance", "mean_speed", "max_abs_torque")
+
+
+def wilson_interval(k, n, z=1.959963984540054):
+    """95 % (z: the normal 0.975 quantile) Wilson score interval (low, high) of a success rate k / n: how far
+    the rate of n walks can be from the gait's true rate (Wilson 1927, J. Am. Stat.
+    Assoc. 22:209). 19 of 20 gives 0.76-0.99, so two gaits 19/20 and 17/20 apart are
+    not told apart by 20 seeds."""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def _summary(condition, push, results, t_end):
     ok = [r["duration"] >= t_end - 1e-9 and not r["fell"] for r in results]
+    low, high = wilson_interval(int(sum(ok)), len(ok))
     return dict(condition=condition, push_N=push, runs=len(results), successes=int(sum(ok)),
-                success_rate=float(np.mean(ok)),
+                success_rate=float(np.mean(ok)), success_low=low, success_high=high,
                 mean_duration=float(np.mean([r["duration"] for r in results])),
                 mean_distance=float(np.mean([r["distance"] for r in results])),
                 mean_speed=float(np.mean([r["mean_speed"] for r in results])),
@@ -54,11 +70,16 @@ def plot(rows, png, title):
     for sign, name, col in ((1, "forward push", "tab:red"), (-1, "backward push", "tab:blue")):
         pr = sorted([r for r in rows if r["condition"] == name], key=lambda r: abs(r["push_N"]))
         if pr:
-            ax.plot([abs(r["push_N"]) for r in pr], [100 * r["success_rate"] for r in pr], "o-",
-                    color=col, label=name)
+            rate = np.array([100 * r["success_rate"] for r in pr])
+            band = np.array([[100 * r["success_rate"] - 100 * r["success_low"] for r in pr],
+                             [100 * r["success_high"] - 100 * r["success_rate"] for r in pr]])
+            ax.errorbar([abs(r["push_N"]) for r in pr], rate, yerr=band, fmt="o-", capsize=3,
+                        color=col, label=f"{name} (95 % interval)")
     if seeds:
         ax.axhline(100 * seeds[0]["success_rate"], color="k", ls="--",
                    label=f"no push, {seeds[0]['runs']} seeds")
+        ax.axhspan(100 * seeds[0]["success_low"], 100 * seeds[0]["success_high"], color="k",
+                   alpha=0.08)
     ax.set_ylim(-5, 105)
     ax.set_xlim(left=0.0)
     ax.set_xlabel("push force on the trunk [N]")
@@ -162,11 +183,13 @@ def main(argv=None):
                    **{k: results[i][k] for k in ("duration", "fell", "distance", "mean_speed",
                                                   "max_abs_torque", "error")})
               for g in groups for i in range(g[2], g[2] + g[3])]), indent=2) + "\n")
-    print(f"{'condition':15s} {'push [N]':>8s} {'success':>9s} {'mean t [s]':>10s} "
-          f"{'speed [m/s]':>11s} {'max |tau|':>9s}")
+    print(f"{'condition':15s} {'push [N]':>8s} {'success':>9s} {'95 % interval':>13s} "
+          f"{'mean t [s]':>10s} {'speed [m/s]':>11s} {'max |tau|':>9s}")
     for r in rows:
+        band = f"{100 * r['success_low']:.0f}-{100 * r['success_high']:.0f} %"
         print(f"{r['condition']:15s} {r['push_N']:8.0f} {r['successes']:4d}/{r['runs']:<4d} "
-              f"{r['mean_duration']:10.2f} {r['mean_speed']:11.3f} {r['max_abs_torque']:9.1f}")
+              f"{band:>13s} {r['mean_duration']:10.2f} {r['mean_speed']:11.3f} "
+              f"{r['max_abs_torque']:9.1f}")
     png = plot(rows, out / "validation.png", f"{args.params}: {args.t_end:g} s walks, pushes "
                f"{args.push_duration:g} s at t = {args.push_time:g} s")
     print(f"-> {out / 'validation.csv'}, {png}")

@@ -1,5 +1,5 @@
-"""tools/gait_sensitivity.py: the one-at-a-time perturbations, the table it prints and
-plots, and one tiny run of the shipped gait through the tool."""
+"""The gait analysis tools: gait_sensitivity.py's one-at-a-time perturbations, its table
+and one tiny run of the shipped gait through it; validate_gait.py's success interval."""
 import csv
 import math
 
@@ -53,3 +53,12 @@ def test_the_tool_runs_a_step_of_the_shipped_gait(tmp_path, capsys):
     assert (out / "sensitivity.png").stat().st_size > 0
     assert sens.main(["--params", "k_q", "--out", str(out)]) == 2
     assert "k_q" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("k,n", [(19, 20), (55, 60), (0, 5), (5, 5), (1, 3)])
+def test_validate_gait_success_interval_is_wilsons(k, n):
+    """validate_gait's 95 % interval of a success rate against scipy's Wilson interval."""
+    from scipy.stats import binomtest
+    low, high = tool("validate_gait").wilson_interval(k, n)
+    ci = binomtest(k, n).proportion_ci(0.95, method="wilson")
+    assert low == pytest.approx(ci.low, abs=1e-12) and high == pytest.approx(ci.high, abs=1e-12)
