@@ -21,3 +21,25 @@ def pytest_configure(config):
              for f in sorted((ROOT / package).glob("*.py"))
              if f.stem != "__init__" and "cache=True" in f.read_text()]
     key_caches([importlib.import_module(n) for n in names])
+
+
+#: the test files that take longest with cold caches (seconds in one cold run on 2 cores,
+#: `pytest --durations=0`, summed per file), run first. xdist's --dist loadfile hands
+#: files to the workers in collection order; starting the long ones first keeps one
+#: worker from finishing a long file alone at the end (longest-processing-time-first
+#: scheduling). A file missing from the list keeps its place after these.
+SLOW_FILES_FIRST = (
+    "tests/tools/test_experiments.py",       # 95 s
+    "tests/sim/test_dirdyn.py",              # 93 s
+    "tests/sim/test_sim_bad_input.py",       # 55 s
+    "tests/mbs/test_mbs_llvm.py",            # 48 s
+    "tests/coman/test_human.py",             # 33 s
+    "tests/optimize/test_walk_optimize.py",  # 30 s
+    "tests/mbs/test_mbs_numba_cache.py",     # 29 s
+    "tests/coman/test_scenarios.py",         # 29 s
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {f: i for i, f in enumerate(SLOW_FILES_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::")[0], len(rank)))
