@@ -1,11 +1,20 @@
 """The suite's own set-up (tests/conftest.py): the slow-first list names real files."""
+import importlib.util
 from pathlib import Path
 
-from conftest import ROOT, SLOW_FILES_FIRST
+HERE = Path(__file__).resolve().parent
+
+
+def _suite_conftest():
+    # by path: under xdist a bare `import conftest` can find a sub-folder's conftest.py
+    spec = importlib.util.spec_from_file_location("_suite_conftest", HERE / "conftest.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def test_slow_files_listed_first_exist():
-    missing = [f for f in SLOW_FILES_FIRST if not (ROOT / f).is_file()]
+    slow = _suite_conftest().SLOW_FILES_FIRST
+    missing = [f for f in slow if not (HERE.parent / f).is_file()]
     assert not missing, f"tests/conftest.py SLOW_FILES_FIRST names missing files: {missing}"
-    assert len(set(SLOW_FILES_FIRST)) == len(SLOW_FILES_FIRST)
-    assert all(Path(f).name.startswith("test_") for f in SLOW_FILES_FIRST)
+    assert len(set(slow)) == len(slow) and all(Path(f).name.startswith("test_") for f in slow)
