@@ -104,9 +104,9 @@ def main(argv=None):
     from coman_model.optimize.continuation import (SCHEDULES, apply_sets, final_gait,
                                                    parse_sets, ramp_schedule,
                                                    run_continuation)
-    from coman_model.optimize.gaitfile import load_gait, save_gait
+    from coman_model.optimize.gaitfile import gait_vector, load_gait, save_gait
     from coman_model.optimize.executors import make_executor
-    from coman_model.optimize.space import get_space, servo_values
+    from coman_model.optimize.space import get_space
     from controller import ParameterError
     from_reflex = None
     if args.from_ and Path(args.from_).is_file():
@@ -146,10 +146,8 @@ def main(argv=None):
         schedule = make_schedule(args.steps)
     space = get_space(base.space)
     try:
-        if from_reflex is not None and base.space.endswith("+start_servo"):
-            x0 = space.vector({**from_reflex, **servo_values(base.start_servo)})
-        elif from_reflex is not None:
-            x0 = space.vector(from_reflex)
+        if from_reflex is not None:
+            x0 = gait_vector(space, from_reflex, base)
         elif args.init:
             x0 = space.load(args.init)
         else:

@@ -121,8 +121,8 @@ def main(argv=None):
     from dataclasses import replace
     from controller import ParameterError
     from coman_model.optimize.executors import run_walks
-    from coman_model.optimize.gaitfile import SHIPPED, load_gait
-    from coman_model.optimize.space import get_space, servo_values
+    from coman_model.optimize.gaitfile import SHIPPED, gait_vector, load_gait
+    from coman_model.optimize.space import get_space
 
     path = args.gait or SHIPPED
     try:
@@ -134,15 +134,13 @@ def main(argv=None):
         settings = replace(settings, t_end=args.t_end)
     settings = replace(settings, noise=True, push=None)
     space = get_space(settings.space)
-    if settings.space.endswith("+start_servo"):
-        reflex = {**reflex, **servo_values(settings.start_servo)}
     names = list(args.params or space.names)
     unknown = [n for n in names if n not in space.names]
     if unknown:
         print(f"error: --params {' '.join(unknown)}: not parameters of the gait's space "
               f"{settings.space!r} ({', '.join(space.names)})", file=sys.stderr)
         return 2
-    u0 = space.to_unit(space.vector(reflex))
+    u0 = space.to_unit(gait_vector(space, reflex, settings))
     cases = perturbations(space, u0, names, args.steps)
     seeds = [SEED0 + k for k in range(args.seeds)]
     tasks = [(settings, space.from_unit(u), s) for _, _, u in cases for s in seeds]

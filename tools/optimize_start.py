@@ -88,7 +88,7 @@ def ship(folders, to):
     `folders` (a chain: each started from the previous one's best, --init), with every
     search's provenance."""
     from coman_model.optimize.evaluate import WalkSettings
-    from coman_model.optimize.gaitfile import save_gait
+    from coman_model.optimize.gaitfile import gait_inputs, save_gait
     from coman_model.optimize.space import get_space
     folders = [folders] if isinstance(folders, (str, Path)) else list(folders)
     legs = [_start_leg(f) for f in folders]
@@ -96,10 +96,9 @@ def ship(folders, to):
     prov = best["provenance"]
     settings = WalkSettings(**prov["settings"])
     space = get_space(settings.space)
-    reflex, settings = space.walk_inputs([best["params"][n] for n in space.names], settings)
-    settings = dataclasses.replace(settings, fixed_reflex=None,
-                                   space=prov["gait_settings"]["space"],
-                                   t_end=prov["gait_settings"]["t_end"])
+    reflex, settings = gait_inputs(space, [best["params"][n] for n in space.names], settings,
+                                   gait_space=prov["gait_settings"]["space"])
+    settings = dataclasses.replace(settings, t_end=prov["gait_settings"]["t_end"])
     gait = dict(prov.get("gait_provenance") or {})
     # a gait that was shipped with a start search of its own (this search polished it):
     # that chain goes in front of this one, and its budget is counted once
@@ -187,10 +186,10 @@ def main(argv=None):
     from controller import ParameterError
     from coman_model.interface import start_servo_spec
     from coman_model.optimize.executors import make_executor
-    from coman_model.optimize.gaitfile import load_gait
+    from coman_model.optimize.gaitfile import gait_vector, load_gait
     from coman_model.optimize.plots import plot_fitness
     from coman_model.optimize.run import HISTORY, Optimization, make_optimizer
-    from coman_model.optimize.space import get_space, servo_values
+    from coman_model.optimize.space import SERVO_SUFFIX, get_space
     if args.resume:
         opt = Optimization.resume(args.resume)
     else:
@@ -202,14 +201,13 @@ def main(argv=None):
         except (ParameterError, ValueError, OSError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
-        name = f"{gait_settings.space}+start_servo" if args.with_reflex else "start_servo"
+        name = gait_settings.space + SERVO_SUFFIX if args.with_reflex else "start_servo"
         settings = dataclasses.replace(home_settings(gait_settings, args.t_end), space=name,
                                        start_servo=servo,
                                        fixed_reflex=None if args.with_reflex else reflex)
         space = get_space(name)
         try:
-            x0 = space.to_unit(space.vector({**(reflex if args.with_reflex else {}),
-                                             **servo_values(servo)}))
+            x0 = space.to_unit(gait_vector(space, reflex, settings))
         except ParameterError as exc:
             print(f"error: the initial start servo is outside the search box: {exc}",
                   file=sys.stderr)

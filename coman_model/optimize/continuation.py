@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluate import WalkSettings, run_task
+from .gaitfile import gait_inputs
 from .run import Optimization, atomic_write, make_optimizer, run_summary
 from .space import get_space
 
@@ -304,19 +305,6 @@ def final_gait(out):
                 command=cmd.read_text().splitlines()[-1] if cmd.exists() else None)
     reflex, settings = gait_inputs(space, np.asarray(last["x"]), settings)
     return reflex, settings, prov
-
-
-def gait_inputs(space, x, settings: WalkSettings):
-    """(reflex parameters, WalkSettings) that a gait file stores for a stage's x: pinned
-    parameters (WalkSettings.pinned) become the gait's own values; for a space that also
-    searches the start servo (``gh2010+start_servo``) the servo goes into the settings
-    and the settings name the reflex rules' own space again."""
-    reflex, settings = space.walk_inputs(x, settings)
-    reflex, settings = {**reflex, **settings.pinned}, replace(settings, pinned={})
-    if settings.space.endswith("+start_servo"):
-        settings = replace(settings, fixed_reflex=None,
-                           space=settings.space.removesuffix("+start_servo"))
-    return reflex, settings
 
 
 def leg_wall_time(out) -> float:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, asdict
 import numpy as np
 
 from . import fitness as fit
-from .space import get_space, DEFAULT_SPACE
+from .space import get_space, reflex_space_name, DEFAULT_SPACE
 
 
 #: the walkers an optimisation can tune (WalkSettings.walker): "coman" is
@@ -80,7 +80,7 @@ class WalkSettings:
             from coman_model.interface import start_servo_spec
             start_servo_spec(**self.start_servo)
         if self.pinned:
-            reflex = get_space(self.space.removesuffix("+start_servo"))
+            reflex = get_space(reflex_space_name(self.space))
             unknown = sorted(set(self.pinned) - set(reflex.names))
             if unknown:
                 raise ValueError(f"pinned: {', '.join(unknown)} not reflex parameters of "

@@ -15,12 +15,13 @@ exactly the walk the optimisation saw::
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 from controller import ParameterError, validate_reflex_params
 
 from .evaluate import WalkSettings
-from .space import get_space
+from .space import get_space, reflex_space_name, servo_values
 
 #: the shipped CoMan gait
 SHIPPED = Path(__file__).resolve().parent.parent / "params" / "walk.json"
@@ -69,3 +70,26 @@ def load_gait(path) -> tuple[dict, WalkSettings, dict]:
     except ParameterError as e:
         raise ParameterError(f"{path}: {e}") from None
     return reflex, settings, doc
+
+
+def gait_inputs(space, x, settings: WalkSettings, gait_space: str | None = None):
+    """(reflex parameters, WalkSettings) that a gait file stores for candidate x of
+    `space`, searched under `settings`: the whole reflex parameter set (the pinned ones,
+    WalkSettings.pinned, included) and the settings with what the candidate sets (a start
+    servo), nothing fixed or pinned any more, naming `gait_space` (default: the reflex
+    rules' own space of settings.space, :func:`~coman_model.optimize.space.reflex_space_name`)."""
+    reflex, settings = space.walk_inputs(x, settings)
+    return {**reflex, **settings.pinned}, replace(
+        settings, pinned={}, fixed_reflex=None,
+        space=gait_space or reflex_space_name(settings.space))
+
+
+def gait_vector(space, reflex: dict, settings: WalkSettings):
+    """The vector of `space` for a gait's reflex parameters and its settings' start servo
+    (the inverse of :func:`gait_inputs`): a space of reflex parameters takes the first, a
+    start servo space the second, a space of both both. ParameterError names what the
+    space needs and the gait lacks, or what is out of its bounds."""
+    values = dict(reflex)
+    if settings.start_servo is not None:
+        values.update(servo_values(settings.start_servo))
+    return space.vector({n: values[n] for n in space.names if n in values})

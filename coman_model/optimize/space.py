@@ -191,12 +191,23 @@ def _validate_reflex_and_servo(d, reflex=None, servo=None):
     return clean
 
 
+#: the suffix of the name of a space that searches a rule set's reflex parameters and the
+#: start servo together (SPACES key "gh2010" + SERVO_SUFFIX)
+SERVO_SUFFIX = "+start_servo"
+
+
+def reflex_space_name(name: str) -> str:
+    """The SPACES key of the reflex rules' own space within space `name`
+    (``gh2010+start_servo`` -> ``gh2010``; a reflex space's own name unchanged)."""
+    return name.removesuffix(SERVO_SUFFIX)
+
+
 def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
     """The 27 reflex parameters of a rule set and the start servo together (a gait and
     its start, polished as one)."""
     r, s = reflex_space(rules), start_servo_space()
     return ParameterSpace(
-        name=f"{r.name}+start_servo", names=r.names + s.names,
+        name=f"{r.name}{SERVO_SUFFIX}", names=r.names + s.names,
         lower=np.r_[r.lower, s.lower], upper=np.r_[r.upper, s.upper],
         defaults=np.r_[r.defaults, s.defaults],
         validate_dict=partial(_validate_reflex_and_servo, reflex=r, servo=s),
@@ -206,8 +217,8 @@ def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
 #: space name -> space builder; the walk evaluation and tools/optimize.py use this
 SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010"),
           "start_servo": start_servo_space,
-          "reflex+start_servo": partial(reflex_start_servo_space, "coman2013"),
-          "gh2010+start_servo": reflex_start_servo_space}
+          "reflex" + SERVO_SUFFIX: partial(reflex_start_servo_space, "coman2013"),
+          "gh2010" + SERVO_SUFFIX: reflex_start_servo_space}
 DEFAULT_SPACE = "reflex"
 
 

@@ -92,8 +92,7 @@ def test_a_stage_of_the_reflex_and_servo_space_is_stored_as_a_gait(tmp_path):
     goes back into a gait file as the 27 reflex parameters and the settings' start
     servo (gait_inputs), and loads again to the same walk inputs."""
     import dataclasses
-    from coman_model.optimize.continuation import gait_inputs
-    from coman_model.optimize.gaitfile import SHIPPED, load_gait, save_gait
+    from coman_model.optimize.gaitfile import SHIPPED, gait_inputs, load_gait, save_gait
     from coman_model.optimize.space import get_space, servo_values
     reflex, settings, _ = load_gait(SHIPPED)
     both = dataclasses.replace(settings, space="gh2010+start_servo")
@@ -117,9 +116,8 @@ def test_a_pinned_reflex_parameter_overrides_the_candidate_and_goes_into_the_gai
     G_HAM_HFL pinned to b is the walk of x with G_HAM_HFL = b, a stage's gait holds b,
     and a bad name or an out-of-bounds value is refused by name."""
     import dataclasses
-    from coman_model.optimize.continuation import gait_inputs
     from coman_model.optimize.evaluate import evaluate
-    from coman_model.optimize.gaitfile import SHIPPED, load_gait
+    from coman_model.optimize.gaitfile import SHIPPED, gait_inputs, load_gait
     from coman_model.optimize.space import get_space
     reflex, settings, _ = load_gait(SHIPPED)
     short = dataclasses.replace(settings, t_end=0.8)
