@@ -12,8 +12,9 @@ an older user layout.
 
 **The fix** (:func:`key_caches`): every cached function of a module gets a cache whose
 entry key also holds the digest of the sources of the modules it depends on (the module
-and, recursively, the modules whose functions or submodules it references, outside the
-standard library and site-packages: :func:`own_modules`). An edit anywhere in those
+and, recursively, the modules whose functions or submodules it references or whose
+names it imports, constants included, outside the standard library and site-packages:
+:func:`own_modules`). An edit anywhere in those
 sources selects a new entry: nothing stale is served and nothing is deleted, so parallel
 worker processes never race on removed files. The simulation loop builder
 (:func:`mbs.dirdyn.loop_module`) calls it for the hooks and the model before anything is
@@ -26,7 +27,9 @@ pinned numba release series (mbs.kernels.PINNED).
 from __future__ import annotations
 
 import argparse
+import ast
 import hashlib
+import importlib.util
 import os
 import pickle
 import shutil
@@ -160,10 +163,35 @@ def _skipped_prefixes() -> tuple:
     return tuple({paths["stdlib"], paths["purelib"], paths["platlib"]})
 
 
+def imported_modules(module) -> list:
+    """The loaded modules that `module`'s import statements name (``import a.b``: a.b;
+    ``from .x import y``: x, and x.y where that is a module), wherever they stand. A
+    constant taken by value (``from .params import P_GEOM``) leaves no trace in the
+    module's globals but its value, so the globals alone miss that dependency."""
+    try:
+        tree = ast.parse(Path(module.__file__).read_bytes())
+    except (OSError, SyntaxError, ValueError):
+        return []
+    package = module.__package__ or ""
+    names = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            try:
+                base = importlib.util.resolve_name("." * node.level + (node.module or ""),
+                                                   package)
+            except (ImportError, ValueError):
+                continue
+            names += [base] + [f"{base}.{a.name}" for a in node.names]
+    return [sys.modules[n] for n in names if n in sys.modules]
+
+
 def own_modules(roots) -> list:
     """The modules the roots depend on, outside the standard library and site-packages:
     the roots and, recursively, the modules of the functions, jitted functions and
-    submodules their globals reference."""
+    submodules their globals reference and the modules they import
+    (:func:`imported_modules`)."""
     skip = _skipped_prefixes()
     seen, todo = {}, list(roots)
     while todo:
@@ -172,6 +200,7 @@ def own_modules(roots) -> list:
         if m is None or m.__name__ in seen or not path or path.startswith(skip):
             continue
         seen[m.__name__] = m
+        todo += imported_modules(m)
         for value in list(vars(m).values()):
             if isinstance(value, types.ModuleType):
                 todo.append(value)

@@ -37,6 +37,17 @@ from stalepkg.dep import scale
 def hook(x):
     return scale(x) + 1.0
 """
+#: the same hook reading the dependency's constant by value: nothing of dep is left in
+#: the hook module's globals but the number (controller.geometry reads the params
+#: layout's offsets so)
+HOOK_CONSTANT = """
+from numba import njit
+from stalepkg.dep import SCALE
+
+@njit(cache=True)
+def hook(x):
+    return SCALE * x + 1.0
+"""
 RUN = """
 import sys
 sys.path.insert(0, {tmp!r})
@@ -50,13 +61,13 @@ print(h.hook(1.0), sum(h.hook.stats.cache_hits.values()))
 """
 
 
-def _package(tmp_path, scale):
+def _package(tmp_path, scale, hook=HOOK):
     pkg = tmp_path / "stalepkg"
     pkg.mkdir(exist_ok=True)
     (pkg / "__init__.py").write_text("")
     (pkg / "dep.py").write_text(DEP.format(scale=scale))
     if not (pkg / "hook.py").exists():  # written once: only its dependency is edited
-        (pkg / "hook.py").write_text(HOOK)
+        (pkg / "hook.py").write_text(hook)
 
 
 def _run(tmp_path, keyed, early=False):
@@ -69,11 +80,13 @@ def _run(tmp_path, keyed, early=False):
     return (*map(float, values), int(hits))
 
 
+@pytest.mark.parametrize("hook", [HOOK, HOOK_CONSTANT], ids=["function", "constant"])
 @pytest.mark.parametrize("keyed", [True, False], ids=["key_caches", "numba_alone"])
-def test_edited_dependency_of_a_cached_hook(tmp_path, keyed):
-    """With mbs.cache.key_caches the edit of dep.py is seen; numba alone serves the old
-    SCALE (the problem this guards against: the control proves the test can fail)."""
-    _package(tmp_path, 2.0)
+def test_edited_dependency_of_a_cached_hook(tmp_path, keyed, hook):
+    """With mbs.cache.key_caches the edit of dep.py is seen, whether the hook calls its
+    function or reads its constant; numba alone serves the old SCALE (the problem this
+    guards against: the control proves the test can fail)."""
+    _package(tmp_path, 2.0, hook)
     assert _run(tmp_path, keyed) == (3.0, 0)   # compiled and saved
     assert _run(tmp_path, keyed) == (3.0, 1)   # the cache holds in a new process
     _package(tmp_path, 5.0)
