@@ -223,9 +223,16 @@ def _file_digest(path: str) -> bytes:
     return memo[1]
 
 
+#: version of the keying rule (:func:`own_modules`), part of every digest: an entry keyed by
+#: an older rule may have linked in code its key did not cover (before version 2, a
+#: constant imported by value), so it is not served. Raise it when the rule changes.
+KEYING_VERSION = 2
+
+
 def source_digest(roots) -> str:
-    """sha256 (hex, 16 digits) of the names and sources of :func:`own_modules` (roots)."""
-    digest = hashlib.sha256()
+    """sha256 (hex, 16 digits) of the keying rule's version and of the names and sources
+    of :func:`own_modules` (roots)."""
+    digest = hashlib.sha256(b"keying %d\0" % KEYING_VERSION)
     for m in own_modules(roots):
         digest.update(m.__name__.encode() + b"\0" + _file_digest(m.__file__))
     return digest.hexdigest()[:16]
