@@ -20,6 +20,8 @@ Order of one period (report s.3.1.1 list, appendix A):
     signals are read (the load from the foot forces low-passed by load_tau); the
     stimulations from the rule set's rules (controller.reflexes: coman2013, gh2010),
     unless state[S_OPEN_LOOP] is set (then the caller's state[S_STIM_RAW:] are kept);
+    with swing-leg placement on (ControllerConfig.place_gain/place_damp > 0), the
+    swing legs' HFL and GLU get its hip demand (_placement);
  4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
     held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
  5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
@@ -47,7 +49,8 @@ from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S
                      P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
                      N_MUSCLES_LEG, SOL, TA, GAS, VAS, HAM, GLU, HFL, build_params,
                      P_RULES, RULES_GH2010, P_DS_RULE, DS_LATCHED, DS_LATCHED_START, P_LOAD_TAU,
-                     P_STANCE_DELAY, P_LMTU_INTERP)
+                     P_STANCE_DELAY, P_LMTU_INTERP, P_PLACE_GAIN, P_PLACE_DAMP,
+                     P_LEG_LENGTH)
 from .muscles import (ACT_MIN, f_se, fused_euler, activation_step, clip_stim,
                       equilibrium_l_ce)
 from .geometry import leg_lengths, leg_torques
@@ -56,7 +59,8 @@ from .reflexes import (N_DELAY_BUF, N_DSIG, N_DSIG_LEG, D_F_SOL, D_F_GAS, D_L_TA
                        D_DTHETA, D_STANCE, delay_push, delay_read, delay_fill,
                        double_support_latched, double_support_latched_start,
                        double_support_lower_force,
-                       knee_overextension, leg_stimulation, leg_stimulation_gh2010)
+                       knee_overextension, leg_stimulation, leg_stimulation_gh2010,
+                       leg_axis, hip_over_ankle, placement_drive, pos)
 
 # ---- state layout -------------------------------------------------------------------
 STATE = Offsets("controller state")
@@ -91,6 +95,8 @@ S_DL_MTU = STATE.block("dl_mtu", N_LANES, "l_mtu rate over the sub-steps (lmtu_i
 # and the raw stimulations state[S_STIM_RAW + i] set by the caller are applied (muscles
 # running without reflexes: the report's Hill-muscle tests, s.7.1, and the start of the
 # walk-initiation test before "we start Hartmut Geyer's muscle-reflex model", s.7.2.1)
+S_PLACE = STATE.block("place", 2, "swing-leg placement: hip ahead of the stance ankle d [m] "
+                      "and its forward speed v [m/s], from the last single support")
 S_OPEN_LOOP = STATE.block("open_loop", 1, "0: reflex rules; 1: caller's raw stimulations")
 S_DELAY = STATE.block("delay", N_DSIG * N_DELAY_BUF, "delay lines: N_DSIG x N_DELAY_BUF")
 N_STATE = STATE.size
@@ -317,6 +323,39 @@ def _stance_flags(inputs, state, params, k, dt):
     state[S_DS + 1] = ds_l
 
 
+@_jit
+def _leg_axis(inputs, params, leg):
+    """leg_axis of one leg from this period's (undelayed) inputs."""
+    j = IN_Q + 3 * leg
+    jd = IN_QD + 3 * leg
+    return leg_axis(inputs[IN_THETA], inputs[IN_DTHETA], inputs[j], inputs[j + 1],
+                    inputs[jd], inputs[jd + 1], params[P_LEG_LENGTH])
+
+
+@_jit
+def _placement(inputs, state, params):
+    """Swing-leg placement (ControllerConfig.place_*; Song & Geyer 2015): in single
+    support, d and v from the stance leg into state[S_PLACE] (held through double
+    support and flight); then the hip demand u of each swing leg toward its target angle
+    is added to the raw stimulations, [u]+ to HFL and [-u]+ to GLU. Undelayed signals:
+    joint encoders and the IMU, as a robot's swing controller reads them."""
+    st_r = state[S_STANCE]
+    st_l = state[S_STANCE + 1]
+    if (st_r > 0.0) != (st_l > 0.0):
+        a, da, ln, dln = _leg_axis(inputs, params, 0 if st_r > 0.0 else 1)
+        d, v = hip_over_ankle(a, da, ln, dln)
+        state[S_PLACE] = d
+        state[S_PLACE + 1] = v
+    for leg in range(2):
+        if state[S_STANCE + leg] > 0.0:
+            continue
+        a, da, _, _ = _leg_axis(inputs, params, leg)
+        u = placement_drive(a, da, state[S_PLACE], state[S_PLACE + 1], params)
+        o = S_STIM_RAW + N_MUSCLES_LEG * leg
+        state[o + HFL] += pos(u)
+        state[o + GLU] += pos(-u)
+
+
 # ---- reset and step ---------------------------------------------------------------------
 @_jit
 def reset(inputs, state, params, seed):
@@ -426,6 +465,8 @@ def step(inputs, state, params, out):
         state[S_STIM_RAW + o + HAM] = s[4]
         state[S_STIM_RAW + o + GLU] = s[5]
         state[S_STIM_RAW + o + HFL] = s[6]
+    if state[S_OPEN_LOOP] == 0.0 and (p[P_PLACE_GAIN] > 0.0 or p[P_PLACE_DAMP] > 0.0):
+        _placement(inputs, state, p)
 
     # 4. noise, held for noise_hold, then clip
     amp = p[P_NOISE_AMP]

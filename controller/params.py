@@ -245,12 +245,20 @@ _CFG_NAMES = (
     "load_offset",    # gh2010 load L = [GRF - load_offset]+ / load_norm: offset [N]
     "load_norm",      # ... and normaliser [N]
     "lmtu_interp",    # 1: l_mtu follows the joint rates over the muscle sub-steps
+    "place_gain",     # swing-leg placement: gain on the leg-angle error [1/rad]; 0: off
+    "place_damp",     # ... on the swing leg's angular rate [s/rad]
+    "place_alpha0",   # ... target leg angle at rest [rad]
+    "place_c_d",      # ... target per hip-ahead-of-stance-ankle distance [rad/m]
+    "place_c_v",      # ... target per forward hip speed [rad s/m]
+    "leg_length",     # thigh + shank length [m] (placement's distance and speed estimate)
 )
 (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S, P_F_STANCE, P_BODY_WEIGHT,
  P_K_GLU, P_THETA_OFFSET, P_NOISE_AMP, P_NOISE_HOLD, P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU,
  P_ANK_LOW, P_ANK_UP, P_KNEE_LOW, P_KNEE_UP, P_HIP_LOW, P_HIP_UP,
  P_TORQUE_LIMIT, P_RULES, P_DS_RULE, P_LOAD_TAU,
- P_STANCE_DELAY, P_LOAD_OFFSET, P_LOAD_NORM, P_LMTU_INTERP) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
+ P_STANCE_DELAY, P_LOAD_OFFSET, P_LOAD_NORM, P_LMTU_INTERP,
+ P_PLACE_GAIN, P_PLACE_DAMP, P_PLACE_ALPHA0, P_PLACE_C_D, P_PLACE_C_V,
+ P_LEG_LENGTH) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
 P_MUSCLE = N_REFLEX + len(_CFG_NAMES)          # muscle block: params[P_MUSCLE + 4*m + MD_*]
 P_GEOM = P_MUSCLE + N_MUSCLES_LEG * N_MD        # geometry block: params[P_GEOM + 4*pair + G_*]
 N_PARAMS = P_GEOM + N_PAIRS * N_G
@@ -373,6 +381,26 @@ class ControllerConfig:
     # first-order extrapolation of the joint angles), so the tendon sees no length step
     # every period.
     lmtu_interp: bool = False
+    # Swing-leg placement (off by default: place_gain = place_damp = 0). Song & Geyer
+    # 2015's module for the swing leg (J Physiol 593(16):3493-3511): the hip muscles of
+    # the swing leg drive its leg angle to a target that moves with the body,
+    #   alpha_tgt = place_alpha0 + place_c_d d + place_c_v v,
+    # the foot-placement law of SIMBICON (Yin, Loken, van de Panne 2007) and Raibert's
+    # hoppers. GH2010's swing reflexes aim at no leg angle that moves with the body: the
+    # step length is a by-product of the reflexes, and the gait has no speed knob
+    # (docs/gait.md, "Where the gait sits").
+    # Leg angle: the hip -> ankle line from the vertical, forward positive; d, v: the hip
+    # ahead of the stance ankle [m] and its forward speed [m/s], both estimated from the
+    # stance leg's joint angles and the IMU (controller.reflexes.leg_axis). These five
+    # are in the robot's own units and not scaled (like the 27 reflex parameters).
+    place_gain: float = 0.0       # [1/rad]
+    place_damp: float = 0.0       # [s/rad]
+    place_alpha0: float = 0.38    # [rad]: the shipped gait's leg angle at touchdown
+    place_c_d: float = 0.0        # [rad/m]
+    place_c_v: float = 0.0        # [rad s/m]
+    # Thigh + shank, Geyer's 80 kg model's 1 m (0.5 + 0.5 m [GM]), x lambda_L: the CoMan's
+    # 0.427 m (report s.6.1: 20.1 + 22.6 cm).
+    leg_length_80kg: float = 1.0
 
     def __post_init__(self):
         check_config_values(self)
@@ -570,6 +598,15 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_DELAY_S] = c.delay_short * t_fac
     from .reflexes import N_DELAY_BUF  # local import: avoids a cycle at module load
     p[P_LMTU_INTERP] = 1.0 if c.lmtu_interp else 0.0
+    if c.place_gain < 0 or c.place_damp < 0 or c.leg_length_80kg <= 0:
+        raise ParameterError(f"place_gain ({c.place_gain}) and place_damp ({c.place_damp}) "
+                             f"must be >= 0 and leg_length_80kg ({c.leg_length_80kg}) > 0")
+    p[P_PLACE_GAIN] = c.place_gain
+    p[P_PLACE_DAMP] = c.place_damp     # the placement's numbers are the robot's own, unscaled
+    p[P_PLACE_ALPHA0] = c.place_alpha0
+    p[P_PLACE_C_D] = c.place_c_d
+    p[P_PLACE_C_V] = c.place_c_v
+    p[P_LEG_LENGTH] = c.leg_length_80kg * scale_factor(DIMENSIONS["length"], lL, lM)
     p[P_LOAD_TAU] = c.load_tau * t_fac
     m_fac = scale_factor((1, 0, 0), lL, lM)
     p[P_LOAD_OFFSET] = c.load_offset * m_fac

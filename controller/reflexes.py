@@ -58,6 +58,8 @@ Choices where the sources differ (geyer_reflex.md s.4, s.10; coman_controller.md
 """
 from __future__ import annotations
 
+import math
+
 from .jit import jit as _jit  # the controller's njit options (controller.jit)
 
 from .params import (P_S0_BAL, P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, P_S0_GLU, P_S0_HFL,
@@ -65,7 +67,8 @@ from .params import (P_S0_BAL, P_S0_SOL, P_S0_TA, P_S0_GAS, P_S0_VAS, P_S0_HAM, 
                      P_G_HFL, P_G_HAM_HFL, P_L_OFF_TA, P_PHI_KNEE_OFF, P_L_OFF_HFL,
                      P_L_OFF_HAM, P_K_PHI, P_K_BW, P_K_P, P_K_D, P_K_LEAN, P_DELTA_S,
                      P_THETA_REF, P_K_GLU, P_BODY_WEIGHT, P_F_STANCE,
-                     P_LOAD_OFFSET, P_LOAD_NORM)
+                     P_LOAD_OFFSET, P_LOAD_NORM, P_PLACE_GAIN, P_PLACE_DAMP,
+                     P_PLACE_ALPHA0, P_PLACE_C_D, P_PLACE_C_V)
 
 # ---- delay lines --------------------------------------------------------------------
 N_DELAY_BUF = 64   # slots per signal: delays up to 63 controller periods
@@ -296,3 +299,44 @@ def phi_knee_off(p):
 @_jit
 def stance_threshold(p):
     return p[P_F_STANCE]
+
+
+# ---- swing-leg placement (ControllerConfig.place_*) ----------------------------------
+@_jit
+def leg_axis(theta, dtheta, phi_h, phi_k, dphi_h, dphi_k, leg_len):
+    """Angle [rad] of the hip -> ankle line from the vertical (forward positive: the foot
+    ahead of the hip), its rate [rad/s], the hip-ankle distance [m] and its rate [m/s],
+    from the IMU trunk pitch theta (forward lean positive; the measured pitch, without
+    the virtual-trunk offset) and the paper hip and knee angles (controller.io).
+
+    Thigh and shank of equal length leg_len / 2 (the CoMan's 20.1 and 22.6 cm, report
+    s.6.1, within 6 %): the thigh's forward angle is -theta - (phi_h - pi) (hip
+    extension and a forward trunk lean both move the thigh back), the knee flexion
+    q_k = pi - phi_k turns the shank back by q_k, and the hip -> ankle line bisects the
+    two: alpha = thigh - q_k / 2 (the leg angle of Song & Geyer 2015), at a distance
+    leg_len cos(q_k / 2)."""
+    q_k = math.pi - phi_k
+    alpha = -theta - (phi_h - math.pi) - 0.5 * q_k
+    dalpha = -dtheta - dphi_h + 0.5 * dphi_k
+    half = 0.5 * q_k
+    length = leg_len * math.cos(half)
+    dlength = 0.5 * leg_len * math.sin(half) * dphi_k   # dq_k = -dphi_k
+    return alpha, dalpha, length, dlength
+
+
+@_jit
+def hip_over_ankle(alpha, dalpha, length, dlength):
+    """(d, v): how far the hip is ahead of the stance ankle [m] and its forward speed
+    [m/s], for a stance leg at angle alpha (leg_axis) with the ankle at rest on the
+    ground: d = -length sin(alpha), v = dd/dt."""
+    s = math.sin(alpha)
+    return -length * s, -dlength * s - length * math.cos(alpha) * dalpha
+
+
+@_jit
+def placement_drive(alpha, dalpha, d, v, p):
+    """Hip flexion demand [-] of a swing leg at angle alpha (rate dalpha) toward Song &
+    Geyer 2015's target alpha_tgt = alpha0 + c_d d + c_v v: u = place_gain (alpha_tgt -
+    alpha) - place_damp dalpha. [u]+ goes to HFL, [-u]+ to GLU (hm.step)."""
+    target = p[P_PLACE_ALPHA0] + p[P_PLACE_C_D] * d + p[P_PLACE_C_V] * v
+    return p[P_PLACE_GAIN] * (target - alpha) - p[P_PLACE_DAMP] * dalpha

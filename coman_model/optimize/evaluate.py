@@ -37,8 +37,8 @@ class WalkSettings:
     :data:`coman_model.optimize.fitness.FITNESSES`; fitness_settings: its constants
     (dict of FitnessSettings fields); model: mbs model name; start, initial_speed, hold,
     step_angle: :func:`coman_model.walking.walk` options; config: ControllerConfig
-    fields overriding the defaults; space: parameter space name; dt: RK4 step [s]
-    (report Table 5.1: 0.5 ms); record_dt: record spacing [s]; noise: stimulation noise
+    fields overriding the defaults (a bridge walker's: on top of its own config); space:
+    parameter space name; dt: RK4 step [s] (report Table 5.1: 0.5 ms); record_dt: record spacing [s]; noise: stimulation noise
     (report Table 5.1: 5 %, 10 Hz, the ControllerConfig defaults); push: optional trunk
     push (dict of :func:`coman_model.perturb.push_spec` arguments); walker: the walk
     builder (:data:`WALKERS`), bridge: its arguments; start_servo: the sagittal joints'
@@ -137,6 +137,8 @@ def build_walk(reflex, settings: WalkSettings, seed):
         from coman_model import human
         make = getattr(human, _BRIDGE_WALKERS[settings.walker])
         kw = dict(settings.bridge)
+        if settings.config:   # ControllerConfig fields on top of the bridge's own config
+            kw["config_changes"] = {**kw.get("config_changes", {}), **settings.config}
         if settings.start_servo is not None:
             kw["start_servo"] = settings.start_servo
         if settings.push is not None:

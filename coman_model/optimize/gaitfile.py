@@ -21,7 +21,7 @@ from pathlib import Path
 from controller import ParameterError, validate_reflex_params
 
 from .evaluate import WalkSettings
-from .space import get_space, reflex_space_name, servo_values
+from .space import get_space, placement_values, reflex_space_name, servo_values
 
 #: the shipped CoMan gait
 SHIPPED = Path(__file__).resolve().parent.parent / "params" / "walk.json"
@@ -85,11 +85,13 @@ def gait_inputs(space, x, settings: WalkSettings, gait_space: str | None = None)
 
 
 def gait_vector(space, reflex: dict, settings: WalkSettings):
-    """The vector of `space` for a gait's reflex parameters and its settings' start servo
-    (the inverse of :func:`gait_inputs`): a space of reflex parameters takes the first, a
-    start servo space the second, a space of both both. ParameterError names what the
+    """The vector of `space` for a gait's reflex parameters, its settings' start servo and
+    swing-leg placement (the inverse of :func:`gait_inputs`): a space of reflex
+    parameters takes the first, a start servo space the second, a space of both both, a
+    placement space the reflex parameters and the placement of the settings' controller
+    config (ControllerConfig's defaults, off, where it sets none). ParameterError names what the
     space needs and the gait lacks, or what is out of its bounds."""
-    values = dict(reflex)
+    values = dict(reflex, **placement_values(settings.config))
     if settings.start_servo is not None:
         values.update(servo_values(settings.start_servo))
     return space.vector({n: values[n] for n in space.names if n in values})

@@ -185,9 +185,10 @@ def _apply_reflex_and_servo(values, settings, reflex_names=()):
     return _apply_servo(values, dataclasses.replace(settings, fixed_reflex=reflex))
 
 
-def _validate_reflex_and_servo(d, reflex=None, servo=None):
-    clean = reflex.validate({n: v for n, v in d.items() if n not in servo.names})
-    clean.update(servo.validate({n: d[n] for n in servo.names if n in d}))
+def _validate_reflex_and_extra(d, reflex=None, extra=None):
+    """Checked copy of a dict of a reflex space's and another space's values."""
+    clean = reflex.validate({n: v for n, v in d.items() if n not in extra.names})
+    clean.update(extra.validate({n: d[n] for n in extra.names if n in d}))
     return clean
 
 
@@ -198,8 +199,8 @@ SERVO_SUFFIX = "+start_servo"
 
 def reflex_space_name(name: str) -> str:
     """The SPACES key of the reflex rules' own space within space `name`
-    (``gh2010+start_servo`` -> ``gh2010``; a reflex space's own name unchanged)."""
-    return name.removesuffix(SERVO_SUFFIX)
+    (``gh2010+start_servo``, ``gh2010+placement`` -> ``gh2010``; a reflex space's own name unchanged)."""
+    return name.removesuffix(SERVO_SUFFIX).removesuffix(PLACEMENT_SUFFIX)
 
 
 def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
@@ -210,15 +211,61 @@ def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
         name=f"{r.name}{SERVO_SUFFIX}", names=r.names + s.names,
         lower=np.r_[r.lower, s.lower], upper=np.r_[r.upper, s.upper],
         defaults=np.r_[r.defaults, s.defaults],
-        validate_dict=partial(_validate_reflex_and_servo, reflex=r, servo=s),
+        validate_dict=partial(_validate_reflex_and_extra, reflex=r, extra=s),
         apply=partial(_apply_reflex_and_servo, reflex_names=r.names))
+
+
+#: swing-leg placement's searched ControllerConfig fields (controller.params, place_*)
+#: and their bounds: gain [1/rad], damping [s/rad], rest target [rad], distance and speed
+#: feedback [rad/m], [rad s/m]. Gain and damping start at 0 (off: the gait unchanged), so a
+#: continuation can begin from a gait that walks without it.
+PLACEMENT_BOUNDS = {"place_gain": (0.0, 4.0), "place_damp": (0.0, 0.5),
+                    "place_alpha0": (0.0, 0.6), "place_c_d": (-2.0, 2.0),
+                    "place_c_v": (-1.0, 1.0)}
+#: the suffix of the name of a space that searches a rule set's reflex parameters and
+#: swing-leg placement together (SPACES key "gh2010" + PLACEMENT_SUFFIX)
+PLACEMENT_SUFFIX = "+placement"
+
+
+def placement_values(config: dict) -> dict:
+    """The placement space's {name: value} of a WalkSettings.config dict (the
+    ControllerConfig defaults where it sets none)."""
+    from controller import ControllerConfig
+    base = ControllerConfig()
+    return {n: float(config.get(n, getattr(base, n))) for n in PLACEMENT_BOUNDS}
+
+
+def _apply_reflex_and_placement(values, settings, reflex_names=()):
+    """(the candidate's reflex parameters, settings whose controller config has its
+    placement)."""
+    import dataclasses
+    config = {**settings.config, **{n: values[n] for n in PLACEMENT_BOUNDS}}
+    return {n: values[n] for n in reflex_names}, dataclasses.replace(settings, config=config)
+
+
+def reflex_placement_space(rules: str = "gh2010") -> ParameterSpace:
+    """The 27 reflex parameters of a rule set and swing-leg placement's five numbers
+    (PLACEMENT_BOUNDS; ControllerConfig.place_*, Song & Geyer 2015)."""
+    r = reflex_space(rules)
+    names = tuple(PLACEMENT_BOUNDS)
+    lo = [PLACEMENT_BOUNDS[n][0] for n in names]
+    hi = [PLACEMENT_BOUNDS[n][1] for n in names]
+    p = ParameterSpace(name="placement", names=names, lower=lo, upper=hi,
+                       defaults=[placement_values({})[n] for n in names])
+    return ParameterSpace(
+        name=f"{r.name}{PLACEMENT_SUFFIX}", names=r.names + p.names,
+        lower=np.r_[r.lower, p.lower], upper=np.r_[r.upper, p.upper],
+        defaults=np.r_[r.defaults, p.defaults],
+        validate_dict=partial(_validate_reflex_and_extra, reflex=r, extra=p),
+        apply=partial(_apply_reflex_and_placement, reflex_names=r.names))
 
 
 #: space name -> space builder; the walk evaluation and tools/optimize.py use this
 SPACES = {"reflex": reflex_space, "gh2010": partial(reflex_space, "gh2010"),
           "start_servo": start_servo_space,
           "reflex" + SERVO_SUFFIX: partial(reflex_start_servo_space, "coman2013"),
-          "gh2010" + SERVO_SUFFIX: reflex_start_servo_space}
+          "gh2010" + SERVO_SUFFIX: reflex_start_servo_space,
+          "gh2010" + PLACEMENT_SUFFIX: reflex_placement_space}
 DEFAULT_SPACE = "reflex"
 
 
