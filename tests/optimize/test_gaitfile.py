@@ -59,3 +59,33 @@ def test_walk_tool_set_changes_the_gait_files_walk():
                      ("no_such_field=1", "no_such_field")):
         with pytest.raises(ValueError, match=msg):
             apply_sets(s, [bad])
+
+
+def test_placement_space_round_trip_and_reaches_the_bridge_walker():
+    """gh2010+placement: the shipped gait's vector has placement off (ControllerConfig's
+    defaults); a candidate's placement lands in the gait's settings.config and from there
+    in the params of the controller that the coman-morph walk builds."""
+    import dataclasses
+    import numpy as np
+    from controller import ControllerConfig
+    from controller.params import N_PARAMS, P_PLACE_ALPHA0, P_PLACE_C_V, P_PLACE_GAIN
+    from coman_model import interface
+    from coman_model.optimize.evaluate import build_walk
+    from coman_model.optimize.gaitfile import SHIPPED, gait_inputs, gait_vector
+    from coman_model.optimize.space import PLACEMENT_BOUNDS, get_space
+    reflex, settings, _ = load_gait(SHIPPED)
+    space = get_space("gh2010+placement")
+    assert space.dim == 27 + len(PLACEMENT_BOUNDS)
+    x = gait_vector(space, reflex, settings)
+    base = ControllerConfig()
+    assert list(x[27:]) == [getattr(base, n) for n in PLACEMENT_BOUNDS]
+    assert base.place_gain == 0.0 and base.place_damp == 0.0     # off
+    x[27:] = [1.5, 0.1, 0.3, 0.5, 0.2]
+    searched = dataclasses.replace(settings, space="gh2010+placement")
+    r2, s2 = gait_inputs(space, x, searched)
+    assert r2 == reflex and s2.space == "gh2010"
+    assert s2.config == dict(zip(PLACEMENT_BOUNDS, [1.5, 0.1, 0.3, 0.5, 0.2]))
+    np.testing.assert_array_equal(gait_vector(space, r2, s2), x)
+    _, hooks, _, _ = build_walk(r2, s2, seed=0)
+    params = hooks.user[interface.P0:interface.P0 + N_PARAMS]
+    assert (params[P_PLACE_GAIN], params[P_PLACE_ALPHA0], params[P_PLACE_C_V]) == (1.5, 0.3, 0.2)
