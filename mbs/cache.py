@@ -168,11 +168,31 @@ def imported_modules(module) -> list:
     ``from .x import y``: x, and x.y where that is a module), wherever they stand. A
     constant taken by value (``from .params import P_GEOM``) leaves no trace in the
     module's globals but its value, so the globals alone miss that dependency."""
+    return [sys.modules[n] for n in _imported_names(module.__file__, module.__package__ or "")
+            if n in sys.modules]
+
+
+#: {(path, package): ((mtime_ns, size), names)}: each file is parsed once per process
+#: while it is unchanged (parsing every dependency's source on every simulate() took
+#: 1.5-3 s of each process's first run)
+_import_names: dict = {}
+
+
+def _imported_names(path: str, package: str) -> tuple:
+    """The absolute module names the import statements of the source file `path` (of
+    package `package`) name, memoised on the file's modification time and size."""
     try:
-        tree = ast.parse(Path(module.__file__).read_bytes())
+        st = os.stat(path)
+    except OSError:
+        return ()
+    stamp = (st.st_mtime_ns, st.st_size)
+    memo = _import_names.get((path, package))
+    if memo is not None and memo[0] == stamp:
+        return memo[1]
+    try:
+        tree = ast.parse(Path(path).read_bytes())
     except (OSError, SyntaxError, ValueError):
-        return []
-    package = module.__package__ or ""
+        return ()
     names = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -184,7 +204,8 @@ def imported_modules(module) -> list:
             except (ImportError, ValueError):
                 continue
             names += [base] + [f"{base}.{a.name}" for a in node.names]
-    return [sys.modules[n] for n in names if n in sys.modules]
+    _import_names[(path, package)] = (stamp, tuple(names))
+    return tuple(names)
 
 
 def own_modules(roots) -> list:
