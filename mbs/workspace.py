@@ -22,12 +22,29 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
 - params (the model parameters) and user (the hooks' array, the caller's);
 - scratch r, tmp; flags (mbs.loop.F_*), tol (Newton-Raphson tolerance), fault (the NaN
   guard's note: code, index, t, value).
+
+**How compiled code sees it.** A namedtuple is a numba tuple, passed and copied by value:
+some 350 machine words (each array is numba's 7-word struct). The loop inlines its
+pieces, and each inlined function gets its own copy of ``w``; each ``w.q`` loads the
+whole tuple. For the README's walk that was 168 loads and 52 stores of the whole tuple in
+``_run_steps`` (1.9 MB of LLVM IR, 10x what is left after LLVM's first passes), and LLVM's
+function passes took 2-3 s of its cold compile taking them apart again.
+:class:`WorkspaceType` types a Workspace instead as one pointer to a struct of its
+arrays, filled once when a compiled function is called from Python (in the wrapper's
+stack frame, alive for the call); ``w.q`` loads only q's array struct (marked invariant:
+the struct never changes during a call, so LLVM keeps each field in a register as it
+did the tuple's). The same arithmetic in the same order: runs are bit-identical.
 """
 from __future__ import annotations
 
 from collections import namedtuple
 
 import numpy as np
+from llvmlite import ir
+from numba.core import cgutils, types
+from numba.extending import (NativeValue, infer_getattr, lower_getattr_generic, models,
+                             register_model, typeof_impl, unbox)
+from numba.core.typing.templates import AttributeTemplate
 
 from .data import MbsData
 from .hooks import Hooks
@@ -44,6 +61,74 @@ Workspace = namedtuple("Workspace", [
     "point_body", "point_dpt", "body_com", "link_pts",
     "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
 ])
+
+
+
+class WorkspaceType(types.Type):
+    """numba's type of a :data:`Workspace`: a pointer to a struct of its arrays (see the
+    module docstring), one type per tuple of array types."""
+
+    def __init__(self, field_types):
+        self.field_types = tuple(field_types)
+        self.index = {f: k for k, f in enumerate(Workspace._fields)}
+        super().__init__(name="Workspace*(" + ", ".join(
+            f"{f}: {t}" for f, t in zip(Workspace._fields, self.field_types)) + ")")
+
+
+@typeof_impl.register(Workspace)
+def _typeof_workspace(w, c):
+    return WorkspaceType(tuple(typeof_impl(a, c) for a in w))
+
+
+@register_model(WorkspaceType)
+class _WorkspaceModel(models.PrimitiveModel):
+    def __init__(self, dmm, fe_type):
+        struct = ir.LiteralStructType([dmm.lookup(t).get_data_type() for t in fe_type.field_types])
+        super().__init__(dmm, fe_type, struct.as_pointer())
+
+
+@infer_getattr
+class _WorkspaceAttributes(AttributeTemplate):
+    key = WorkspaceType
+
+    def generic_resolve(self, typ, attr):
+        if attr in typ.index:
+            return typ.field_types[typ.index[attr]]
+
+
+@lower_getattr_generic(WorkspaceType)
+def _workspace_getattr(context, builder, typ, value, attr):
+    k = typ.index[attr]
+    ptr = builder.gep(value, [ir.Constant(ir.IntType(32), 0), ir.Constant(ir.IntType(32), k)],
+                      inbounds=True)
+    data = builder.load(ptr)
+    data.set_metadata("invariant.load", builder.module.add_metadata([]))
+    return context.data_model_manager[typ.field_types[k]].from_data(builder, data)
+
+
+@unbox(WorkspaceType)
+def _unbox_workspace(typ, obj, c):
+    """The arrays of the tuple `obj` into a struct on the calling wrapper's stack."""
+    struct = c.context.data_model_manager[typ].get_value_type().pointee
+    ptr = cgutils.alloca_once(c.builder, struct)
+    failed = cgutils.alloca_once_value(c.builder, cgutils.false_bit)
+    arrays = []
+    for k, t in enumerate(typ.field_types):
+        item = c.pyapi.tuple_getitem(obj, k)  # borrowed: the tuple keeps it alive
+        native = c.unbox(t, item)
+        with c.builder.if_then(native.is_error, likely=False):
+            c.builder.store(cgutils.true_bit, failed)
+        gep = c.builder.gep(ptr, [ir.Constant(ir.IntType(32), 0), ir.Constant(ir.IntType(32), k)],
+                            inbounds=True)
+        c.builder.store(c.context.data_model_manager[t].as_data(c.builder, native.value), gep)
+        arrays.append((t, native.value))
+
+    def cleanup():  # with NRT, unboxing took a reference to each array: give them back
+        for t, value in arrays:
+            c.context.nrt.decref(c.builder, t, value)
+
+    return NativeValue(ptr, is_error=c.builder.load(failed),
+                       cleanup=cleanup if c.context.enable_nrt else None)
 
 
 def partition(data: MbsData, eq):
