@@ -34,6 +34,7 @@ its sole contacts (tools/bench_sim.py's 3d case).
     python tools/profile_compile.py --case walk --top 30
     python tools/profile_compile.py --warm           # then a second process on the same caches
     python tools/profile_compile.py --json out.json
+    python tools/profile_compile.py --root ../main     # another checkout, to compare
 
 The timers are numba's own event hooks (numba.core.event: "numba:compile",
 "numba:run_pass") and wrappers around methods of numba's code library and cache
@@ -201,11 +202,13 @@ def worker(case: str) -> dict:
                 passes=dict(timers.passes))
 
 
-def run_process(case: str, cache: str) -> dict:
+def run_process(case: str, cache: str, root: Path = ROOT) -> dict:
+    """Profile `case` in a fresh process on the project tree `root` with the caches in
+    folder `cache`."""
     env = dict(os.environ, NUMBA_CACHE_DIR=f"{cache}/numba", MBS_CACHE_DIR=f"{cache}/mbs",
-               PYTHONPATH=str(ROOT))
+               PYTHONPATH=str(root))
     proc = subprocess.run([sys.executable, __file__, "--worker", case], capture_output=True,
-                          text=True, env=env, cwd=ROOT, timeout=3600)
+                          text=True, env=env, cwd=root, timeout=3600)
     if proc.returncode:
         raise RuntimeError(f"the profiled process failed:\n{proc.stdout[-2000:]}"
                            f"{proc.stderr[-4000:]}")
@@ -254,6 +257,9 @@ def main(argv=None):
                     help="then profile a second process on the same caches (what it loads)")
     ap.add_argument("--cache", metavar="DIR", help="use (and keep) this cache folder instead "
                     "of an empty temporary one")
+    ap.add_argument("--root", metavar="DIR", type=Path, default=ROOT,
+                    help="the project tree to profile (default: this one), e.g. another "
+                         "checkout to compare with")
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
@@ -263,11 +269,12 @@ def main(argv=None):
     with tempfile.TemporaryDirectory(prefix="mbs_profile_") as tmp:
         cache = args.cache or tmp
         load = os.getloadavg()[0]
-        results = [run_process(args.case, cache)]
+        results = [run_process(args.case, cache, args.root.resolve())]
         if args.warm:
-            results.append(run_process(args.case, cache))
+            results.append(run_process(args.case, cache, args.root.resolve()))
     for k, r in enumerate(results):
-        title = f"{args.case}, {'cold' if k == 0 else 'warm (second process)'}"
+        title = (f"{args.case}, {'cold' if k == 0 else 'warm (second process)'}"
+                 + ("" if args.root.resolve() == ROOT else f", tree {args.root}"))
         print(report(r, args.top, title) + f"\n\nload average before: {load:.1f}\n")
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
