@@ -267,15 +267,37 @@ def _cached_dispatchers(module):
             yield value
 
 
+def no_cfunc_wrapper(dispatcher) -> None:
+    """Compile `dispatcher`'s next overloads without numba's cfunc wrapper.
+
+    numba adds to every compiled function a C-callable wrapper (its ``cfunc`` entry,
+    what a first-class function type or ``.address`` would call), each in an LLVM module
+    of its own that is optimised and turned into machine code, and again in every caller
+    that links the function in. Nothing in this project calls a jitted function that way
+    (the loop binds its hooks as globals, mbs.loop's module docstring), and the cold
+    README walk spends about 1 s on them (tools/profile_compile.py, 'wrappers'). The
+    CPython wrapper (calls from Python) is kept. The option is set on this dispatcher
+    alone (its options dict is copied: a decorator shares one between its functions);
+    it changes no code the function runs. Relies on numba's Dispatcher.targetoptions and
+    _FunctionCompiler.targetoptions (the pinned numba series, mbs.kernels.PINNED)."""
+    if dispatcher.targetoptions.get("no_cfunc_wrapper"):
+        return
+    options = dict(dispatcher.targetoptions, no_cfunc_wrapper=True)
+    dispatcher.targetoptions = options
+    dispatcher._compiler.targetoptions = options
+
+
 def key_caches(roots) -> int:
     """Key the numba cache of every cached function in :func:`own_modules` (roots) on the
     digest of the sources it depends on (its module's own_modules); returns how many
     were (re)keyed. A function already compiled in this process under another key is
-    cleared, so its next call loads (or compiles) the entry of the current sources."""
+    cleared, so its next call loads (or compiles) the entry of the current sources.
+    Each is also compiled without its cfunc wrapper (:func:`no_cfunc_wrapper`)."""
     count = 0
     for m in own_modules(roots):
         key = None
         for d in _cached_dispatchers(m):
+            no_cfunc_wrapper(d)
             key = key or source_digest([m])
             if isinstance(d._cache, KeyedCache) and d._cache.key == key:
                 continue

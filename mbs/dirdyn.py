@@ -156,6 +156,7 @@ def _keyed_copy(name: str, bound: dict, key: str):
     module = _load_loop_copy(name, bound)
     for d in _own_dispatchers(module).values():
         d._cache = _cache.KeyedCache(d.py_func, key)
+        _cache.no_cfunc_wrapper(d)
     return module
 
 
