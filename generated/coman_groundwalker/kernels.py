@@ -21,14 +21,14 @@ _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_gr
 _tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_groundwalker_tree_solve_8abaa2f55d6c1d56')
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def joint_trig(q, trig):
     """Sines and cosines of the rotation coordinates written into trig (2, nq):
     trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are."""
     _joint_trig((q, trig,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def mass_matrix_trig(q, trig, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
@@ -37,7 +37,7 @@ def mass_matrix_trig(q, trig, params, M):
     _mass_matrix((q, trig, params, M,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def mass_matrix(q, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
@@ -45,7 +45,7 @@ def mass_matrix(q, params, M):
     _mass_matrix_own_trig((q, params, M,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
@@ -56,7 +56,7 @@ def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
     _nonlinear_terms((q, trig, qd, frc, trq, params, c,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
@@ -66,13 +66,13 @@ def nonlinear_terms(q, qd, frc, trq, params, c):
     _nonlinear_terms_own_trig((q, qd, frc, trq, params, c,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def inverse_dynamics(q, qd, qdd, frc, trq, params, Q):
     """Inverse dynamics Q = M(q) qdd + c(q, qd, frc, trq, g), recursive Newton-Euler."""
     _inverse_dynamics((q, qd, qdd, frc, trq, params, Q,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     """Kinematics of every named point, inertial frame.
 
@@ -82,7 +82,7 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     _sensors((q, qd, params, P, R, V, OM, J, JdQd,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
@@ -92,7 +92,7 @@ def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
     _point_kinematics((q, trig, qd, params, P, R, V, OM,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
@@ -101,7 +101,7 @@ def point_kinematics(q, qd, params, P, R, V, OM):
     _point_kinematics_own_trig((q, qd, params, P, R, V, OM,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def tree_solve(M, x):
     """Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its factor L in place
     (M = L^T L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x. Returns

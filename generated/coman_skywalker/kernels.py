@@ -23,14 +23,14 @@ _constraints = declare(__file__, 'constraints', 'mbs_coman_skywalker_constraints
 _tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_skywalker_tree_solve_35075e6946e067f0')
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def joint_trig(q, trig):
     """Sines and cosines of the rotation coordinates written into trig (2, nq):
     trig[0, i] = sin q[i], trig[1, i] = cos q[i]; other entries are left as they are."""
     _joint_trig((q, trig,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def mass_matrix_trig(q, trig, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
@@ -39,7 +39,7 @@ def mass_matrix_trig(q, trig, params, M):
     _mass_matrix((q, trig, params, M,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def mass_matrix(q, params, M):
     """Joint-space mass matrix M(q) written into M (nq x nq).
 
@@ -47,7 +47,7 @@ def mass_matrix(q, params, M):
     _mass_matrix_own_trig((q, params, M,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
@@ -58,7 +58,7 @@ def nonlinear_terms_trig(q, trig, qd, frc, trq, params, c):
     _nonlinear_terms((q, trig, qd, frc, trq, params, c,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def nonlinear_terms(q, qd, frc, trq, params, c):
     """Nonlinear terms c(q, qd, frc, trq, g) such that Q = M qdd + c.
 
@@ -68,13 +68,13 @@ def nonlinear_terms(q, qd, frc, trq, params, c):
     _nonlinear_terms_own_trig((q, qd, frc, trq, params, c,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def inverse_dynamics(q, qd, qdd, frc, trq, params, Q):
     """Inverse dynamics Q = M(q) qdd + c(q, qd, frc, trq, g), recursive Newton-Euler."""
     _inverse_dynamics((q, qd, qdd, frc, trq, params, Q,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     """Kinematics of every named point, inertial frame.
 
@@ -84,7 +84,7 @@ def sensors(q, qd, params, P, R, V, OM, J, JdQd):
     _sensors((q, qd, params, P, R, V, OM, J, JdQd,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
@@ -94,7 +94,7 @@ def point_kinematics_trig(q, trig, qd, params, P, R, V, OM):
     _point_kinematics((q, trig, qd, params, P, R, V, OM,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def point_kinematics(q, qd, params, P, R, V, OM):
     """Position, orientation, velocity and angular velocity of every named point
     (inertial frame; R: x_inertial = R x_body). Cheap: no Jacobian.
@@ -103,13 +103,13 @@ def point_kinematics(q, qd, params, P, R, V, OM):
     _point_kinematics_own_trig((q, qd, params, P, R, V, OM,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def link_kinematics(q, qd, params, Z, Zd, JZ):
     """Length Z, rate Zd and Jacobian JZ (nlink, nq) of every link (point1 -> point2)."""
     _link_kinematics((q, qd, params, Z, Zd, JZ,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def constraints(q, qd, params, h, Jh, jdqd):
     """Constraint residuals h(q), Jacobian Jh (nh, nq) and Jdot*qd (nh).
 
@@ -117,7 +117,7 @@ def constraints(q, qd, params, h, Jh, jdqd):
     _constraints((q, qd, params, h, Jh, jdqd,))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def tree_solve(M, x):
     """Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its factor L in place
     (M = L^T L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x. Returns

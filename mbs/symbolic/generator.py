@@ -285,7 +285,16 @@ def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
     """Text of kernels.py: one njit wrapper per kernel (callable from Python and njit code;
     numba caches it with the kernel's machine code inside). A kernel taking the table
     ``trig`` has two: <name>_trig(..., trig, ...) and <name>(...), whose call fills a
-    table on the stack with the joint_trig kernel first (mbs.kernels.declare)."""
+    table on the stack with the joint_trig kernel first (mbs.kernels.declare).
+
+    The wrappers are ``inline='always'``: a compiled caller (the simulation loop) takes
+    the wrapper's one line, the kernel call, into its own code, and the kernel's IR joins
+    the caller's library once. Otherwise numba compiles each wrapper as a function of its
+    own (type inference, lowering, CPython wrapper, LLVM passes and machine code of the
+    kernel, a cache entry) and then links it, kernel included, into the caller, whose
+    LLVM passes and machine code treat the kernel again: some 1.2 s of the README walk's
+    cold compile for its six kernels (tools/profile_compile.py). The same kernel is
+    called with the same arrays."""
     text = KERNELS_HEADER.format(name=model.name, writer=WRITER_VERSION, fmt=FORMAT_VERSION,
                                  hash=model.description_hash())
     for name, k in kernels.items():
@@ -296,14 +305,14 @@ def kernels_module(model: Model, kernels: dict, docs: dict) -> str:
         args = ", ".join(k["args"])
         if not _takes_table(k):
             ret = "return " if k.get("returns") else ""
-            text += (f"\n\n@njit(cache=True)\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
+            text += (f"\n\n@njit(cache=True, inline='always')\ndef {name}({args}):\n    \"\"\"{docs[name]}\"\"\"\n"
                      f"    {ret}_{name}(({args},))\n")
             continue
         public = ", ".join(a for a in k["args"] if a != TRIG)
-        text += (f"\n\n@njit(cache=True)\ndef {name}_{TRIG}({args}):\n"
+        text += (f"\n\n@njit(cache=True, inline='always')\ndef {name}_{TRIG}({args}):\n"
                  f"    \"\"\"{docs[name]}\n\n    {TRIG_DOC}\"\"\"\n"
                  f"    _{name}(({args},))\n"
-                 f"\n\n@njit(cache=True)\ndef {name}({public}):\n"
+                 f"\n\n@njit(cache=True, inline='always')\ndef {name}({public}):\n"
                  f"    \"\"\"{docs[name]}\n\n    The table {TRIG} is computed on the stack "
                  f"(joint_trig).\"\"\"\n"
                  f"    _{name}_own_{TRIG}(({public},))\n")
