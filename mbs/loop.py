@@ -129,8 +129,8 @@ MODEL_FUNCTIONS = ("joint_trig", "mass_matrix_trig", "nonlinear_terms_trig",
 #: function either: compiled once (in this module itself) for every model.
 #: MODEL_PIECES call the model's functions: compiled once per model (its copy of this
 #: module, mbs.dirdyn.model_loop). A call passes its arguments one machine word at a
-#: time, and the workspace w is some 400 of them (49 arrays): the pieces called in every
-#: evaluation take the few arrays they use (_apply_point_forces), the
+#: time: the workspace w is one (a pointer, mbs.workspace.WorkspaceType), an array 7.
+#: The pieces called in every evaluation take the few arrays they use (_apply_point_forces), the
 #: smallest are inlined (inline="always"), and those with nothing to do for a model
 #: (driven joints, loop closure) are not called at all.
 GENERIC_PIECES = ("_set_driven", "_apply_point_forces", "_apply_link_forces", "_stage_input",
