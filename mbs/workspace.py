@@ -42,6 +42,7 @@ from collections import namedtuple
 import numpy as np
 from llvmlite import ir
 from numba.core import cgutils, types
+from numba.core.imputils import impl_ret_borrowed
 from numba.extending import (NativeValue, infer_getattr, lower_getattr_generic, models,
                              register_model, typeof_impl, unbox)
 from numba.core.typing.templates import AttributeTemplate
@@ -103,7 +104,9 @@ def _workspace_getattr(context, builder, typ, value, attr):
                       inbounds=True)
     data = builder.load(ptr)
     data.set_metadata("invariant.load", builder.module.add_metadata([]))
-    return context.data_model_manager[typ.field_types[k]].from_data(builder, data)
+    array = context.data_model_manager[typ.field_types[k]].from_data(builder, data)
+    # numba's rule for a getattr: a new reference (with NRT; a no-op without)
+    return impl_ret_borrowed(context, builder, typ.field_types[k], array)
 
 
 @unbox(WorkspaceType)
