@@ -212,7 +212,8 @@ def own_modules(roots) -> list:
     """The modules the roots depend on, outside the standard library and site-packages:
     the roots and, recursively, the modules of the functions, jitted functions and
     submodules their globals reference and the modules they import
-    (:func:`imported_modules`)."""
+    (:func:`imported_modules`). A package's submodules count only where its own source
+    imports them, so the result does not depend on what else the process imported."""
     skip = _skipped_prefixes()
     seen, todo = {}, list(roots)
     while todo:
@@ -221,9 +222,18 @@ def own_modules(roots) -> list:
         if m is None or m.__name__ in seen or not path or path.startswith(skip):
             continue
         seen[m.__name__] = m
-        todo += imported_modules(m)
+        imported = imported_modules(m)
+        todo += imported
+        named = {i.__name__ for i in imported}
+        package = m.__name__ + "." if hasattr(m, "__path__") else None
         for value in list(vars(m).values()):
             if isinstance(value, types.ModuleType):
+                # a package holds every loaded submodule as an attribute, whoever imported
+                # it: only those its own source imports are its dependencies, or the key
+                # would change with what the process happened to import first
+                if (package and value.__name__.startswith(package)
+                        and value.__name__ not in named):
+                    continue
                 todo.append(value)
             else:
                 name = getattr(getattr(value, "py_func", value), "__module__", None)

@@ -286,3 +286,25 @@ def test_an_index_written_by_older_code_is_read_as_empty(tmp_path, monkeypatch):
     d._cache = cache.KeyedCache(d.py_func, "k")
     assert d(1.0) == 2.0  # read as empty, compiled, saved
     assert len(cache.KeyedCache(d.py_func, "k")._cache_file._load_index()) == 1
+
+
+def test_dependencies_do_not_depend_on_what_else_was_imported(tmp_path, monkeypatch):
+    """A hook that imports a sibling through its package (``from orderpkg import dep``)
+    depends on the package and the sibling, not on another submodule that the process
+    happened to import too (the package holds it as an attribute): otherwise a walk after
+    an optimisation import would compile its loop again under another key."""
+    pkg = tmp_path / "orderpkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "dep.py").write_text("K = 2.0\n")
+    (pkg / "other.py").write_text("J = 3.0\n")
+    (pkg / "hook.py").write_text("from orderpkg import dep\n\n\ndef f():\n    return dep.K\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import importlib
+    hook = importlib.import_module("orderpkg.hook")
+    before = [m.__name__ for m in cache.own_modules([hook])]
+    digest = cache.source_digest([hook])
+    importlib.import_module("orderpkg.other")
+    assert [m.__name__ for m in cache.own_modules([hook])] == before == [
+        "orderpkg", "orderpkg.dep", "orderpkg.hook"]
+    assert cache.source_digest([hook]) == digest
