@@ -199,20 +199,27 @@ SERVO_SUFFIX = "+start_servo"
 
 def reflex_space_name(name: str) -> str:
     """The SPACES key of the reflex rules' own space within space `name`
-    (``gh2010+start_servo``, ``gh2010+placement`` -> ``gh2010``; a reflex space's own name unchanged)."""
+    (``gh2010+start_servo``, ``gh2010+placement`` -> ``gh2010``; a reflex space's own
+    name unchanged)."""
     return name.removesuffix(SERVO_SUFFIX).removesuffix(PLACEMENT_SUFFIX)
 
 
 def reflex_start_servo_space(rules: str = "gh2010") -> ParameterSpace:
     """The 27 reflex parameters of a rule set and the start servo together (a gait and
     its start, polished as one)."""
-    r, s = reflex_space(rules), start_servo_space()
+    return _joined(reflex_space(rules), start_servo_space(), SERVO_SUFFIX,
+                   _apply_reflex_and_servo)
+
+
+def _joined(reflex: ParameterSpace, extra: ParameterSpace, suffix: str, apply) -> ParameterSpace:
+    """The space of a rule set's reflex parameters followed by another space's, named
+    reflex.name + suffix; apply(values, settings, reflex_names=...) maps a candidate."""
     return ParameterSpace(
-        name=f"{r.name}{SERVO_SUFFIX}", names=r.names + s.names,
-        lower=np.r_[r.lower, s.lower], upper=np.r_[r.upper, s.upper],
-        defaults=np.r_[r.defaults, s.defaults],
-        validate_dict=partial(_validate_reflex_and_extra, reflex=r, extra=s),
-        apply=partial(_apply_reflex_and_servo, reflex_names=r.names))
+        name=f"{reflex.name}{suffix}", names=reflex.names + extra.names,
+        lower=np.r_[reflex.lower, extra.lower], upper=np.r_[reflex.upper, extra.upper],
+        defaults=np.r_[reflex.defaults, extra.defaults],
+        validate_dict=partial(_validate_reflex_and_extra, reflex=reflex, extra=extra),
+        apply=partial(apply, reflex_names=reflex.names))
 
 
 #: swing-leg placement's searched ControllerConfig fields (controller.params, place_*)
@@ -243,21 +250,21 @@ def _apply_reflex_and_placement(values, settings, reflex_names=()):
     return {n: values[n] for n in reflex_names}, dataclasses.replace(settings, config=config)
 
 
-def reflex_placement_space(rules: str = "gh2010") -> ParameterSpace:
-    """The 27 reflex parameters of a rule set and swing-leg placement's five numbers
-    (PLACEMENT_BOUNDS; ControllerConfig.place_*, Song & Geyer 2015)."""
-    r = reflex_space(rules)
+def placement_space() -> ParameterSpace:
+    """Swing-leg placement's five numbers (PLACEMENT_BOUNDS; ControllerConfig.place_*,
+    Song & Geyer 2015), ControllerConfig's defaults (off) as the default point."""
     names = tuple(PLACEMENT_BOUNDS)
-    lo = [PLACEMENT_BOUNDS[n][0] for n in names]
-    hi = [PLACEMENT_BOUNDS[n][1] for n in names]
-    p = ParameterSpace(name="placement", names=names, lower=lo, upper=hi,
-                       defaults=[placement_values({})[n] for n in names])
-    return ParameterSpace(
-        name=f"{r.name}{PLACEMENT_SUFFIX}", names=r.names + p.names,
-        lower=np.r_[r.lower, p.lower], upper=np.r_[r.upper, p.upper],
-        defaults=np.r_[r.defaults, p.defaults],
-        validate_dict=partial(_validate_reflex_and_extra, reflex=r, extra=p),
-        apply=partial(_apply_reflex_and_placement, reflex_names=r.names))
+    defaults = placement_values({})
+    return ParameterSpace(name="placement", names=names,
+                          lower=[PLACEMENT_BOUNDS[n][0] for n in names],
+                          upper=[PLACEMENT_BOUNDS[n][1] for n in names],
+                          defaults=[defaults[n] for n in names])
+
+
+def reflex_placement_space(rules: str = "gh2010") -> ParameterSpace:
+    """The 27 reflex parameters of a rule set and swing-leg placement together."""
+    return _joined(reflex_space(rules), placement_space(), PLACEMENT_SUFFIX,
+                   _apply_reflex_and_placement)
 
 
 #: space name -> space builder; the walk evaluation and tools/optimize.py use this
