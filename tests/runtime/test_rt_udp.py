@@ -58,11 +58,15 @@ def test_watchdog_zeroes_torques_within_one_period(tmp_path):
     cmds = robot.commands
     last_nonzero = max(i for i, (_, c) in enumerate(cmds) if np.abs(c.values).max() > 0)
     assert all(not np.abs(c.values).any() for _, c in cmds[last_nonzero + 1:])
+    # Times: the robot's send stamp of its last sensor packet, and the runtime's own send
+    # stamp in the command (sent_ns, the same monotonic clock in this one process). The
+    # fake robot's receive time would add its thread's wait for the GIL and the CPU
+    # (18 ms seen on a busy 2-core machine, with the trip itself in the right period).
     t_last_sensor = robot.last_sensor_ns
-    t_last_nonzero = cmds[last_nonzero][0]
+    t_last_nonzero = cmds[last_nonzero][1].sent_ns
     assert (t_last_nonzero - t_last_sensor) / 1e9 <= 0.01 + 1e-3 + 0.005, (  # limit + one period + delivery
-        f"last nonzero command {(t_last_nonzero - t_last_sensor) / 1e9:.4f} s after the last "
-        f"sensor packet; {where}")
+        f"last nonzero command sent {(t_last_nonzero - t_last_sensor) / 1e9:.4f} s after the "
+        f"last sensor packet; {where}")
     assert log["torque_on"][k:].sum() == 0
 
 
