@@ -172,23 +172,35 @@ def imported_modules(module) -> list:
             if n in sys.modules]
 
 
-#: {(path, package): ((mtime_ns, size), names)}: each file is parsed once per process
-#: while it is unchanged (parsing every dependency's source on every simulate() took
-#: 1.5-3 s of each process's first run)
-_import_names: dict = {}
+#: {(what, path, ...): ((mtime_ns, size), value)}: what this process computed from a
+#: source file, kept while the file is unchanged (parsing every dependency's source on
+#: every simulate() took 1.5-3 s of each process's first run)
+_per_file: dict = {}
+
+
+def _memo_per_file(key: tuple, path: str, compute):
+    """compute() for the file `path`, memoised under `key` on the file's modification
+    time and size (os.stat's OSError passes through)."""
+    st = os.stat(path)
+    stamp = (st.st_mtime_ns, st.st_size)
+    memo = _per_file.get(key)
+    if memo is None or memo[0] != stamp:
+        memo = (stamp, compute())
+        _per_file[key] = memo
+    return memo[1]
 
 
 def _imported_names(path: str, package: str) -> tuple:
     """The absolute module names the import statements of the source file `path` (of
-    package `package`) name, memoised on the file's modification time and size."""
+    package `package`) name; () for a file that cannot be read or parsed."""
     try:
-        st = os.stat(path)
+        return _memo_per_file(("imports", path, package), path,
+                              lambda: _parse_imports(path, package))
     except OSError:
         return ()
-    stamp = (st.st_mtime_ns, st.st_size)
-    memo = _import_names.get((path, package))
-    if memo is not None and memo[0] == stamp:
-        return memo[1]
+
+
+def _parse_imports(path: str, package: str) -> tuple:
     try:
         tree = ast.parse(Path(path).read_bytes())
     except (OSError, SyntaxError, ValueError):
@@ -204,7 +216,6 @@ def _imported_names(path: str, package: str) -> tuple:
             except (ImportError, ValueError):
                 continue
             names += [base] + [f"{base}.{a.name}" for a in node.names]
-    _import_names[(path, package)] = (stamp, tuple(names))
     return tuple(names)
 
 
@@ -242,16 +253,10 @@ def own_modules(roots) -> list:
     return sorted(seen.values(), key=lambda m: m.__name__)
 
 
-_file_digests: dict = {}
-
-
 def _file_digest(path: str) -> bytes:
-    st = os.stat(path)
-    memo = _file_digests.get(path)
-    if memo is None or memo[0] != (st.st_mtime_ns, st.st_size):
-        memo = ((st.st_mtime_ns, st.st_size), hashlib.sha256(Path(path).read_bytes()).digest())
-        _file_digests[path] = memo
-    return memo[1]
+    """sha256 of the file's bytes, memoised while it is unchanged."""
+    return _memo_per_file(("sha256", path), path,
+                          lambda: hashlib.sha256(Path(path).read_bytes()).digest())
 
 
 #: version of the keying rule (:func:`own_modules`), part of every digest: an entry keyed by

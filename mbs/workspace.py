@@ -64,7 +64,6 @@ Workspace = namedtuple("Workspace", [
 ])
 
 
-
 class WorkspaceType(types.Type):
     """numba's type of a :data:`Workspace`: a pointer to a struct of its arrays (see the
     module docstring), one type per tuple of array types."""

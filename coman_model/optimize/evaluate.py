@@ -38,8 +38,9 @@ class WalkSettings:
     (dict of FitnessSettings fields); model: mbs model name; start, initial_speed, hold,
     step_angle: :func:`coman_model.walking.walk` options; config: ControllerConfig
     fields overriding the defaults (a bridge walker's: on top of its own config); space:
-    parameter space name; dt: RK4 step [s] (report Table 5.1: 0.5 ms); record_dt: record spacing [s]; noise: stimulation noise
-    (report Table 5.1: 5 %, 10 Hz, the ControllerConfig defaults); push: optional trunk
+    parameter space name; dt: RK4 step [s] (report Table 5.1: 0.5 ms); record_dt: record
+    spacing [s]; noise: stimulation noise (report Table 5.1: 5 %, 10 Hz, the
+    ControllerConfig defaults); push: optional trunk
     push (dict of :func:`coman_model.perturb.push_spec` arguments); walker: the walk
     builder (:data:`WALKERS`), bridge: its arguments; start_servo: the sagittal joints'
     start servo (:func:`coman_model.interface.start_servo_spec` arguments, any walker);

@@ -89,8 +89,8 @@ def gait_vector(space, reflex: dict, settings: WalkSettings):
     swing-leg placement (the inverse of :func:`gait_inputs`): a space of reflex
     parameters takes the first, a start servo space the second, a space of both both, a
     placement space the reflex parameters and the placement of the settings' controller
-    config (ControllerConfig's defaults, off, where it sets none). ParameterError names what the
-    space needs and the gait lacks, or what is out of its bounds."""
+    config (ControllerConfig's defaults, off, where it sets none). ParameterError names
+    what the space needs and the gait lacks, or what is out of its bounds."""
     values = dict(reflex, **placement_values(settings.config))
     if settings.start_servo is not None:
         values.update(servo_values(settings.start_servo))

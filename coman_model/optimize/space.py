@@ -237,8 +237,7 @@ PLACEMENT_SUFFIX = "+placement"
 def placement_values(config: dict) -> dict:
     """The placement space's {name: value} of a WalkSettings.config dict (the
     ControllerConfig defaults where it sets none)."""
-    from controller import ControllerConfig
-    base = ControllerConfig()
+    base = cparams.ControllerConfig()
     return {n: float(config.get(n, getattr(base, n))) for n in PLACEMENT_BOUNDS}
 
 
