@@ -36,6 +36,13 @@ noisy runs (report s.5.3.1), done by the caller.
          at about t_g, shuffling at v < v_pace fails at t_g v_pace / (v_pace - v);
        - after t_g: no alternating foot strike (a strike of the other foot than the
          last one) for more than 1.5 s: gliding or hopping on one foot fails;
+       - optionally (v_pace_max, off by default), after t_g: ahead of an upper pace
+         line x(t) - x(0) > v_pace_max t. A run that keeps within both lines to t_end
+         has a mean speed of at most v_pace_max. This makes a speed band part of the
+         on-pace time: a gait faster than the band loses time in proportion to its
+         excess speed, so a slow gait that falls late scores above a fast gait that
+         walks. The speed term alone (stage 2) is only reached by runs that survive,
+         and a fast survivor outscores every slow faller;
     2. speed: the report's stage 3 (k_v = 100), when t_ok = t_end;
     3. torque: 100 / (1 + k_tau E), E = integral of sum_joints max(0, |tau| - 50 N m)^2
        dt [N^2 m^2 s] of the six sagittal torque references, k_tau = 0.01; added when
@@ -101,6 +108,7 @@ class FitnessSettings:
     torque_limit: float = 50.0    # [N m]
     k_tau: float = 0.01           # [1/(N^2 m^2 s)]
     min_swing: float = 0.05       # [s] strike debounce: swing at least this long
+    v_pace_max: float | None = None  # [m/s] upper pace line; None: none
 
     def to_dict(self):
         return asdict(self)
@@ -215,6 +223,11 @@ def on_pace_time(rec: WalkRecord, s: FitnessSettings):
                             (rec.waist_x - rec.waist_x[0] < s.v_pace * (t - s.t_grace)))
     if behind.size:
         fail["behind pace"] = t[behind[0]]
+    if s.v_pace_max is not None:
+        ahead = np.flatnonzero((t > s.t_grace) &
+                               (rec.waist_x - rec.waist_x[0] > s.v_pace_max * t))
+        if ahead.size:
+            fail["ahead of pace"] = t[ahead[0]]
     alt = [ts - rec.t[0] for ts, _ in
            alternating_strikes(foot_strikes(rec.t, rec.stance, s.min_swing))]
     marks = np.r_[0.0, alt, np.inf]

@@ -127,3 +127,21 @@ def test_foot_strikes_debounced():
 def test_unknown_fitness_name():
     with pytest.raises(ValueError, match="paced"):
         fit.get_fitness("nope")
+
+
+def test_paced_upper_pace_line():
+    # off by default: a 0.5 m/s walk keeps pace for the whole run
+    assert fit.paced_fitness(record(speed=0.5))["t_ok"] == 15.0
+    upper = fit.FitnessSettings(v_pace_max=0.45)
+    # 0.5 m/s from t = 0 is ahead of 0.45 t at once; the line starts after the grace time
+    r = fit.paced_fitness(record(speed=0.5), upper)
+    assert r["fail_reason"] == "ahead of pace" and r["t_ok"] == pytest.approx(2.01, abs=1e-9)
+    # 0.5 m/s after a 1 s start: 0.5 (t - 1) > 0.45 t for t > 10 s, the first sample 10.01 s
+    rec = record(speed=0.5)
+    rec.waist_x = np.maximum(0.5 * (rec.t - 1.0), 0.0)
+    r = fit.paced_fitness(rec, upper)
+    assert r["fail_reason"] == "ahead of pace" and r["t_ok"] == pytest.approx(10.01, abs=1e-9)
+    assert r["stage"] == 1 and r["fitness"] == pytest.approx(100.0 * 10.01 / 15.0, rel=1e-9)
+    # inside the band: unchanged, and its mean speed is below the line's
+    r = fit.paced_fitness(record(speed=0.42), upper)
+    assert r["t_ok"] == 15.0 and r["stage"] == 4 and r["mean_speed"] <= 0.45
