@@ -9,15 +9,17 @@ number joints depth-first; coordinates are mapped by joint name.
 Measured, median of --repeat runs, per call:
   mass matrix, nonlinear terms c (Q = M qdd + c), inverse dynamics, forward dynamics;
   ours: the numba-compiled functions called in a numba-compiled loop, and from Python;
-  forward dynamics is M, c and a dense Cholesky solve (in njit).
+  forward dynamics is what the simulator evaluates for a tree (mbs.loop._solve_tree):
+  the sin/cos table (joint_trig), M and c from it, and the model's generated tree LTL
+  solve (tree_solve); models generated without tree_solve use a dense Cholesky solve.
   Pinocchio: crba / nonLinearEffects / rnea / aba from Python; its C++ loop time through
   rneaInParallel / abaInParallel (1 thread, a batch of states; nonlinear terms = rnea at
   zero acceleration), which has no crba counterpart.
   MuJoCo: from Python, mj_kinematics + mj_comPos + mj_crb + mj_fullM (M),
   mj_kinematics + mj_comPos + mj_comVel + mj_rne(flg_acc=0) (c), mj_inverse, mj_forward;
   state copies into mjData included.
-A 15 s free fall (no contact) at dt = 0.5 ms with RK4: ours an njit RK4 loop around M, c
-and the Cholesky solve; Pinocchio aba in a Python RK4 loop; MuJoCo mj_step with
+A 15 s free fall (no contact) at dt = 0.5 ms with RK4: ours an njit RK4 loop around that
+forward dynamics; Pinocchio aba in a Python RK4 loop; MuJoCo mj_step with
 integrator RK4 from Python, and mujoco.rollout (C loop). Final states are compared.
 
     python tools/bench_peers.py [--model coman] [--repeat N] [--json FILE]
@@ -207,13 +209,34 @@ def make_ours(cm):
                 s -= L[k, i] * x[k]
             x[i] = s / L[i, i]
 
-    @njit
-    def fd(q, qd, frc, trq, params, M, c, L, qdd):
-        mm(q, params, M)
-        nl(q, qd, frc, trq, params, c)
-        for i in range(c.shape[0]):
-            c[i] = -c[i]
-        chol_solve(M, c, L, qdd)
+    tree = all(hasattr(cm, f) for f in ("tree_solve", "joint_trig", "mass_matrix_trig",
+                                        "nonlinear_terms_trig"))
+    if tree:   # the simulator's solve: mbs.loop._solve_tree
+        trig, mmt, nlt, tree_solve = (cm.joint_trig, cm.mass_matrix_trig,
+                                      cm.nonlinear_terms_trig, cm.tree_solve)
+
+        def work_shape(n):
+            return (2, n)   # the sin/cos table
+
+        @njit
+        def fd(q, qd, frc, trq, params, M, c, T, qdd):
+            trig(q, T)
+            mmt(q, T, params, M)
+            nlt(q, T, qd, frc, trq, params, c)
+            for i in range(c.shape[0]):
+                qdd[i] = -c[i]
+            tree_solve(M, qdd)
+    else:
+        def work_shape(n):
+            return (n, n)   # the Cholesky factor
+
+        @njit
+        def fd(q, qd, frc, trq, params, M, c, L, qdd):
+            mm(q, params, M)
+            nl(q, qd, frc, trq, params, c)
+            for i in range(c.shape[0]):
+                c[i] = -c[i]
+            chol_solve(M, c, L, qdd)
 
     @njit
     def loop_mm(Q, params, M, n):
@@ -243,7 +266,7 @@ def make_ours(cm):
     def rk4(q, qd, dt, nstep, frc, trq, params):
         n = q.shape[0]
         M = np.zeros((n, n))
-        L = np.zeros((n, n))
+        L = np.zeros((2, n)) if tree else np.zeros((n, n))
         c = np.zeros(n)
         k1, k2, k3, k4 = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
         qt, vt = np.zeros(n), np.zeros(n)
@@ -268,7 +291,8 @@ def make_ours(cm):
                 qd[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         return q, qd
 
-    return dict(fd=fd, loop_mm=loop_mm, loop_nl=loop_nl, loop_id=loop_id, loop_fd=loop_fd, rk4=rk4)
+    return dict(fd=fd, work_shape=work_shape, solve="tree" if tree else "cholesky",
+                loop_mm=loop_mm, loop_nl=loop_nl, loop_id=loop_id, loop_fd=loop_fd, rk4=rk4)
 
 
 # ---- timing ------------------------------------------------------------------------
@@ -333,9 +357,10 @@ def run(args):
     QDD = rng.uniform(-1.0, 1.0, (K, nq))
     params = eq.params
     frc, trq = np.zeros((eq.nbody, 3)), np.zeros((eq.nbody, 3))
-    M, L, c, out = np.zeros((nq, nq)), np.zeros((nq, nq)), np.zeros(nq), np.zeros(nq)
+    M, c, out = np.zeros((nq, nq)), np.zeros(nq), np.zeros(nq)
     t0 = time.perf_counter()
     ours = make_ours(eq.compiled)
+    L = np.zeros(ours["work_shape"](nq))
     ours["loop_mm"](Q, params, M, 1)
     ours["loop_nl"](Q, QD, frc, trq, params, c, 1)
     ours["loop_id"](Q, QD, QDD, frc, trq, params, out, 1)
@@ -493,7 +518,7 @@ def run(args):
     return dict(model=eq.name, backend=args.backend, compiled=eq.compiled.__name__,
                 nq=nq, bodies=eq.nbody, repeat=rep, stat=args.stat, calls_njit=n_jit, calls_python=n_py,
                 dt=args.dt, sim_time=args.sim_time, nstep=nstep, compile_loops_s=compile_s,
-                per_call_s=res, sim_s=sim, checks=checks, machine=machine_info())
+                fd_solve=ours["solve"], per_call_s=res, sim_s=sim, checks=checks, machine=machine_info())
 
 
 def _us(x):
@@ -507,7 +532,8 @@ def _ratio(a, b):
 def table(r) -> str:
     m = r["machine"]
     lines = [f"Model `{r['model']}` ({r['nq']} coordinates, {r['bodies']} bodies), our functions: {r['compiled']}; per call in µs, "
-             f"{r['stat']} of {r['repeat']} runs; ratios ours / peer (< 1: ours faster).", "",
+             f"{r['stat']} of {r['repeat']} runs; ratios ours / peer (< 1: ours faster). Our forward "
+             f"dynamics solves with the {r.get('fd_solve', 'cholesky')} solve.", "",
              "| operation | ours, njit loop | ours, from Python | Pinocchio, C++ loop | Pinocchio, from Python "
              "| MuJoCo, from Python | ours/Pin (C++ vs njit) | ours/Pin (Python) | ours/MuJoCo (Python) |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
