@@ -16,6 +16,25 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numba.extending import overload
+
+
+def fill(a, z):
+    """Every entry of the 1-D array a set to z (plain Python: a slice assignment).
+
+    Compiled (numba, inlined): a loop of stores of z. The simulation loop's clears pass
+    a z read from memory (mbs.loop._clear_forces): a store of a constant 0.0 in a loop
+    is turned by LLVM into a call of the C library's memset, which costs more than the
+    stores for arrays of a few hundred entries."""
+    a[:] = z
+
+
+@overload(fill, inline="always", jit_options={"cache": True})
+def _fill_compiled(a, z):
+    def impl(a, z):
+        for i in range(a.shape[0]):
+            a[i] = z
+    return impl
 
 
 @njit(cache=True)

@@ -44,7 +44,8 @@ from numba import njit
 # absolute imports: mbs.dirdyn.loop_module executes this file as other modules too
 from mbs.hooks import (never_stop, no_controller, no_derivatives, no_driven_joints,
                        no_ext_forces, no_joint_forces, no_link_forces, no_record, no_step_update)
-from mbs.linalg import chol_factor, chol_solve, ltl_factor, ltl_solve, lu_factor, lu_solve
+from mbs.linalg import (chol_factor, chol_solve, fill, ltl_factor, ltl_solve, lu_factor,
+                        lu_solve)
 
 
 class Status(IntEnum):
@@ -130,7 +131,8 @@ MODEL_FUNCTIONS = ("joint_trig", "mass_matrix_trig", "nonlinear_terms_trig",
 #: MODEL_PIECES call the model's functions: compiled once per model (its copy of this
 #: module, mbs.dirdyn.model_loop). A call passes its arguments one machine word at a
 #: time: the workspace w is one (a pointer, mbs.workspace.WorkspaceType), an array 7.
-#: The pieces called in every evaluation take the few arrays they use (_apply_point_forces), the
+#: So the pieces called in every evaluation take w (_apply_point_forces: 8 arrays, 56
+#: words stored and loaded again each call, were 0.1 us of the walk's step), the
 #: smallest are inlined (inline="always"), and those with nothing to do for a model
 #: (driven joints, loop closure) are not called at all.
 GENERIC_PIECES = ("_set_driven", "_apply_point_forces", "_apply_link_forces", "_stage_input",
@@ -179,18 +181,27 @@ def _add_point_wrench(k, fx, fy, fz, mx, my, mz, Rs, params, point_body, point_d
 
 @njit(cache=True, inline="always", _nrt=False)
 def _clear_forces(w):
-    w.Qq[:] = 0.0
-    w.frc[:, :] = 0.0
-    w.trq[:, :] = 0.0
-    w.F[:, :] = 0.0
-    w.Fl[:] = 0.0
+    """Qq, frc, trq, F and Fl set to +0.0 before the hooks add to them. The zero is read
+    from memory (w.zero[0]), so LLVM writes the stores in the loop (vectorised) instead
+    of turning each clear into a call of the C library's memset: five memset calls of
+    different sizes an evaluation cost about 0.5 us of the GroundWalker walk's step
+    (call, size dispatch, its code and branches evicted between calls), the stores
+    themselves a few ns. The same values."""
+    z = w.zero[0]
+    fill(w.Qq, z)
+    fill(w.frc.reshape(w.frc.size), z)
+    fill(w.trq.reshape(w.trq.size), z)
+    fill(w.F.reshape(w.F.size), z)
+    fill(w.Fl, z)
 
 
 @njit(cache=True, _nrt=False)
-def _apply_point_forces(F, R, params, point_body, point_dpt, body_com, frc, trq):
-    """The point forces F (the workspace's, inertial frame) onto the bodies' frc, trq:
-    the rows with a non-zero (or NaN) entry, found without a branch per entry (a sum of
-    non-negative numbers is 0 only if each is; NaN and inf propagate)."""
+def _apply_point_forces(w):
+    """The point forces w.F (inertial frame) onto the bodies' w.frc, w.trq: the rows with
+    a non-zero (or NaN) entry, found without a branch per entry (a sum of non-negative
+    numbers is 0 only if each is; NaN and inf propagate)."""
+    F, R, params, point_body = w.F, w.R, w.params, w.point_body
+    point_dpt, body_com, frc, trq = w.point_dpt, w.body_com, w.frc, w.trq
     for k in range(F.shape[0]):
         f = F[k]
         if abs(f[0]) + abs(f[1]) + abs(f[2]) + abs(f[3]) + abs(f[4]) + abs(f[5]) != 0.0:
@@ -199,9 +210,10 @@ def _apply_point_forces(F, R, params, point_body, point_dpt, body_com, frc, trq)
 
 
 @njit(cache=True, _nrt=False)
-def _apply_link_forces(Fl, Z, P, link_pts, R, params, point_body, point_dpt, body_com, frc,
-                       trq):
-    """Tension Fl pulls point1 toward point2 and point2 toward point1."""
+def _apply_link_forces(w):
+    """Tension w.Fl pulls point1 toward point2 and point2 toward point1."""
+    Fl, Z, P, link_pts, R, params = w.Fl, w.Z, w.P, w.link_pts, w.R, w.params
+    point_body, point_dpt, body_com, frc, trq = w.point_body, w.point_dpt, w.body_com, w.frc, w.trq
     for k in range(Fl.shape[0]):
         a, b = link_pts[k, 0], link_pts[k, 1]
         inv = 1.0 / Z[k]
@@ -562,14 +574,12 @@ def _evaluate(t, y, ydot, w):
         _point_kinematics(w)
     if w.flags[F_EXT]:
         hook_ext_forces(t, w.P, w.R, w.V, w.OM, w.ux, w.user, w.F)
-        _apply_point_forces(w.F, w.R, w.params, w.point_body, w.point_dpt, w.body_com, w.frc,
-                            w.trq)
+        _apply_point_forces(w)
     if LINKS:
         if w.flags[F_LINK]:
             _link_kinematics(w)
             hook_link_forces(t, w.Z, w.Zd, w.ux, w.user, w.Fl)
-            _apply_link_forces(w.Fl, w.Z, w.P, w.link_pts, w.R, w.params, w.point_body,
-                               w.point_dpt, w.body_com, w.frc, w.trq)
+            _apply_link_forces(w)
     hook_joint_forces(t, w.q, w.qd, w.ux, w.user, w.Qq)
     if not _accelerations(w):
         return SINGULAR_MASS

@@ -21,7 +21,9 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
   point's position), body_com (params indices of each CoM), link_pts;
 - params (the model parameters) and user (the hooks' array, the caller's);
 - scratch r, tmp; flags (mbs.loop.F_*), tol (Newton-Raphson tolerance), fault (the NaN
-  guard's note: code, index, t, value).
+  guard's note: code, index, t, value); zero, one +0.0 that the loop's clears store
+  (read from memory so that LLVM writes the stores instead of memset calls:
+  mbs.loop._clear_forces).
 
 **How compiled code sees it.** A namedtuple is a numba tuple, passed and copied by value:
 some 350 machine words (each array is numba's 7-word struct). The loop inlines its
@@ -60,7 +62,7 @@ Workspace = namedtuple("Workspace", [
     "iu", "iv", "ic", "idrv", "parent_u",
     "qc", "qdc", "qddc", "qdd_c",
     "point_body", "point_dpt", "body_com", "link_pts",
-    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault",
+    "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault", "zero",
 ])
 
 
@@ -205,4 +207,4 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
         link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),
         Jv=np.zeros((max(nv, 1), max(nv, 1))), piv=np.zeros(max(nv, 1), np.int64),
         G=np.zeros((m, m)), r=np.zeros(n), tmp=np.zeros(m), flags=flags,
-        tol=np.array([nr_tol]), fault=np.zeros(4))
+        tol=np.array([nr_tol]), fault=np.zeros(4), zero=np.zeros(1))

@@ -52,27 +52,16 @@ def _calls(fn, n_args):
     """A compiled loop (n, keep, saved, *args) of n calls of fn(*args), copying `saved`
     back into `keep` before each call (for the hooks that change a discrete state: each
     call then starts from the same one). fn is a constant of the loop, so that it is
-    called, or inlined (mbs.loop's inline="always" pieces), as in mbs.loop. numba
-    inlines no call with *args: pieces of up to 4 arguments get a loop of their own."""
+    called, or inlined (mbs.loop's inline="always" pieces), as in mbs.loop."""
     key = (fn, n_args)
     if key in _RUNNERS:
         return _RUNNERS[key]
-    if n_args == 1:
-        def call(a):
-            fn(a[0])
-    elif n_args == 2:
-        def call(a):
-            fn(a[0], a[1])
-    elif n_args == 3:
-        def call(a):
-            fn(a[0], a[1], a[2])
-    elif n_args == 4:
-        def call(a):
-            fn(a[0], a[1], a[2], a[3])
-    else:  # (not an inline="always" piece)
-        def call(a):
-            fn(*a)
-    call = njit(inline="always" if n_args <= 4 else "never", _nrt=False)(call)
+    # one explicit call per argument count: numba inlines no call with *args, and an
+    # inline="always" piece (the kernels' wrappers, mbs.loop's) cannot be called with *args
+    src = "def call(a):\n    fn(" + ", ".join(f"a[{i}]" for i in range(n_args)) + ")\n"
+    ns = {"fn": fn}
+    exec(src, ns)
+    call = njit(inline="always", _nrt=False)(ns["call"])
 
     # _nrt=False as mbs.loop's: with reference counting, numba increfs and decrefs each
     # of the workspace's 49 arrays around an inlined piece that takes it (~0.5 µs)
