@@ -20,20 +20,26 @@ from numba.extending import overload
 
 
 def fill(a, z):
-    """Every entry of the 1-D array a set to z (plain Python: a slice assignment).
+    """Every entry of the array a set to z (plain Python: a slice assignment).
 
-    Compiled (numba, inlined): a loop of stores of z. The simulation loop's clears pass
-    a z read from memory (mbs.loop._clear_forces): a store of a constant 0.0 in a loop
-    is turned by LLVM into a call of the C library's memset, which costs more than the
-    stores for arrays of a few hundred entries."""
-    a[:] = z
+    Compiled (numba, inlined): a loop of stores of z over a's entries in memory order
+    (a C-contiguous). The simulation loop's clears pass a z read from memory
+    (mbs.loop._clear_forces): a store of a constant 0.0 in a loop is turned by LLVM into
+    a call of the C library's memset, which costs more than the stores for arrays of a
+    few hundred entries."""
+    a[...] = z
 
 
 @overload(fill, inline="always", jit_options={"cache": True})
 def _fill_compiled(a, z):
-    def impl(a, z):
-        for i in range(a.shape[0]):
-            a[i] = z
+    if a.ndim == 1:
+        def impl(a, z):
+            for i in range(a.shape[0]):
+                a[i] = z
+    else:  # .flat of a C-contiguous array: its entries by one index (a reshape would call
+        def impl(a, z):  # numba's C helper numba_attempt_nocopy_reshape)
+            for i in range(a.size):
+                a.flat[i] = z
     return impl
 
 

@@ -189,9 +189,9 @@ def _clear_forces(w):
     themselves a few ns. The same values."""
     z = w.zero[0]
     fill(w.Qq, z)
-    fill(w.frc.reshape(w.frc.size), z)
-    fill(w.trq.reshape(w.trq.size), z)
-    fill(w.F.reshape(w.F.size), z)
+    fill(w.frc, z)
+    fill(w.trq, z)
+    fill(w.F, z)
     fill(w.Fl, z)
 
 
