@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 BASE = ("t", "q", "qd", "qdd", "Qq", "Qc", "ux")
 #: files a run (and the tools writing into its folder) produce; removed by start_run
@@ -116,13 +117,38 @@ def signals_raise():
         signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+@njit(cache=True)
+def _copy_column_groups(block, first, width, offset, dest):
+    """dest[offset[c] + r * width[c] + j] = block[r, first[c] + j]: each group c of columns
+    of the 2-D block copied into its own C-ordered stretch of dest."""
+    for r in range(block.shape[0]):  # the block read once, in memory order
+        for c in range(first.shape[0]):
+            w = width[c]
+            o = offset[c] + r * w
+            s = first[c]
+            for j in range(w):
+                dest[o + j] = block[r, s + j]
+
+
 def split_channels(block: np.ndarray, widths: dict) -> dict:
-    """Columns of the recorded channel block, by name ({name: width})."""
-    out, col = {}, 0
-    for name, width in widths.items():
-        arr = block[:, col:col + width]
-        out[name] = arr[:, 0].copy() if width == 1 else arr.copy()
-        col += width
+    """Columns of the recorded channel block, by name ({name: width}): (n, width) arrays
+    (n,) for width 1, each C-contiguous, with the values of ``block[:, col:col + width]``.
+
+    They are stretches of one new buffer, filled by one compiled pass: numpy's copy of each
+    narrow column slice of a row-major block iterates row by row (about 10 ms for the
+    7,500 records and 159 columns of a 15 s walk, 4 % of a gait evaluation)."""
+    n = block.shape[0]
+    names = list(widths)
+    width = np.array([widths[k] for k in names], dtype=np.int64)
+    first = np.concatenate(([0], np.cumsum(width)[:-1])).astype(np.int64)
+    offset = first * n
+    dest = np.empty(int(width.sum()) * n)
+    if n and len(names):
+        _copy_column_groups(np.ascontiguousarray(block), first, width, offset, dest)
+    out = {}
+    for name, w, o in zip(names, width.tolist(), offset.tolist()):
+        part = dest[o:o + n * w]
+        out[name] = part if w == 1 else part.reshape(n, w)
     return out
 
 

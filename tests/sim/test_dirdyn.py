@@ -238,3 +238,27 @@ def test_bad_inputs_are_named(load):
         MbsData(eq).set(nope=1.0)
     with pytest.raises(Exception, match="controller_period"):
         simulate(MbsData(eq), sm.hooks(sm.user(), controller_period=0.0015), t_end=0.01, dt=1e-3)
+
+
+def test_split_channels_copies_each_column_group():
+    """mbs.results.split_channels against numpy's slices of the record block: the same
+    bits, (n, width) C-contiguous arrays ((n,) for width 1), for every row count
+    including none, and arrays that no longer share memory with the block."""
+    from mbs.results import split_channels
+    widths = {"a": 3, "b": 1, "c": 6, "d": 2}
+    rng = np.random.default_rng(1)
+    block = rng.standard_normal((40, 12))
+    block[3, 4] = np.nan
+    block[5, 0] = -0.0
+    for n in (40, 7, 1, 0):
+        out = split_channels(block[:n], widths)
+        assert list(out) == list(widths)
+        col = 0
+        for name, w in widths.items():
+            want = block[:n, col] if w == 1 else block[:n, col:col + w]
+            got = out[name]
+            assert got.shape == want.shape and got.flags.c_contiguous
+            assert got.tobytes() == np.ascontiguousarray(want).tobytes()
+            assert not np.shares_memory(got, block)
+            col += w
+    assert split_channels(block[:5, :0], {}) == {}
