@@ -183,10 +183,9 @@ def _add_point_wrench(k, fx, fy, fz, mx, my, mz, Rs, params, point_body, point_d
 def _clear_forces(w):
     """Qq, frc, trq, F and Fl set to +0.0 before the hooks add to them. The zero is read
     from memory (w.zero[0]), so LLVM writes the stores in the loop (vectorised) instead
-    of turning each clear into a call of the C library's memset: five memset calls of
-    different sizes an evaluation cost about 0.5 us of the GroundWalker walk's step
-    (call, size dispatch, its code and branches evicted between calls), the stores
-    themselves a few ns. The same values."""
+    of turning each clear into a call of the C library's memset. Five memset calls of
+    different sizes an evaluation cost 0.5 to 1 us of the GroundWalker walk's step in the
+    loop (a few ns each when timed alone); the stores cost a few ns. The same values."""
     z = w.zero[0]
     fill(w.Qq, z)
     fill(w.frc, z)
