@@ -362,10 +362,15 @@ class Runtime:
                     pkt = got
                 due = nominal
                 if now - nominal > P:   # woke more than a period late: skip periods
-                    skip = (now - nominal) // P
-                    self.stats.skipped_periods += int(skip)
-                    k += int(skip)
+                    skip = int((now - nominal) // P)
+                    if n_max is not None:   # periods past the duration are not run
+                        skip = min(skip, n_max - k)
+                    self.stats.skipped_periods += skip
+                    k += skip
                     nominal = t0 + k * P
+                    if n_max is not None and k >= n_max:
+                        self.stop("duration reached")
+                        break
             self.tick_ns.append(now)
             self.nominal_ns.append(nominal if cfg.lockstep else due)   # jitter: vs the due time
             self._period(k, now, pkt)

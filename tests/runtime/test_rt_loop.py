@@ -236,3 +236,47 @@ def test_the_garbage_collector_is_paused_for_the_loop_only(tmp_path, pause):
     rt.run()
     assert seen and all(s is (not pause) for s in seen)
     assert gc.isenabled() and not gc.get_freeze_count() if pause else gc.isenabled()
+
+
+class _Clock:
+    """monotonic_ns for the free-running loop: 10 us per reading, one jump of 2.5
+    periods the first time the time passes jump_ns."""
+
+    def __init__(self, jump_ns):
+        self.ns, self.jump_ns = 0, jump_ns
+
+    def monotonic_ns(self):
+        self.ns += 10_000
+        if self.jump_ns is not None and self.ns >= self.jump_ns:
+            self.ns += 2_500_000
+            self.jump_ns = None
+        return self.ns
+
+
+class _ClockedRobot(MemoryRobot):
+    """A fresh packet on every read; a read with a timeout waits it out on the clock."""
+
+    def __init__(self, clock, sensors_at):
+        super().__init__(sensors_at)
+        self.clock = clock
+
+    def read(self, timeout):
+        self.clock.ns += int(timeout * 1e9)
+        return super().read(timeout)
+
+
+@pytest.mark.parametrize("late_at, skipped", [(1.0, 2), (1.9984, 1)])
+def test_free_running_periods_and_skips_add_up_to_the_duration(monkeypatch, late_at, skipped):
+    # the loop wakes 2.5 periods late once, mid-run (two periods skipped) or in its
+    # second-to-last period (the last one skipped; the period after it is past the end
+    # and is not run): the periods run and the ones skipped add up to duration x rate
+    from controller.runtime import loop as rt_loop
+    clock = _Clock(int(late_at * 1e9))
+    monkeypatch.setattr(rt_loop, "time", clock)
+    robot = _ClockedRobot(clock, lambda k: posture(knee=0.2))
+    cfg = RuntimeConfig(duration=2.0, lockstep=False, watchdog=1.0, enable_at=0.0,
+                        converge_tol=float("inf"))
+    s = Runtime(robot, PARAMS, cfg, None).run()
+    assert s["stop_reason"] == "duration reached"
+    assert s["skipped_periods"] == skipped
+    assert s["periods"] + s["skipped_periods"] == 2000
