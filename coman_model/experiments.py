@@ -324,8 +324,9 @@ def skywalker_muscles(name, trapezoids, pushes=(), seed=0, noise=False, controll
     if not ground:  # no contact points: the record has no contact_slide columns either
         user[plant.U_NCONT] = 0
         channels = {k: w for k, w in interface.set_record_columns(user).items() if w > 0}
+    # points=None: the pushes act on any model point, so every point is computed
     hooks = replace(hooks, user=user, controller=scripted_controller,
-                    ext_forces=pushes_ext_forces, channels=channels)
+                    ext_forces=pushes_ext_forces, channels=channels, points=None)
     end = max([p.t_stop for p in trapezoids] + [p["t_start"] + p["duration"] for p in pushes]
               + [0.0])
     meta.update(scenario=name, experiment=dict(

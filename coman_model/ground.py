@@ -146,7 +146,11 @@ def contact_points(eq, three_d=None):
     return [(f"{side}_{n}", foot) for foot, side in enumerate("rl") for n in names]
 
 
-def fill_contacts(user, base, eq, points, foot_pts=None, foot_ref=("r_sole", "l_sole")):
+#: each foot's reference point, where the wrench of its contact points is applied
+FOOT_REF = ("r_sole", "l_sole")
+
+
+def fill_contacts(user, base, eq, points, foot_pts=None, foot_ref=FOOT_REF):
     """Write the contact point blocks (anchors at the current positions are set by the
     first step_update)."""
     if foot_pts is not None:

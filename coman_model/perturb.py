@@ -101,7 +101,7 @@ def setup_push(user, eq, push: dict | None, hand: dict | None = None) -> None:
     h = hand_spec(**hand) if hand is not None else None
     if push is not None and h is not None and p["point"] != h["point"]:
         raise ValueError(f"push on {p['point']!r} and hand on {h['point']!r}: both must act on one point")
-    point = h["point"] if push is None and h is not None else p["point"]
+    point = push_point(push, hand)
     if user.size < LAYOUT.size:
         raise ValueError("user array too small for the push block")
     user[PUSH0:PUSH0 + PUSH_W] = 0.0
@@ -111,6 +111,13 @@ def setup_push(user, eq, push: dict | None, hand: dict | None = None) -> None:
                        (HA_TACC, "t_accel"), (HA_TREL, "t_release"), (HA_FADE, "fade"),
                        (HA_KP, "k_pitch"), (HA_KD, "d_pitch"), (HA_PITCH, "pitch")):
             user[PUSH0 + k] = h[key]
+
+
+def push_point(push, hand) -> str:
+    """The model point the push and the hand act on (:func:`setup_push` arguments)."""
+    if push is None and hand is not None:
+        return hand_spec(**hand)["point"]
+    return push_spec(**(push or dict(force=0.0, duration=0.0)))["point"]
 
 
 def fill_push(user, base, eq, p: dict) -> None:

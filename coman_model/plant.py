@@ -188,7 +188,8 @@ class ControllerHooks:
 
 
 def make_hooks(eq, actuators, contacts, ground_params, controller=None, fall_z=FALL_Z,
-               rope=(ROPE_K, ROPE_D, None), links=False, extra=0, ext_forces=None) -> Hooks:
+               rope=(ROPE_K, ROPE_D, None), links=False, extra=0, ext_forces=None,
+               ext_points=None) -> Hooks:
     """The hooks of a CoMan-style run: the plant (SEA/ideal actuators, ground contact,
     soft limits, ropes) and optionally a controller, with their user array, motor
     states count and record channels (``hooks.user``, ``hooks.n_ux``,
@@ -199,7 +200,12 @@ def make_hooks(eq, actuators, contacts, ground_params, controller=None, fall_z=F
     stop hooks); links: tension-only ropes through the link_forces hook (models with
     links); extra: floats appended after the plant's and the controller's blocks (a
     caller's own, e.g. a push) and ext_forces: a hook replacing the plant's (it calls
-    :func:`plant_ext_forces` itself).
+    :func:`plant_ext_forces` itself); ext_points: the names of the points that hook
+    reads or loads beyond the plant's (None with an ext_forces hook: it may read any, so
+    every point is computed).
+
+    ``hooks.points`` declares the points whose kinematics the hooks read in the loop
+    (:func:`plant_points`), so that the loop computes those alone (mbs.hooks.Hooks).
     """
     width = extra + (controller.extra if controller is not None else 0)
     user, n_ux = make_user(eq, actuators, contacts, ground_params, fall_z=fall_z, rope=rope,
@@ -211,11 +217,26 @@ def make_hooks(eq, actuators, contacts, ground_params, controller=None, fall_z=F
         wiring = dict(controller=controller.controller, record=controller.record,
                       stop=controller.stop, controller_period=controller.period,
                       channels=controller.channels(n_act, n_cont))
+    points = plant_points(eq, contacts, links)
+    if ext_forces is not None:
+        points = None if ext_points is None else points + tuple(ext_points)
     return Hooks(joint_forces=plant_joint_forces, derivatives=plant_derivatives,
                  ext_forces=plant_ext_forces if ext_forces is None else ext_forces,
                  step_update=plant_step_update,
                  link_forces=plant_link_forces if links else None,
-                 user=user, n_ux=n_ux, **wiring)
+                 user=user, n_ux=n_ux, points=points, **wiring)
+
+
+def plant_points(eq, contacts, links=False) -> tuple:
+    """The points whose kinematics the plant's hooks read in the loop: each contact
+    point (P, V: ground.ext_forces and ground.step_update), each foot's reference point
+    (ground.FOOT_REF: P in ground.ext_forces; R where mbs.loop applies the foot's
+    wrench) and, with links, the link end points (P, R: mbs.loop._apply_link_forces).
+    The controller, record and stop hooks read q, qd, ux and user only."""
+    names = [c[0] for c in contacts] + list(ground.FOOT_REF)
+    if links:
+        names += [n for _, a, b in eq.meta["links"] for n in (a, b)]
+    return tuple(dict.fromkeys(names))
 
 
 def set_soft_limits(user, eq, limits):

@@ -147,7 +147,8 @@ def assemble(eq, acts, contacts, ground_params, params, q0, qd0, seed=0, hold=0.
                              controller=interface.controller_hooks(
                                  eq, params, seed, hold if hold > 0 else -1.0, controller_dt),
                              extra=perturb.PUSH_W if forced else 0,
-                             ext_forces=perturb.push_ext_forces if forced else None)
+                             ext_forces=perturb.push_ext_forces if forced else None,
+                             ext_points=(perturb.push_point(push, hand),) if forced else None)
     if forced:
         perturb.setup_push(hooks.user, eq, push, hand)
     data = MbsData(eq, hooks.n_ux)

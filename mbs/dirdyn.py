@@ -78,7 +78,7 @@ def _loop_bindings(eq, hooks: Hooks) -> dict:
     mod = eq.compiled
     bound = {"joint_trig": mod.joint_trig, "mass_matrix_trig": mod.mass_matrix_trig,
              "nonlinear_terms_trig": mod.nonlinear_terms_trig,
-             "point_kinematics_trig": mod.point_kinematics_trig,
+             "point_kinematics_trig": eq.point_kinematics_for(hooks.points),
              "tree_solve": _tree_solve(eq),
              "link_kinematics": getattr(mod, "link_kinematics", _noop_link),
              "constraints": getattr(mod, "constraints", _noop_cons)}
@@ -524,6 +524,16 @@ def _blame(eq, w):
     return None
 
 
+def _undeclared(eq, w) -> str:
+    """A note naming the points whose kinematics the loop does not compute (rows of w.P
+    left NaN: not in the hooks' declared points, mbs.hooks.Hooks.points), or ''."""
+    missing = [eq.points[k] for k in np.flatnonzero(np.isnan(w.P).all(axis=1))]
+    if not missing:
+        return ""
+    return (f"; the hooks declare the points they read (hooks.points) and the kinematics of "
+            f"the others are not computed (NaN): {', '.join(missing)}")
+
+
 def fault_detail(eq, w, status):
     """(status, text): what the NaN guard found, refined to the hook output and the
     coordinate it came from, or why M is singular. status is unchanged unless a hook
@@ -533,7 +543,7 @@ def fault_detail(eq, w, status):
     if blamed:  # a non-finite hook output spoilt the loop closure, M or qdd
         refined, entry, bad = blamed
         at = f" at t={t:.6g} s" if status == FAULT_QDD else ""
-        return refined, f"{FAULT_NAMES[refined]} wrote {entry} = {bad}{at}"
+        return refined, f"{FAULT_NAMES[refined]} wrote {entry} = {bad}{at}" + _undeclared(eq, w)
     if status == 3:
         return status, (_singular_detail(eq, w.q)
                         or "no aligned joint axes found: check the masses and inertias")

@@ -93,7 +93,16 @@ class Hooks:
 
     controller_period [s]: period of the `controller` hook (a multiple of dt);
     channels: {name: width} of what `record` writes, in order, e.g. {"grf": 2};
-    n_ux: number of user states integrated with the mechanics.
+    n_ux: number of user states integrated with the mechanics;
+    points: the names of the points whose kinematics (P, R, V, OM) the hooks read in
+    the loop (ext_forces, step_update; the loop itself reads R of the points that
+    ext_forces loads and P, R of the link points), or None: every point, computed at
+    every evaluation. Declared, only those are computed (Robotran's sensor list, report
+    section 2.2): the loop's point kinematics kernel is then one of those points alone
+    (mbs.loader.GeneratedModel.point_kinematics_for, the same bits for them) and the
+    other rows of P, R, V, OM stay NaN for the whole run, so a hook that reads one
+    gives a non-finite force, which the loop's NaN guard stops the run on
+    (SimulationError). The plain-Python loop (Python hooks) computes every point.
     """
     joint_forces: object = None
     ext_forces: object = None
@@ -108,6 +117,7 @@ class Hooks:
     channels: dict = field(default_factory=dict)
     user: object = None
     n_ux: int = 0
+    points: tuple | None = None
 
     def resolved(self) -> dict:
         return {name: (getattr(self, name) or default) for name, default in DEFAULTS.items()}

@@ -222,6 +222,7 @@ class GeneratedModel:
         self.qd0 = np.array(m["qd0"], dtype=float)
         self.parent = np.array(m["parent"], dtype=np.int64)
         self._runs = None  # rotation_runs(), read when first needed
+        self._subsets = {}  # point_kinematics_for: {point indices: function}
 
     # ---- names -> indices -------------------------------------------------------
     def joint_index(self, name: str) -> int:
@@ -352,6 +353,59 @@ class GeneratedModel:
             import warnings
             warnings.warn(f"model '{self.name}': the mass matrix is singular at this q: {why}",
                           SingularConfigurationWarning, stacklevel=3)
+
+    def point_kinematics_for(self, points):
+        """The in-place point kinematics (``point_kinematics_trig``, the loop's call) of
+        the named points only (an iterable of point names; None: every point, the
+        model's own function). Points not named are not written: their rows of P, R, V,
+        OM keep what the caller put there (mbs.workspace.make_workspace: NaN).
+
+        Its kernel (mbs.symbolic.generator.point_subset) is built once per model,
+        generator and set of points into <cache>/points/<name>-<digest>/ and compiled
+        like the model's; its stores are those of the full kernel for these points (the
+        same operations: the same bits). Without the LLVM kernels (MBS_BACKEND=numba or
+        other numba/llvmlite versions, mbs.kernels) it is the full function, which
+        computes every point."""
+        full = self.compiled.point_kinematics_trig
+        if points is None:
+            return full
+        keep = sorted({self.point_index(n) for n in points})
+        if len(keep) == self.npt or not hasattr(self.compiled, "_point_kinematics"):
+            return full  # every point, or the numba-compiled Python functions
+        if tuple(keep) in self._subsets:
+            return self._subsets[tuple(keep)]
+        from .kernels import kernel_module
+        key = hashlib.sha256(" ".join([self.meta["description_hash"], _generator_stamp(),
+                                       *map(str, keep)]).encode()).hexdigest()[:16]
+        final = cache_root() / "points" / f"{self.name}-{key}"
+        if not final.exists():
+            self._write_point_subset(final, keep)
+        module = kernel_module(final)
+        found = full if module is None else module.point_kinematics_trig  # None: warned
+        self._subsets[tuple(keep)] = found
+        return found
+
+    def _write_point_subset(self, final: Path, keep: list) -> None:
+        from .symbolic.generator import array_shapes, llvm_kernel, point_subset, sensors
+        from .symbolic.tree import Tree
+        model = Model.load(self.folder / "model.json")
+        tree = Tree(model)
+        full, shapes = sensors(tree, False), array_shapes(tree)
+        full.shapes = {a: shapes[a] for a in full.args}
+        if llvm_kernel(model, full)[0] != self.meta["kernels"]["point_kinematics"]["symbol"]:
+            raise StaleEquationsError(
+                f"{self.folder}: its point_kinematics kernel is not what this generator "
+                f"writes for model.json, so a kernel of some of its points would not match "
+                f"it: regenerate '{self.name}' (python -m mbs.generate)")
+        files = point_subset(model, keep)
+        final.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}-", dir=final.parent))
+        for fname, text in files.items():
+            (tmp / fname).write_text(text)
+        try:
+            os.rename(tmp, final)  # atomic: a parallel process sees all files or none
+        except OSError:  # another process made it first
+            shutil.rmtree(tmp, ignore_errors=True)
 
     def rotation_runs(self):
         """(Model from model.json, its mbs.singular.rotation_runs), read once."""

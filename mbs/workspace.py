@@ -190,11 +190,15 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
     flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
     flags[F_STEP] = hooks.is_set("step_update")
     m = max(n, 1)
+    # hooks that declare the points they read: the loop's kernel writes those rows alone
+    # (mbs.hooks.Hooks.points), the others stay NaN
+    kin = np.nan if hooks.points is not None else 0.0
     return Workspace(
         q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
         c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)), trig=np.zeros((2, n)),
         frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
-        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
+        P=np.full((npt, 3), kin), R=np.full((npt, 3, 3), kin), V=np.full((npt, 3), kin),
+        OM=np.full((npt, 3), kin),
         Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
         h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
         ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,

@@ -92,7 +92,11 @@ def _store_vec(fn, target, vec):
         fn.store(f"{target}{k}]", sym)
 
 
-def sensors(tree: Tree, jacobian=True) -> Function:
+def sensors(tree: Tree, jacobian=True, only=None) -> Function:
+    """sensors (jacobian) or point_kinematics; only: the indices of the points whose
+    entries are stored (None: every point). The recorder is the same either way and
+    listing() keeps only the assignments the stores read, so a point kept has the same
+    operations, hence the same bits, as in the full function."""
     rec = recorder(tree, reads_trig=not jacobian)  # point_kinematics: in every evaluation
     if jacobian:
         fn = Function("sensors", ["q", "qd", "params", "P", "R", "V", "OM", "J", "JdQd"],
@@ -108,6 +112,8 @@ def sensors(tree: Tree, jacobian=True) -> Function:
     pts = point_kinematics(tree, rec, coordinate_inputs(tree, rec), jacobian=jacobian,
                            accelerations=jacobian)
     for k, pt in enumerate(pts):
+        if only is not None and k not in only:
+            continue
         _store_vec(fn, f"P[{k}, ", pt["P"])
         _store_vec(fn, f"V[{k}, ", pt["V"])
         _store_vec(fn, f"OM[{k}, ", pt["OM"])
@@ -169,6 +175,36 @@ FUNCTIONS = {
     "link_kinematics": link_kinematics,
     "constraints": constraints,
 }
+
+
+def point_subset(model: Model, points) -> dict:
+    """{file name: text} of a package holding the point kinematics of some points only:
+    the kernels joint_trig and point_kinematics (its IR, metadata.json and kernels.py as
+    :func:`generate` writes them), point_kinematics storing P, R, V, OM of the points
+    with these indices (generated order) and writing nothing else. The loader compiles it
+    for runs whose hooks declare the points they read (mbs.hooks.Hooks.points)."""
+    tree = Tree(model)
+    npt = len(tree.points)
+    keep = sorted({int(k) for k in points})
+    if not keep or keep[0] < 0 or keep[-1] >= npt:
+        raise ValueError(f"point indices {keep} outside 0..{npt - 1} of '{model.name}'")
+    shapes = array_shapes(tree)
+    names = [tree.points[k].name for k in keep]
+    kernels, docs, files = {}, {}, {}
+    for name, fn in (("joint_trig", joint_trig(tree)),
+                     ("point_kinematics", sensors(tree, False, only=set(keep)))):
+        fn.shapes = {a: shapes[a] for a in fn.args}
+        symbol, files[f"{name}.ll"] = llvm_kernel(model, fn)
+        kernels[name] = {"symbol": symbol, "args": fn.args,
+                         "shapes": [list(fn.shapes[a]) for a in fn.args]}
+        docs[name] = fn.doc
+    docs["point_kinematics"] += ("\n\n    Only of the points " + ", ".join(names) + "; the other "
+                                 "rows of P, R, V, OM are not written.")
+    files["kernels.py"] = kernels_module(model, kernels, docs)
+    files["metadata.json"] = json.dumps({"name": model.name, "points": names,
+                                         "point_indices": keep, "kernels": kernels},
+                                        indent=1) + "\n"
+    return files
 
 
 def array_shapes(tree: Tree) -> dict:

@@ -1,0 +1,100 @@
+"""The loop's point kinematics of the declared points only (mbs.hooks.Hooks.points).
+
+References: the model's full generated point_kinematics kernel (every point), and runs
+of the same hooks without a declaration (every point computed, as before)."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from numba import njit
+
+import mbs
+from mbs.data import MbsData
+from mbs.dirdyn import SimulationError, simulate
+from mbs.hooks import Hooks
+from mbs.model import ModelError
+
+import sim_models as sm
+
+K_GROUND = 2000.0  # [N/m] the test's one-sided ground spring
+
+
+@njit(cache=True)
+def spring_at_point(t, P, R, V, OM, ux, user, F):
+    """A vertical spring pulling point user[0] towards z = 0 (reads its P and V)."""
+    i = int(user[0])
+    F[i, 2] -= K_GROUND * P[i, 2] + 5.0 * V[i, 2]
+
+
+def _kinematics(fn, eq, q, qd, fill):
+    trig = np.zeros((2, eq.nq))
+    eq.compiled.joint_trig(q, trig)
+    out = [np.full(s, fill) for s in ((eq.npt, 3), (eq.npt, 3, 3), (eq.npt, 3), (eq.npt, 3))]
+    fn(q, trig, qd, eq.params, *out)
+    return out
+
+
+@pytest.mark.parametrize("which", ["spatial_tree", "coman_groundwalker"])
+def test_subset_kernel_equals_full_kernel_on_its_points(load, which):
+    eq = load(sm.spatial_tree()) if which == "spatial_tree" else mbs.load(which)
+    rng = np.random.default_rng(7)
+    full = eq.compiled.point_kinematics_trig
+    assert eq.point_kinematics_for(None) is full
+    for trial in range(4):
+        names = list(rng.choice(eq.points, size=int(rng.integers(1, eq.npt)), replace=False))
+        sub = eq.point_kinematics_for(names)
+        assert sub is not full
+        keep = sorted(eq.point_index(n) for n in names)
+        other = [k for k in range(eq.npt) if k not in keep]
+        for _ in range(5):
+            q, qd = rng.uniform(-2, 2, eq.nq), rng.uniform(-3, 3, eq.nq)
+            ref = _kinematics(full, eq, q, qd, 0.0)
+            got = _kinematics(sub, eq, q, qd, np.nan)
+            for a, b in zip(got, ref):
+                assert a[keep].tobytes() == b[keep].tobytes()  # the same bits
+                assert np.isnan(a[other]).all()  # not written
+                assert np.isfinite(b).all()
+
+
+def test_undeclared_point_read_fails_declared_is_bit_identical(load):
+    eq = load(sm.double_pendulum())
+    user = np.array([float(eq.point_index("l2_com"))])
+
+    def run(points):
+        data = MbsData(eq)
+        data.q[:] = [0.3, -0.2]
+        hooks = Hooks(ext_forces=spring_at_point, user=user.copy(), points=points)
+        return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False), data
+
+    every, d_every = run(None)
+    declared, d_declared = run(("l2_com",))
+    for k in ("t", "q", "qd", "qdd", "Qq", "Qc"):
+        assert getattr(declared, k).tobytes() == getattr(every, k).tobytes(), k
+    assert d_declared.q.tobytes() == d_every.q.tobytes()
+    with pytest.raises(SimulationError) as err:
+        run(("tip",))  # the hook reads l2_com, not declared: NaN, the NaN guard stops
+    msg = str(err.value)
+    assert "ext_forces wrote F[l2_com, Fz] = nan" in msg, msg
+    assert "not computed (NaN): l1_com, l2_com" in msg, msg
+
+
+def test_unknown_point_is_named(load):
+    eq = load(sm.double_pendulum())
+    with pytest.raises(ModelError, match="no point 'knee'"):
+        simulate(MbsData(eq), Hooks(ext_forces=spring_at_point, user=np.zeros(1),
+                                    points=("tip", "knee")), t_end=1e-3, dt=1e-3)
+
+
+def test_plant_declares_the_points_its_hooks_read():
+    from coman_model import ground, perturb, plant, scenarios, walking
+    data, hooks, _ = walking.walk(seed=0)
+    eq = data.eq
+    contacts = ground.contact_points(eq)
+    assert hooks.points == tuple(c[0] for c in contacts) + ground.FOOT_REF
+    assert set(hooks.points) == {"r_heel", "r_ball", "l_heel", "l_ball", "r_sole", "l_sole"}
+    _, pushed, _ = walking.walk(seed=0, push=dict(force=10.0))
+    assert pushed.points == hooks.points + ("trunk_com",)
+    custom = plant.make_hooks(eq, scenarios._actuators(eq, "position", "hd"), contacts, ground.COMAN,
+                              extra=perturb.PUSH_W, ext_forces=perturb.push_ext_forces)
+    assert custom.points is None  # a hook of the caller's, its points not given: every point
+    assert replace(hooks, points=None).points is None
