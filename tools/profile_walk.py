@@ -163,7 +163,8 @@ def profile(args):
     # as mbs.loop: the sin/cos table once per evaluation (and with the post-step kinematics,
     # reused by the first), read by the _trig kernels
     add("kernels", "sin/cos table (joint_trig)", timed(m.joint_trig, w.q, w.trig), n_pk)
-    add("kernels", "point kinematics", timed(m.point_kinematics_trig, w.q, w.trig, w.qd,
+    # the loop's own: of the points the hooks declare (hooks.points), else of every point
+    add("kernels", "point kinematics", timed(loop.point_kinematics_trig, w.q, w.trig, w.qd,
                                               w.params, w.P, w.R, w.V, w.OM), n_pk)
     add("kernels", "M (mass_matrix)", timed(m.mass_matrix_trig, w.q, w.trig, w.params, w.M), ev)
     add("kernels", "c (nonlinear_terms)", timed(m.nonlinear_terms_trig, w.q, w.trig, w.qd, w.frc,
