@@ -76,9 +76,12 @@ def _tree_solve(eq):
 def _loop_bindings(eq, hooks: Hooks) -> dict:
     """{global of mbs.loop: function}: the model's functions and the hooks to bind."""
     mod = eq.compiled
+    points = mod.point_kinematics_trig  # hooks that declare their points: those alone
+    if hooks.points is not None:
+        points = eq.point_kinematics_for(hooks.points)
     bound = {"joint_trig": mod.joint_trig, "mass_matrix_trig": mod.mass_matrix_trig,
              "nonlinear_terms_trig": mod.nonlinear_terms_trig,
-             "point_kinematics_trig": eq.point_kinematics_for(hooks.points),
+             "point_kinematics_trig": points,
              "tree_solve": _tree_solve(eq),
              "link_kinematics": getattr(mod, "link_kinematics", _noop_link),
              "constraints": getattr(mod, "constraints", _noop_cons)}
