@@ -10,8 +10,10 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
   mbs.loop._solve_tree); trig (2, n) sin q and cos q of the rotation coordinates (the
   model's joint_trig, read by its point kinematics, M and c);
 - forces on the bodies, body frame at the CoM: frc, trq (nb, 3) [N, N m];
-- points: F (npt, 6) force and torque from ext_forces (inertial frame), P, R, V, OM (point
-  kinematics: position, rotation, velocity, angular velocity); link lengths Z, rates Zd,
+- points: F (npt, 6) force and torque from ext_forces (inertial frame) [N, N m], P, R,
+  V, OM (point kinematics: position [m], rotation, velocity [m/s], angular velocity
+  [rad/s]; with hooks that declare their points, mbs.hooks.Hooks.points, the rows of the
+  other points are NaN for the whole run); link lengths Z, rates Zd,
   Jacobians JZ (nl, n) and tensions Fl;
 - loop closure: h, Jh (nh, n), jdqd (Jdot qd); B, bv, Jv, piv, G the reduced system;
 - driven joints: qc, qdc, qddc (their hook's output), qdd_c (imposed accelerations);
