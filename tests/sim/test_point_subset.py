@@ -98,3 +98,23 @@ def test_plant_declares_the_points_its_hooks_read():
                               extra=perturb.PUSH_W, ext_forces=perturb.push_ext_forces)
     assert custom.points is None  # a hook of the caller's, its points not given: every point
     assert replace(hooks, points=None).points is None
+
+
+def test_walk_with_the_plant_points_is_bit_identical_to_every_point():
+    """The GroundWalker walk (reflex controller, ground contact) with the plant's
+    declaration (6 of 25 points) against the same hooks computing every point."""
+    from coman_model import walking
+    runs = []
+    for every in (False, True):
+        data, hooks, _ = walking.walk(seed=0)
+        if every:
+            hooks = replace(hooks, points=None)
+        run = simulate(data, hooks, t_end=0.3, dt=5e-4, progress=False)
+        runs.append((run, data, hooks))
+    (a, da, ha), (b, db, hb) = runs
+    assert ha.points is not None and hb.points is None
+    for k in ("t", "q", "qd", "qdd", "Qq", "Qc", "ux"):
+        assert getattr(a, k).tobytes() == getattr(b, k).tobytes(), k
+    for k in a.channels:
+        assert a.channels[k].tobytes() == b.channels[k].tobytes(), k
+    assert da.q.tobytes() == db.q.tobytes() and ha.user.tobytes() == hb.user.tobytes()
