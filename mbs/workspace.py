@@ -10,8 +10,10 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
   mbs.loop._solve_tree); trig (2, n) sin q and cos q of the rotation coordinates (the
   model's joint_trig, read by its point kinematics, M and c);
 - forces on the bodies, body frame at the CoM: frc, trq (nb, 3) [N, N m];
-- points: F (npt, 6) force and torque from ext_forces (inertial frame), P, R, V, OM (point
-  kinematics: position, rotation, velocity, angular velocity); link lengths Z, rates Zd,
+- points: F (npt, 6) force and torque from ext_forces (inertial frame) [N, N m], P, R,
+  V, OM (point kinematics: position [m], rotation, velocity [m/s], angular velocity
+  [rad/s]; with hooks that declare their points, mbs.hooks.Hooks.points, the rows of the
+  other points are NaN for the whole run); link lengths Z, rates Zd,
   Jacobians JZ (nl, n) and tensions Fl;
 - loop closure: h, Jh (nh, n), jdqd (Jdot qd); B, bv, Jv, piv, G the reduced system;
 - driven joints: qc, qdc, qddc (their hook's output), qdd_c (imposed accelerations);
@@ -190,11 +192,15 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
     flags[F_KIN] = bool(flags[F_EXT] or flags[F_LINK] or hooks.is_set("step_update"))
     flags[F_STEP] = hooks.is_set("step_update")
     m = max(n, 1)
+    # hooks that declare the points they read: the loop's kernel writes those rows alone
+    # (mbs.hooks.Hooks.points), the others stay NaN
+    kin = np.nan if hooks.points is not None else 0.0
     return Workspace(
         q=data.q.copy(), qd=data.qd.copy(), qdd=np.zeros(n), Qq=np.zeros(n), Qc=np.zeros(n),
         c=np.zeros(n), M=np.zeros((n, n)), L=np.zeros((m, m)), trig=np.zeros((2, n)),
         frc=np.zeros((nb, 3)), trq=np.zeros((nb, 3)), F=np.zeros((npt, 6)),
-        P=np.zeros((npt, 3)), R=np.zeros((npt, 3, 3)), V=np.zeros((npt, 3)), OM=np.zeros((npt, 3)),
+        P=np.full((npt, 3), kin), R=np.full((npt, 3, 3), kin), V=np.full((npt, 3), kin),
+        OM=np.full((npt, 3), kin),
         Z=np.ones(nl), Zd=np.zeros(nl), JZ=np.zeros((nl, n)), Fl=np.zeros(nl),
         h=np.zeros(nh), Jh=np.zeros((nh, n)), jdqd=np.zeros(nh),
         ux=data.ux.copy(), uxd=np.zeros(hooks.n_ux), params=data.params, user=user,
