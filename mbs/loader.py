@@ -55,14 +55,21 @@ def cached_package(model: Model) -> Path:
     key = hashlib.sha256((model.description_hash() + _generator_stamp()).encode()).hexdigest()[:16]
     final = cache_root() / "models" / f"{model.name}-{key}"
     if not final.exists():
-        final.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{model.name}-", dir=final.parent))
-        generate(model, tmp / model.name)
-        try:
-            os.rename(tmp, final)  # atomic: a parallel process sees all files or none
-        except OSError:  # another process made it first
-            shutil.rmtree(tmp, ignore_errors=True)
+        _publish(final, lambda tmp: generate(model, tmp / model.name))
     return final / model.name
+
+
+def _publish(final: Path, write) -> None:
+    """Make the cache folder `final` by write(tmp) into a temporary sibling folder, then
+    one rename: a parallel process sees all its files or none; if another process made
+    it first, its folder is kept."""
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}-", dir=final.parent))
+    write(tmp)
+    try:
+        os.rename(tmp, final)
+    except OSError:  # another process made it first
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 @lru_cache(maxsize=None)
@@ -398,14 +405,11 @@ class GeneratedModel:
                 f"writes for model.json, so a kernel of some of its points would not match "
                 f"it: regenerate '{self.name}' (python -m mbs.generate)")
         files = point_subset(model, keep)
-        final.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}-", dir=final.parent))
-        for fname, text in files.items():
-            (tmp / fname).write_text(text)
-        try:
-            os.rename(tmp, final)  # atomic: a parallel process sees all files or none
-        except OSError:  # another process made it first
-            shutil.rmtree(tmp, ignore_errors=True)
+
+        def write(tmp):
+            for fname, text in files.items():
+                (tmp / fname).write_text(text)
+        _publish(final, write)
 
     def rotation_runs(self):
         """(Model from model.json, its mbs.singular.rotation_runs), read once."""

@@ -215,6 +215,7 @@ def make_ours(cm):
         trig, mmt, nlt, tree_solve = (cm.joint_trig, cm.mass_matrix_trig,
                                       cm.nonlinear_terms_trig, cm.tree_solve)
 
+        @njit
         def work_shape(n):
             return (2, n)   # the sin/cos table
 
@@ -227,6 +228,7 @@ def make_ours(cm):
                 qdd[i] = -c[i]
             tree_solve(M, qdd)
     else:
+        @njit
         def work_shape(n):
             return (n, n)   # the Cholesky factor
 
@@ -266,7 +268,7 @@ def make_ours(cm):
     def rk4(q, qd, dt, nstep, frc, trq, params):
         n = q.shape[0]
         M = np.zeros((n, n))
-        L = np.zeros((2, n)) if tree else np.zeros((n, n))
+        L = np.zeros(work_shape(n))
         c = np.zeros(n)
         k1, k2, k3, k4 = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
         qt, vt = np.zeros(n), np.zeros(n)

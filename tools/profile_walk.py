@@ -177,12 +177,7 @@ def profile(args):
     add("loop", "load state", timed(lp["_load_state"], w, y), ev + 1)
     add("loop", "driven joints + loop closure", timed(lp["_driven_and_closed"], t, w), ev + 1)
     add("loop", "clear forces", timed(lp["_clear_forces"], w), ev)
-    apply = lp["_apply_point_forces"]
-    if apply.py_func.__code__.co_argcount == 1:  # _apply_point_forces(w)
-        add("loop", "point forces -> bodies", timed(apply, w), ev)
-    else:  # older loops: the arrays it uses
-        add("loop", "point forces -> bodies", timed(apply, w.F, w.R, w.params, w.point_body,
-                                                    w.point_dpt, w.body_com, w.frc, w.trq), ev)
+    add("loop", "point forces -> bodies", timed(lp["_apply_point_forces"], w), ev)
     add("loop", "NaN checks", timed(lp["_check_dynamics"], w, t)
         + timed(lp["_check_output"], w, 13, w.uxd, t), ev)
     add("loop", "NaN check of y", timed(lp["_first_nonfinite"], w, y, t), 1)
