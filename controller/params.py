@@ -32,6 +32,7 @@ import numpy as np
 # Muscles and legs
 # --------------------------------------------------------------------------------------
 MUSCLE_NAMES = ("SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL")
+HIP_MUSCLES = ("HAM", "GLU", "HFL")   # ControllerConfig.hip_strength scales their F_max
 SOL, TA, GAS, VAS, HAM, GLU, HFL = range(7)
 N_MUSCLES_LEG = 7
 N_LEGS = 2
@@ -401,6 +402,13 @@ class ControllerConfig:
     # Thigh + shank, Geyer's 80 kg model's 1 m (0.5 + 0.5 m [GM]), x lambda_L: the CoMan's
     # 0.427 m (report s.6.1: 20.1 + 22.6 cm).
     leg_length_80kg: float = 1.0
+    # Strength of the hip muscles (HAM, GLU, HFL): their F_max after scaling, times this
+    # factor (1: dynamic similarity, report s.6.1). The CoMan's hip motors give 50 N m,
+    # the scaled muscles about 30 N m of stance extension at full stimulation (measured
+    # on the coman-morph walks, docs/gait.md). Issue 12's ablation list asks for this
+    # knob: the hip and trunk muscles against the CoMan's 19 kg trunk. Forces enter the
+    # reflexes per F_max, so the gains keep their meaning.
+    hip_strength: float = 1.0
 
     def __post_init__(self):
         check_config_values(self)
@@ -631,7 +639,11 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_KNEE_LOW], p[P_KNEE_UP] = c.knee_low, c.knee_up
     p[P_HIP_LOW], p[P_HIP_UP] = c.hip_low, c.hip_up
     p[P_TORQUE_LIMIT] = c.torque_limit
-    p[P_MUSCLE:P_GEOM] = scaled_muscle_data(lL, lM).ravel()
+    if not c.hip_strength > 0:
+        raise ParameterError(f"hip_strength must be > 0, got {c.hip_strength}")
+    md = scaled_muscle_data(lL, lM)
+    md[[MUSCLE_NAMES.index(m) for m in HIP_MUSCLES], MD_FMAX] *= c.hip_strength
+    p[P_MUSCLE:P_GEOM] = md.ravel()
     p[P_GEOM:N_PARAMS] = scaled_geometry(lL, lM).ravel()
     return p
 

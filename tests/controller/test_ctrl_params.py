@@ -164,3 +164,19 @@ def test_config_dict_round_trip():
     assert P.ControllerConfig.from_dict(c.to_dict()) == c
     with pytest.raises(P.ParameterError, match="unknown"):
         P.ControllerConfig.from_dict({"nope": 1})
+
+
+def test_hip_strength_scales_only_the_hip_muscles_fmax():
+    base = P.build_params()
+    strong = P.build_params(config=P.ControllerConfig(hip_strength=1.5))
+    md0 = base[P.P_MUSCLE:P.P_GEOM].reshape(P.N_MUSCLES_LEG, P.N_MD)
+    md1 = strong[P.P_MUSCLE:P.P_GEOM].reshape(P.N_MUSCLES_LEG, P.N_MD)
+    # HAM, GLU, HFL: 3000, 1500, 2000 N x lambda_M x 1.5; everything else unchanged
+    assert md1[4:, P.MD_FMAX] == pytest.approx(np.array([3000, 1500, 2000]) * 0.354 * 1.5)
+    assert np.array_equal(md1[:4], md0[:4])
+    assert np.array_equal(md1[4:, 1:], md0[4:, 1:])
+    assert np.array_equal(np.delete(strong, np.arange(P.P_MUSCLE, P.P_GEOM)),
+                          np.delete(base, np.arange(P.P_MUSCLE, P.P_GEOM)))
+    for bad in (0.0, -1.0):
+        with pytest.raises(P.ParameterError, match="hip_strength"):
+            P.build_params(config=P.ControllerConfig(hip_strength=bad))
