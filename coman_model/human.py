@@ -597,7 +597,7 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
                start="gh2010", initial_speed=None, config_changes=None, dt=2.5e-4,
                tau_max=math.inf, start_blend=0.0, push=None, soft_limits=None,
                sea_stiffness_scale=1.0, sea_ideal_share=0.0, soft_controller_share=None,
-               scale_time=True, hand=None, start_servo=None):
+               scale_time=True, hand=None, start_servo=None, cap_dt=None):
     """(data, hooks, meta, dt) of the CoMan GroundWalker under the gh2010 controller with
     its foot and trunk morphed (:func:`coman_morph_params`; None: the real CoMan) and the
     virtual-trunk offset morphed with the trunk (0 -> 3.77 deg). actuation "ideal" (bridge
@@ -605,7 +605,9 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     the SEA torque loops, 50 N m, soft limits in the controller with the report's 50 ms
     filter); start, initial_speed: :func:`coman_model.walking.walk` (default GH2010's
     mid-stride start at 0.85 m/s); config_changes: ControllerConfig fields to change;
-    dt: the RK4 step [s] (sets the ground damping cap); tau_max: the ideal sources' torque
+    dt: the RK4 step [s] (sets the ground damping cap, unless cap_dt [s] is given: the
+    step the cap is computed for, so that a convergence check can halve dt with the
+    ground law unchanged, WalkSettings.refined); tau_max: the ideal sources' torque
     limit [N m] (the SEAs have their own 50 N m); start_blend: with start "blend", the
     fraction of the way from GH2010's mid-stride state to the home posture
     (:func:`coman_model.walking.walk`); push: a horizontal push on the trunk (dict of
@@ -628,7 +630,8 @@ def coman_walk(morph=None, reflex=None, seed=0, noise=False, actuation="ideal",
     eq = mbs.load("coman_groundwalker")
     p = coman_morph_params(eq, morph)
     gnd = froude_ground()
-    gnd["c_gz_max"] = ground_damping_cap(dt, coman_foot_segment(eq, p))
+    gnd["c_gz_max"] = ground_damping_cap(dt if cap_dt is None else cap_dt,
+                                         coman_foot_segment(eq, p))
     changes = dict(theta_offset=float(morph.get("trunk", 1.0)) * COMAN_THETA_OFFSET,
                    noise_amp=0.05 if noise else 0.0, **(config_changes or {}))
     cfg = coman_gh2010_config(scale_time, **changes)

@@ -65,7 +65,9 @@ def series(run):
     joints = _joints(run)
     out["q"] = {j: run.joint(j) for j in joints if j in m.get("joints", [])}
     out["tau"], out["ref"] = {}, {}
-    sea = set(m.get("sea_joints", joints))
+    # the joints whose joint_torque column is an actuator torque: the SEA joints, or all
+    # actuated joints of a walk on ideal torque sources (sea_joints empty)
+    sea = set(m.get("sea_joints") or joints)
     if "joint_torque" in run.channels:
         for k, j in enumerate(joints):
             if j in sea:

@@ -16,6 +16,11 @@ options, start) is used, unless --config / --start are given.
 
 A walk succeeds when it lasts --t-end without falling (waist above 0.35 m). Prints a
 table and writes validation.csv, validation.json and validation.png into --out.
+
+--refine K repeats the check with the RK4 step divided by K and the model unchanged
+(WalkSettings.refined: the coman-morph walker's ground damping cap stays the one of the
+gait's own step). An optimiser may find parameters that walk only through the
+integration error of its step; those fail here (docs/gait.md, "Integration error").
 """
 from __future__ import annotations
 
@@ -115,10 +120,13 @@ def main(argv=None):
     ex = ap.add_mutually_exclusive_group()
     ex.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ex.add_argument("--scheduler", default=None, metavar="ADDR", help="dask scheduler address")
+    ap.add_argument("--refine", type=int, default=1, metavar="K",
+                    help="integrate with the gait's RK4 step divided by K, the model (ground law) "
+                         "unchanged: a convergence check (default 1; 2 halves the step)")
     ap.add_argument("--out", default="runs/validate", help="output folder (default runs/validate)")
     args = ap.parse_args(argv)
-    if args.seeds < 1 or args.push_seeds < 1 or args.t_end <= 0:
-        ap.error("--seeds and --push-seeds must be >= 1, --t-end > 0")
+    if args.seeds < 1 or args.push_seeds < 1 or args.t_end <= 0 or args.refine < 1:
+        ap.error("--seeds, --push-seeds and --refine must be >= 1, --t-end > 0")
     if any(f < 0 for f in args.push_N):
         ap.error("--push-N forces are magnitudes (>= 0); both directions are tried")
     if args.push_N and args.push_time >= args.t_end:
@@ -157,6 +165,12 @@ def main(argv=None):
         except (ParameterError, ValueError) as exc:
             print(f"error: {args.params}: {exc}", file=sys.stderr)
             return 2
+    if args.refine > 1:
+        try:
+            base = base.refined(args.refine)
+        except ValueError as exc:
+            print(f"error: --refine: {exc}", file=sys.stderr)
+            return 2
     tasks, groups = [], []
     seeds = [SEED0 + k for k in range(args.seeds)]
     groups.append(("noise seeds", 0.0, len(tasks), len(seeds)))
@@ -178,7 +192,7 @@ def main(argv=None):
         w.writerows(rows)
     (out / "validation.json").write_text(json.dumps(dict(
         params=args.params, t_end=args.t_end, push_time=args.push_time,
-        push_duration=args.push_duration, settings=base.to_dict(), rows=rows,
+        push_duration=args.push_duration, refine=args.refine, settings=base.to_dict(), rows=rows,
         runs=[dict(condition=g[0], push_N=g[1], seed=int(tasks[i][2]),
                    **{k: results[i][k] for k in ("duration", "fell", "distance", "mean_speed",
                                                   "max_abs_torque", "error")})
@@ -190,7 +204,8 @@ def main(argv=None):
         print(f"{r['condition']:15s} {r['push_N']:8.0f} {r['successes']:4d}/{r['runs']:<4d} "
               f"{band:>13s} {r['mean_duration']:10.2f} {r['mean_speed']:11.3f} "
               f"{r['max_abs_torque']:9.1f}")
-    png = plot(rows, out / "validation.png", f"{args.params}: {args.t_end:g} s walks, pushes "
+    step = f", RK4 step / {args.refine}" if args.refine > 1 else ""
+    png = plot(rows, out / "validation.png", f"{args.params}: {args.t_end:g} s walks{step}, pushes "
                f"{args.push_duration:g} s at t = {args.push_time:g} s")
     print(f"-> {out / 'validation.csv'}, {png}")
     return 0

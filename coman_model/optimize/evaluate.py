@@ -13,8 +13,9 @@ optimisation.
 from __future__ import annotations
 
 import functools
+import inspect
 import time
-from dataclasses import dataclass, field, asdict
+from dataclasses import dataclass, field, asdict, replace
 
 import numpy as np
 
@@ -95,6 +96,24 @@ class WalkSettings:
 
     def to_dict(self):
         return asdict(self)
+
+    def refined(self, k: int) -> "WalkSettings":
+        """The same walk integrated with the RK4 step divided by k (an integer >= 1), and
+        the same model: the coman-morph walker's ground damping cap depends on the step
+        it is computed for (coman_model.human.ground_damping_cap), so it stays at the
+        original step's value. A gait that is a solution of the model, and not of its
+        integration error, walks the same at every k (docs/gait.md, "Integration
+        error")."""
+        if int(k) != k or k < 1:
+            raise ValueError(f"refine: k must be an integer >= 1, got {k!r}")
+        if self.walker == "coman":   # walking.walk: a fixed ground law, the step is dt
+            return replace(self, dt=self.dt / k)
+        if self.walker != "coman-morph":
+            raise ValueError(f"refine: not available for walker {self.walker!r}")
+        from coman_model.human import coman_walk
+        dt0 = self.bridge.get("dt", inspect.signature(coman_walk).parameters["dt"].default)
+        cap_dt = self.bridge.get("cap_dt") or dt0
+        return replace(self, bridge={**self.bridge, "dt": dt0 / k, "cap_dt": cap_dt})
 
     @property
     def term_names(self):

@@ -1,5 +1,6 @@
 """The gait analysis tools: gait_sensitivity.py's one-at-a-time perturbations, its table
-and one tiny run of the shipped gait through it; validate_gait.py's success interval."""
+and one tiny run of the shipped gait through it; validate_gait.py's success interval
+and its --refine check."""
 import csv
 import math
 
@@ -62,3 +63,9 @@ def test_validate_gait_success_interval_is_wilsons(k, n):
     low, high = tool("validate_gait").wilson_interval(k, n)
     ci = binomtest(k, n).proportion_ci(0.95, method="wilson")
     assert low == pytest.approx(ci.low, abs=1e-12) and high == pytest.approx(ci.high, abs=1e-12)
+
+
+def test_validate_gait_refine_factor_is_checked(capsys):
+    with pytest.raises(SystemExit) as e:
+        tool("validate_gait").main(["coman_model/params/walk.json", "--refine", "0"])
+    assert e.value.code == 2 and "--refine" in capsys.readouterr().err
