@@ -73,6 +73,9 @@ def build_parser():
                          "folders --legs (in order, the last one's parameters) as a gait file "
                          "with every leg's provenance (e.g. coman_model/params/walk.json)")
     ap.add_argument("--legs", nargs="*", default=[], metavar="DIR", help="with --ship")
+    ap.add_argument("--stage", default=None, metavar="NAME",
+                    help="with --ship: the last leg's reached stage NAME (e.g. v_ref=0.6) "
+                         "instead of its last one")
     return ap
 
 
@@ -83,8 +86,8 @@ def ship(args):
         print("error: --ship needs --legs DIR [DIR ...]", file=sys.stderr)
         return 2
     try:
-        reflex, settings, _ = final_gait(args.legs[-1])
-        prov = chain_provenance(args.legs)
+        reflex, settings, _ = final_gait(args.legs[-1], args.stage)
+        prov = chain_provenance(args.legs, args.stage)
     except (OSError, ValueError) as exc:
         print(f"error: --legs: {exc}", file=sys.stderr)
         return 2
@@ -96,6 +99,9 @@ def ship(args):
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
+    if args.stage is not None and not args.ship:
+        print("error: --stage goes with --ship", file=sys.stderr)
+        return 2
     if args.ship:
         return ship(args)
     if not args.out:

@@ -288,14 +288,18 @@ SCHEDULES = {"scaled-human": (scaled_human_schedule, scaled_human_base),
              "coman-morph": (coman_morph_schedule, coman_morph_base)}
 
 
-def final_gait(out):
+def final_gait(out, stage=None):
     """(reflex dict, WalkSettings, provenance) of the last stage a continuation folder
-    reached: what a gait file holds (coman_model.optimize.gaitfile.save_gait)."""
+    reached, or of its reached stage named `stage`: what a gait file holds
+    (coman_model.optimize.gaitfile.save_gait)."""
     out = Path(out)
     state = _load(out)
     if not state or not state["done"]:
         raise ValueError(f"{out}: no stage reached yet ({STATE} missing or empty)")
-    last = state["done"][-1]
+    names = [d["name"] for d in state["done"]]
+    if stage is not None and stage not in names:
+        raise ValueError(f"{out}: no reached stage {stage!r} (reached: {', '.join(names)})")
+    last = state["done"][-1 if stage is None else names.index(stage)]
     settings = _settings(WalkSettings(**state["base"]), Stage(last["name"], last["settings"]))
     space = get_space(settings.space)
     cmd = out / "command.txt"
@@ -319,12 +323,13 @@ def leg_wall_time(out) -> float:
     return total
 
 
-def chain_provenance(legs) -> dict:
+def chain_provenance(legs, stage=None) -> dict:
     """Provenance of a gait found by a chain of continuations (folders in order): each
-    leg's command, stages, evaluations and corrector wall time, and the totals."""
+    leg's command, stages, evaluations and corrector wall time, and the totals; stage:
+    the last leg's stage the gait is (default its last)."""
     out = []
-    for leg in legs:
-        _, _, prov = final_gait(leg)
+    for k, leg in enumerate(legs):
+        _, _, prov = final_gait(leg, stage if k == len(legs) - 1 else None)
         out.append(dict(prov, wall_time=round(leg_wall_time(leg), 1)))
     return dict(method="continuation (coman_model.optimize.continuation): predictor + CMA-ES "
                        "corrector with validation seeds, step halving",

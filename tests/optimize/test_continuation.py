@@ -136,3 +136,21 @@ def test_a_pinned_reflex_parameter_overrides_the_candidate_and_goes_into_the_gai
         dataclasses.replace(short, pinned={"G_HAM_HFX": 1.0})
     with pytest.raises(ValueError, match="G_HAM_HFL"):
         dataclasses.replace(short, pinned={"G_HAM_HFL": 50.0})
+
+
+def test_final_gait_of_a_named_stage():
+    """final_gait(folder, stage): a reached stage's gait, not only the last one's (the
+    committed chain docs/continuation/L4; its last stage is walk_0p5.json)."""
+    from pathlib import Path
+    from coman_model.optimize.continuation import final_gait
+    from coman_model.optimize.gaitfile import load_gait
+    root = Path(__file__).resolve().parents[2] / "docs" / "continuation" / "L4"
+    last, s_last, prov = final_gait(root)
+    shipped, _, _ = load_gait(root / "walk_0p5.json")
+    assert last == shipped and prov["stage"] == "v_ref=0.5"
+    mid, s_mid, prov_mid = final_gait(root, "v_ref=0.6")
+    assert prov_mid["stage"] == "v_ref=0.6" and mid != last
+    assert s_mid.fitness_settings["v_ref"] == 0.6 and s_last.fitness_settings["v_ref"] == 0.5
+    assert final_gait(root, "v_ref=0.5")[0] == last
+    with pytest.raises(ValueError, match="v_ref=0.65, v_ref=0.6"):
+        final_gait(root, "v_ref=0.7")
