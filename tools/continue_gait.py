@@ -63,6 +63,11 @@ def build_parser():
     ap.add_argument("--method", choices=("cmaes", "pso"), default="cmaes",
                     help="corrector: CMA-ES (default) or the report's PSO started in a box of "
                          "side --sigma around the parameters")
+    ap.add_argument("--refine", type=int, default=1, metavar="K",
+                    help="walk with the RK4 step divided by K, the model unchanged "
+                         "(WalkSettings.refined; default 1). At the coman-morph walker's "
+                         "0.25 ms, gaits can walk through the integration error alone "
+                         "(docs/gait.md, 'Integration error'): 2 avoids that")
     ap.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ap.add_argument("--scheduler", default=None, metavar="ADDR", help="Dask scheduler address")
     ap.add_argument("--seed", type=int, default=0, help="CMA-ES and noise seed (default 0)")
@@ -135,6 +140,12 @@ def main(argv=None):
     except ValueError as exc:
         print(f"error: --set: {exc}", file=sys.stderr)
         return 2
+    if args.refine != 1:
+        try:
+            base = base.refined(args.refine)
+        except ValueError as exc:
+            print(f"error: --refine: {exc}", file=sys.stderr)
+            return 2
     if args.ramp:
         try:
             path, vals = args.ramp.split("=", 1)

@@ -1,5 +1,5 @@
 """Bad input to the tools: plot_run on folders that are not (whole) runs, walk and
-simulate with bad time options. Each gives a one-line error naming the file or option
+simulate with bad time options, continue_gait with a bad --refine or --stage. Each gives a one-line error naming the file or option
 (exit status 2), never a traceback."""
 import importlib.util
 import math
@@ -86,3 +86,18 @@ def test_simulate_time_options(tmp_path, capsys, argv, expect):
     with pytest.raises(SystemExit) as exit_:
         simulate.main(["stand"] + argv + ["--out", str(tmp_path / "s")])
     assert exit_.value.code == 2 and expect in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv, expect", [
+    (["--from", "coman_model/params/walk.json", "--ramp", "t_end=10", "--refine", "0"], "--refine"),
+    (["--from", "coman_model/params/walk.json", "--ramp", "t_end=10", "--refine", "2",
+      "--set", 'walker="scaled-human"'], "--refine"),
+    (["--stage", "v_ref=0.6"], "--stage goes with --ship"),
+    (["--ship", "g.json", "--legs", "docs/continuation/L4", "--stage", "v_ref=0.7"],
+     "no reached stage 'v_ref=0.7'"),
+])
+def test_continue_gait_refine_and_stage_options(tmp_path, capsys, argv, expect, monkeypatch):
+    monkeypatch.chdir(TOOLS.parent)
+    argv = [str(tmp_path / a) if a == "g.json" else a for a in argv]
+    assert tool("continue_gait").main(argv + ["--out", str(tmp_path / "c")]) == 2
+    assert expect in capsys.readouterr().err
