@@ -1,6 +1,6 @@
 """Bad input to the tools: plot_run on folders that are not (whole) runs, walk and
-simulate with bad time options, continue_gait with a bad --refine or --stage. Each gives a one-line error naming the file or option
-(exit status 2), never a traceback."""
+simulate with bad time options, continue_gait with a bad --refine or --stage. Each
+gives a one-line error naming the file or option (exit status 2), never a traceback."""
 import importlib.util
 import math
 import sys
