@@ -48,3 +48,16 @@ def test_shipped_gait_walks_15s_on_5_fresh_seeds():
     for seed in range(424242, 424247):
         r = evaluate(x, s, seed=seed)
         assert not r["fell"] and r["t_ok"] == pytest.approx(15.0), (seed, r["fail_reason"])
+
+
+@pytest.mark.slow
+def test_shipped_gait_walks_at_half_its_step():
+    """The gait is a solution of the model, not of its integration error: with the RK4
+    step halved and the model unchanged (WalkSettings.refined) it walks 15 s on the same
+    5 seeds at the same speed to within 0.05 m/s (docs/gait.md, "Integration error")."""
+    x, settings, _ = _gait()
+    s = replace(settings, t_end=15.0)
+    for seed in range(424242, 424247):
+        coarse, fine = evaluate(x, s, seed=seed), evaluate(x, s.refined(2), seed=seed)
+        assert not fine["fell"] and fine["t_ok"] == pytest.approx(15.0), (seed, fine["fail_reason"])
+        assert abs(fine["mean_speed"] - coarse["mean_speed"]) < 0.05, seed
