@@ -29,6 +29,7 @@ from __future__ import annotations
 import argparse
 import ast
 import hashlib
+import importlib.machinery
 import importlib.util
 import os
 import pickle
@@ -219,23 +220,76 @@ def _parse_imports(path: str, package: str) -> tuple:
     return tuple(names)
 
 
-def own_modules(roots) -> list:
-    """The modules the roots depend on, outside the standard library and site-packages:
-    the roots and, recursively, the modules of the functions, jitted functions and
-    submodules their globals reference and the modules they import
-    (:func:`imported_modules`). A package's submodules count only where its own source
-    imports them, so the result does not depend on what else the process imported."""
+#: {module name: (file or None, submodule search locations or None)}: where a module
+#: that is not loaded would be loaded from (:func:`_locate`), found once per process
+_located: dict = {}
+
+
+def _locate(name: str):
+    """(file, submodule search locations or None) of module `name` without importing it
+    or its packages: the loaded module's, else what the import system's finders give
+    (importlib.util.find_spec for a top-level name, which imports nothing; the path
+    finder in the parent package's folders for a submodule, as find_spec of a dotted
+    name would import the parents); None where no module of that name is found
+    (``from .x import f`` names x.f too, a function)."""
+    m = sys.modules.get(name)
+    if m is not None:
+        return getattr(m, "__file__", None), getattr(m, "__path__", None)
+    if name in _located:
+        return _located[name]
+    parent, _, _ = name.rpartition(".")
+    try:
+        if not parent:
+            spec = importlib.util.find_spec(name)
+        else:
+            above = _locate(parent)
+            if above is None or above[1] is None:
+                return None  # the parent is not a package (or not found)
+            spec = importlib.machinery.PathFinder.find_spec(name, list(above[1]))
+    except (ImportError, ValueError, AttributeError):
+        spec = None
+    if spec is None:
+        return None  # not remembered: a folder added to sys.path later may hold it
+    found = (spec.origin if spec.has_location else None,
+             None if spec.submodule_search_locations is None
+             else list(spec.submodule_search_locations))
+    _located[name] = found
+    return found
+
+
+def _dependencies(roots) -> dict:
+    """{module name: (file, module object or None if not loaded)} of the modules the
+    roots depend on, outside the standard library and site-packages: the roots and,
+    recursively, the modules their import statements name (wherever they stand, in a
+    function too) and the modules of the functions, jitted functions and submodules
+    their globals reference. A module that an import statement names but that is not
+    loaded (yet: a function imports it when first called) counts all the same, found
+    where it would be loaded from (:func:`_locate`) and followed through its own import
+    statements, so that the result does not depend on what the process happened to
+    import before (a walk after sympy's model generator was imported compiled its loop
+    again under another key: issue 10's cold suite)."""
     skip = _skipped_prefixes()
     seen, todo = {}, list(roots)
     while todo:
         m = todo.pop()
+        if isinstance(m, str):  # a name from an import statement
+            if m in seen:
+                continue
+            if m not in sys.modules:
+                where = _locate(m)
+                if where is None or not where[0] or where[0].startswith(skip):
+                    continue
+                seen[m] = (where[0], None)
+                package = m if where[1] is not None else m.rpartition(".")[0]
+                todo += _imported_names(where[0], package)
+                continue
+            m = sys.modules[m]
         path = getattr(m, "__file__", None)
         if m is None or m.__name__ in seen or not path or path.startswith(skip):
             continue
-        seen[m.__name__] = m
-        imported = imported_modules(m)
-        todo += imported
-        named = {i.__name__ for i in imported}
+        seen[m.__name__] = (path, m)
+        named = _imported_names(path, m.__package__ or "")
+        todo += named
         package = m.__name__ + "." if hasattr(m, "__path__") else None
         for value in list(vars(m).values()):
             if isinstance(value, types.ModuleType):
@@ -250,7 +304,13 @@ def own_modules(roots) -> list:
                 name = getattr(getattr(value, "py_func", value), "__module__", None)
                 if isinstance(name, str) and name in sys.modules:
                     todo.append(sys.modules[name])
-    return sorted(seen.values(), key=lambda m: m.__name__)
+    return dict(sorted(seen.items()))
+
+
+def own_modules(roots) -> list:
+    """The loaded modules among the roots' dependencies (:func:`_dependencies`), sorted by
+    name: the ones whose cached functions :func:`key_caches` keys."""
+    return [m for _, m in _dependencies(roots).values() if m is not None]
 
 
 def _file_digest(path: str) -> bytes:
@@ -259,18 +319,19 @@ def _file_digest(path: str) -> bytes:
                           lambda: hashlib.sha256(Path(path).read_bytes()).digest())
 
 
-#: version of the keying rule (:func:`own_modules`), part of every digest: an entry keyed by
-#: an older rule may have linked in code its key did not cover (before version 2, a
-#: constant imported by value), so it is not served. Raise it when the rule changes.
-KEYING_VERSION = 2
+#: version of the keying rule (:func:`_dependencies`), part of every digest: an entry keyed
+#: by an older rule may have linked in code its key did not cover (before version 2, a
+#: constant imported by value; before 3, a module imported by a function not called yet),
+#: so it is not served. Raise it when the rule changes.
+KEYING_VERSION = 3
 
 
 def source_digest(roots) -> str:
     """sha256 (hex, 16 digits) of the keying rule's version and of the names and sources
-    of :func:`own_modules` (roots)."""
+    of the roots' dependencies (:func:`_dependencies`: loaded or not)."""
     digest = hashlib.sha256(b"keying %d\0" % KEYING_VERSION)
-    for m in own_modules(roots):
-        digest.update(m.__name__.encode() + b"\0" + _file_digest(m.__file__))
+    for name, (path, _) in _dependencies(roots).items():
+        digest.update(name.encode() + b"\0" + _file_digest(path))
     return digest.hexdigest()[:16]
 
 

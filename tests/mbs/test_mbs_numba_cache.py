@@ -308,3 +308,33 @@ def test_dependencies_do_not_depend_on_what_else_was_imported(tmp_path, monkeypa
     assert [m.__name__ for m in cache.own_modules([hook])] == before == [
         "orderpkg", "orderpkg.dep", "orderpkg.hook"]
     assert cache.source_digest([hook]) == digest
+
+
+def test_dependencies_include_what_a_function_imports_before_it_runs(tmp_path, monkeypatch):
+    """A module that a function imports when first called (``def f(): from lazypkg
+    import later``) is a dependency before that call as after it, followed through its
+    own imports (later imports lazypkg.sub.deep): the digest is the same either way (a
+    walk's loop got another key, and compiled again, once sympy's model generator had been
+    imported by anything else), and an edit of a module not loaded yet changes it."""
+    import importlib
+    pkg = tmp_path / "lazypkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "sub" / "__init__.py").write_text("")
+    (pkg / "sub" / "deep.py").write_text("D = 1.0\n")
+    (pkg / "later.py").write_text("from .sub.deep import D\n\nK = 2.0 * D\n")
+    (pkg / "hook.py").write_text("def f():\n    from lazypkg import later\n    return later.K\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    hook = importlib.import_module("lazypkg.hook")
+    digest = cache.source_digest([hook])
+    (pkg / "sub" / "deep.py").write_text("D = 10.0\n")  # not loaded yet, edited
+    edited = cache.source_digest([hook])
+    assert edited != digest and "lazypkg.later" not in sys.modules
+    names = ["lazypkg", "lazypkg.hook", "lazypkg.later", "lazypkg.sub.deep"]
+    assert list(cache._dependencies([hook])) == names
+    assert [m.__name__ for m in cache.own_modules([hook])] == ["lazypkg", "lazypkg.hook"]
+    assert hook.f() == 20.0  # imports later and, through it, sub.deep
+    assert "lazypkg.sub.deep" in sys.modules
+    assert cache.source_digest([hook]) == edited
+    assert list(cache._dependencies([hook])) == names
+    assert [m.__name__ for m in cache.own_modules([hook])] == names
