@@ -26,6 +26,14 @@ from mbs.results import RUNNING, RunFolderError, load_run
 HERE = Path(__file__).resolve().parent
 
 
+def passive():
+    """The hook set of tests/sim (sim_models.hooks) with every force off: a passive
+    pendulum whose runs share the one compiled loop of the linked pendulum and these
+    hooks with the other simulator tests (a hook-free Hooks() compiles a loop of its own;
+    the gimbal-lock run below keeps that path)."""
+    return sm.hooks(sm.user())
+
+
 def strict_load(path):
     """json.loads that rejects NaN / Infinity, as jq and browsers do."""
     def reject(token):
@@ -71,8 +79,8 @@ def test_simulate_checks_time_before_running(load):
                            (dict(save_every=0), "save_every=0 must be an integer >= 1"),
                            (dict(integrator="RK5"), "integrator='RK5' is not known")):
         with pytest.raises(ModelError, match=expect.replace("(", r"\(").replace(".", r"\.")):
-            simulate(MbsData(eq), Hooks(), **kwargs)
-    run = simulate(MbsData(eq), Hooks(), t_end=0.01, dt=1e-3, integrator="RK4")  # any case
+            simulate(MbsData(eq), passive(), **kwargs)
+    run = simulate(MbsData(eq), passive(), t_end=0.01, dt=1e-3, integrator="RK4")  # any case
     assert run.meta["integrator"] == "rk4" and len(run.t) == 11
 
 
@@ -81,11 +89,11 @@ def test_run_data_of_the_wrong_shape_is_named(load):
     data = MbsData(eq)
     data.q = np.zeros(3)
     with pytest.raises(ModelError, match=r"data\.q must be a float64 array of shape \(2,\)"):
-        simulate(data, Hooks(), t_end=0.01, dt=1e-3)
+        simulate(data, passive(), t_end=0.01, dt=1e-3)
     data = MbsData(eq)
     data.qd[1] = np.nan
     with pytest.raises(ModelError, match=r"data\.qd\[j2\] = nan is not finite"):
-        simulate(data, Hooks(), t_end=0.01, dt=1e-3)
+        simulate(data, passive(), t_end=0.01, dt=1e-3)
     with pytest.raises(ModelError, match=r"hooks\.channels\['grf'\]"):
         simulate(MbsData(eq), Hooks(channels={"grf": 0}), t_end=0.01, dt=1e-3)
 
@@ -225,7 +233,7 @@ def test_unwritable_out_fails_before_the_run(load, tmp_path):
     blocker.write_text("not a folder")
     for out in (blocker, blocker / "sub"):
         with pytest.raises(RunFolderError) as err:
-            simulate(MbsData(eq), Hooks(), t_end=0.01, dt=1e-3, out=out)
+            simulate(MbsData(eq), passive(), t_end=0.01, dt=1e-3, out=out)
         assert f"out={out}" in str(err.value)
     assert blocker.read_text() == "not a folder"
 
@@ -233,11 +241,11 @@ def test_unwritable_out_fails_before_the_run(load, tmp_path):
 def test_reused_out_folder_holds_only_the_new_run(load, tmp_path):
     eq = load(sm.linked_pendulum())
     out = tmp_path / "run"
-    simulate(MbsData(eq), Hooks(), t_end=0.02, dt=1e-3, out=out)
+    simulate(MbsData(eq), passive(), t_end=0.02, dt=1e-3, out=out)
     (out / "summary.json").write_text("{}")
     (out / "plot.png").write_bytes(b"old")
     (out / "notes.txt").write_text("mine")
-    simulate(MbsData(eq), Hooks(), t_end=0.01, dt=1e-3, out=out)
+    simulate(MbsData(eq), passive(), t_end=0.01, dt=1e-3, out=out)
     assert sorted(p.name for p in out.iterdir()) == ["data.npz", "meta.json", "notes.txt"]
     assert len(load_run(out).t) == 11
 
@@ -247,7 +255,7 @@ def test_meta_json_is_strict(load, tmp_path):
     eq = load(sm.linked_pendulum())
     meta = {"limit_low": -math.inf, "limit_up": math.inf, "missing": math.nan,
             "nested": {"values": [1.0, math.nan, np.float64(-np.inf)]}}
-    simulate(MbsData(eq), Hooks(), t_end=0.01, dt=1e-3, out=tmp_path / "r", meta=meta)
+    simulate(MbsData(eq), passive(), t_end=0.01, dt=1e-3, out=tmp_path / "r", meta=meta)
     back = strict_load(tmp_path / "r" / "meta.json")
     assert back["limit_low"] == "-Infinity" and back["limit_up"] == "Infinity"
     assert back["missing"] == "NaN" and back["nested"]["values"] == [1.0, "NaN", "-Infinity"]
