@@ -338,3 +338,29 @@ def test_dependencies_include_what_a_function_imports_before_it_runs(tmp_path, m
     assert cache.source_digest([hook]) == edited
     assert list(cache._dependencies([hook])) == names
     assert [m.__name__ for m in cache.own_modules([hook])] == names
+
+
+WALK_KEY = """
+import sys
+from dataclasses import replace
+from coman_model import walking
+import mbs.dirdyn as dd
+data, hooks, _ = walking.walk(seed=0)
+hooks = replace(hooks, points=None)  # every point: no point kernel to build (sympy)
+before = dd.loop_key(data.eq, hooks)
+loaded = "mbs.symbolic.generator" in sys.modules
+import mbs.symbolic.generator, coman_model.human  # what a cold point kernel, a test imports
+print(loaded, before == dd.loop_key(data.eq, hooks))
+"""
+
+
+def test_walk_loop_key_is_the_same_after_the_generator_is_imported(tmp_path):
+    """The walk loop's key in a process that has not imported sympy's model generator
+    equals its key once it has (a cold first run imports it to build the point kernel of
+    the plant's points, a later run loads that kernel): before, the second run of the
+    README command compiled the walk loop again under another key."""
+    env = dict(os.environ, MBS_CACHE_DIR=str(tmp_path / "mbs"))
+    r = subprocess.run([sys.executable, "-c", WALK_KEY], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["False", "True"]
