@@ -308,3 +308,59 @@ def test_dependencies_do_not_depend_on_what_else_was_imported(tmp_path, monkeypa
     assert [m.__name__ for m in cache.own_modules([hook])] == before == [
         "orderpkg", "orderpkg.dep", "orderpkg.hook"]
     assert cache.source_digest([hook]) == digest
+
+
+def test_dependencies_include_what_a_function_imports_before_it_runs(tmp_path, monkeypatch):
+    """A module that a function imports when first called (``def f(): from lazypkg
+    import later``) is a dependency before that call as after it, followed through its
+    own imports (later imports lazypkg.sub.deep): the digest is the same either way (a
+    walk's loop got another key, and compiled again, once sympy's model generator had been
+    imported by anything else), and an edit of a module not loaded yet changes it."""
+    import importlib
+    pkg = tmp_path / "lazypkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "sub" / "__init__.py").write_text("")
+    (pkg / "sub" / "deep.py").write_text("D = 1.0\n")
+    (pkg / "later.py").write_text("from .sub.deep import D\n\nK = 2.0 * D\n")
+    (pkg / "hook.py").write_text("def f():\n    from lazypkg import later\n    return later.K\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    hook = importlib.import_module("lazypkg.hook")
+    digest = cache.source_digest([hook])
+    (pkg / "sub" / "deep.py").write_text("D = 10.0\n")  # not loaded yet, edited
+    edited = cache.source_digest([hook])
+    assert edited != digest and "lazypkg.later" not in sys.modules
+    names = ["lazypkg", "lazypkg.hook", "lazypkg.later", "lazypkg.sub.deep"]
+    assert list(cache._dependencies([hook])) == names
+    assert [m.__name__ for m in cache.own_modules([hook])] == ["lazypkg", "lazypkg.hook"]
+    assert hook.f() == 20.0  # imports later and, through it, sub.deep
+    assert "lazypkg.sub.deep" in sys.modules
+    assert cache.source_digest([hook]) == edited
+    assert list(cache._dependencies([hook])) == names
+    assert [m.__name__ for m in cache.own_modules([hook])] == names
+
+
+WALK_KEY = """
+import sys
+from dataclasses import replace
+from coman_model import walking
+import mbs.dirdyn as dd
+data, hooks, _ = walking.walk(seed=0)
+hooks = replace(hooks, points=None)  # every point: no point kernel to build (sympy)
+before = dd.loop_key(data.eq, hooks)
+loaded = "mbs.symbolic.generator" in sys.modules
+import mbs.symbolic.generator, coman_model.human  # what a cold point kernel, a test imports
+print(loaded, before == dd.loop_key(data.eq, hooks))
+"""
+
+
+def test_walk_loop_key_is_the_same_after_the_generator_is_imported(tmp_path):
+    """The walk loop's key in a process that has not imported sympy's model generator
+    equals its key once it has (a cold first run imports it to build the point kernel of
+    the plant's points, a later run loads that kernel): before, the second run of the
+    README command compiled the walk loop again under another key."""
+    env = dict(os.environ, MBS_CACHE_DIR=str(tmp_path / "mbs"))
+    r = subprocess.run([sys.executable, "-c", WALK_KEY], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["False", "True"]
