@@ -164,15 +164,6 @@ def _skipped_prefixes() -> tuple:
     return tuple({paths["stdlib"], paths["purelib"], paths["platlib"]})
 
 
-def imported_modules(module) -> list:
-    """The loaded modules that `module`'s import statements name (``import a.b``: a.b;
-    ``from .x import y``: x, and x.y where that is a module), wherever they stand. A
-    constant taken by value (``from .params import P_GEOM``) leaves no trace in the
-    module's globals but its value, so the globals alone miss that dependency."""
-    return [sys.modules[n] for n in _imported_names(module.__file__, module.__package__ or "")
-            if n in sys.modules]
-
-
 #: {(what, path, ...): ((mtime_ns, size), value)}: what this process computed from a
 #: source file, kept while the file is unchanged (parsing every dependency's source on
 #: every simulate() took 1.5-3 s of each process's first run)
