@@ -48,7 +48,14 @@ noisy runs (report s.5.3.1), done by the caller.
        dt [N^2 m^2 s] of the six sagittal torque references, k_tau = 0.01; added when
        |v_mean - v_ref| < 0.05 m/s; it is 100 only when the torques stay within the
        CoMan's 50 N m;
-    4. effort: the report's stage 4 (k_a, a_min as above), when E = 0.
+    4. effort: the report's stage 4 (k_a, a_min as above), when E = 0; or, with
+       ``last_term="stall"``, the stall margin: 100 min(1, [v_stall]+ / v_ref), v_stall
+       = the least mean forward speed of the waist over any stall_window = 0.1 s after
+       t_g (``min_speed``). A reflex gait nearly stops in every early stance, as it
+       vaults over the stance leg, and falls backward when a step stops it (docs/gait.md,
+       "The slow mode stalls"): v_stall is how far each step is from stopping. The
+       worst of K seeds of it is a continuous measure of a gait's robustness that the
+       optimizer can climb, where the number of seeds that walk is a step function.
 """
 from __future__ import annotations
 
@@ -109,6 +116,16 @@ class FitnessSettings:
     k_tau: float = 0.01           # [1/(N^2 m^2 s)]
     min_swing: float = 0.05       # [s] strike debounce: swing at least this long
     v_pace_max: float | None = None  # [m/s] upper pace line; None: none
+    last_term: str = "effort"     # paced stage 4: "effort" or "stall" (module docstring)
+    stall_window: float = 0.1     # [s] window of the stall margin's mean speed
+
+    def __post_init__(self):
+        if self.last_term not in ("effort", "stall"):
+            raise ValueError(f"fitness_settings.last_term: 'effort' or 'stall', "
+                             f"got {self.last_term!r}")
+        if not self.stall_window > 0:
+            raise ValueError(f"fitness_settings.stall_window must be positive [s], "
+                             f"got {self.stall_window!r}")
 
     def to_dict(self):
         return asdict(self)
@@ -160,6 +177,19 @@ def alternating_strikes(strikes):
     return alt
 
 
+def min_speed(rec: WalkRecord, t_from: float, window: float) -> float:
+    """The least mean forward speed of the waist [m/s], (x(t + window) - x(t)) / window,
+    over the windows that start at a sample t >= t_from [s from the record's start] and
+    end within the record (x linear between samples); nan if no window fits."""
+    t = rec.t - rec.t[0] if rec.t.size else rec.t
+    start = t[(t >= t_from - 1e-12) & (t + window <= t[-1] + 1e-12)] if t.size else t
+    if start.size == 0:
+        return float("nan")
+    x0 = np.interp(start, t, rec.waist_x)
+    x1 = np.interp(start + window, t, rec.waist_x)
+    return float(np.min(x1 - x0) / window)
+
+
 def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
     """Plain figures of a run, logged with every fitness."""
     n = rec.t.size
@@ -174,7 +204,8 @@ def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
         max_abs_torque=float(np.abs(rec.tau).max()) if n else 0.0,
         max_abs_pitch=float(np.abs(rec.pitch).max()) if n else 0.0,
         min_waist_z=float(rec.waist_z.min()) if n else float("nan"),
-        n_strikes=len(strikes), n_alternating=len(alt))
+        n_strikes=len(strikes), n_alternating=len(alt),
+        min_speed=min_speed(rec, s.t_grace, s.stall_window) if n else float("nan"))
 
 
 def _staged(terms, gates):
@@ -244,7 +275,8 @@ def on_pace_time(rec: WalkRecord, s: FitnessSettings):
 
 
 def paced_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
-    """Our fitness (module docstring): on-pace time, speed, torque limit, effort."""
+    """Our fitness (module docstring): on-pace time, speed, torque limit, effort or stall
+    margin."""
     s = s or FitnessSettings()
     m = walk_measures(rec, s)
     t_ok, reason = on_pace_time(rec, s)
@@ -252,7 +284,11 @@ def paced_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
     v = m["mean_speed"]
     f2 = _decreasing(s.k_v, (v - s.v_ref) ** 2)
     f3 = _decreasing(s.k_tau, m["torque_excess"])
-    f4 = _decreasing(s.k_a, m["total_activation"])
+    if s.last_term == "effort":
+        f4 = _decreasing(s.k_a, m["total_activation"])
+    else:   # "stall"
+        v_stall = m["min_speed"]
+        f4 = 100.0 * min(1.0, max(0.0, v_stall) / s.v_ref) if np.isfinite(v_stall) else 0.0
     fit, stage = _staged((f1, f2, f3, f4), (f1 >= 100.0, abs(v - s.v_ref) < s.v_margin,
                                             f3 >= 100.0))
     return dict(m, stage1=f1, stage2=f2, stage3=f3, stage4=f4, t_ok=t_ok,
@@ -274,4 +310,4 @@ def get_fitness(name):
 TERM_NAMES = ("fitness", "stage", "stage1", "stage2", "stage3", "stage4", "t_ok", "fail_reason",
               "duration", "fell", "crashed", "distance", "mean_speed", "total_activation",
               "torque_excess", "max_abs_torque", "max_abs_pitch", "min_waist_z", "n_strikes",
-              "n_alternating")
+              "n_alternating", "min_speed")

@@ -145,3 +145,38 @@ def test_paced_upper_pace_line():
     # inside the band: unchanged, and its mean speed is below the line's
     r = fit.paced_fitness(record(speed=0.42), upper)
     assert r["t_ok"] == 15.0 and r["stage"] == 4 and r["mean_speed"] <= 0.45
+
+
+def test_min_speed_of_a_stall_and_the_stall_term():
+    # 0.4 m/s with a 0.3 s stretch at 0.1 m/s from t = 5 s: the least mean speed over any
+    # 0.1 s window after the grace time is the stall's 0.1 m/s; before the grace time a
+    # stop is not counted
+    def slowed(t_slow, v_slow=0.1, length=0.3):
+        rec = record()
+        t = rec.t
+        v = np.where((t >= t_slow) & (t < t_slow + length), v_slow, 0.4)
+        rec.waist_x = np.r_[0.0, np.cumsum(v[:-1] * np.diff(t))]
+        return rec
+    rec = slowed(5.0)
+    assert fit.min_speed(rec, 2.0, 0.1) == pytest.approx(0.1, abs=1e-9)
+    # a window longer than the stall averages it: (0.3 x 0.1 + 0.1 x 0.4) / 0.4
+    assert fit.min_speed(rec, 2.0, 0.4) == pytest.approx(0.175, abs=1e-9)
+    assert fit.min_speed(slowed(1.0), 2.0, 0.1) == pytest.approx(0.4, abs=1e-9)
+    assert np.isnan(fit.min_speed(record(t_stop=1.0), 2.0, 0.1))
+    # default paced: stage 4 is the effort, unchanged; "stall": 100 x 0.1 / 0.4 = 25
+    assert fit.paced_fitness(rec)["stage4"] == pytest.approx(EFFORT_15S, rel=1e-12)
+    r = fit.paced_fitness(rec, fit.FitnessSettings(last_term="stall"))
+    assert r["min_speed"] == pytest.approx(0.1, abs=1e-9)
+    assert r["stage"] == 4 and r["stage4"] == pytest.approx(25.0, abs=1e-6)
+    # a walk that goes backward somewhere scores 0; a steady one 100
+    back = fit.paced_fitness(slowed(5.0, v_slow=-0.1), fit.FitnessSettings(last_term="stall"))
+    assert back["stage4"] == 0.0
+    steady = fit.paced_fitness(record(), fit.FitnessSettings(last_term="stall"))
+    assert steady["stage4"] == pytest.approx(100.0)
+
+
+def test_bad_last_term_and_window_are_named():
+    with pytest.raises(ValueError, match="last_term"):
+        fit.FitnessSettings(last_term="speed")
+    with pytest.raises(ValueError, match="stall_window"):
+        fit.FitnessSettings(stall_window=0.0)

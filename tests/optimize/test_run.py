@@ -65,7 +65,7 @@ def test_kill_and_resume_is_identical(tmp_path, method, event, at):
 
 
 def test_history_and_best(tmp_path):
-    opt = _reference(tmp_path, "pso")
+    _reference(tmp_path, "pso")
     h = read_history(tmp_path / "history.csv")
     assert list(h["iteration"]) == list(range(ITER))
     assert np.all(np.diff(h["best_so_far"]) >= 0)

@@ -42,9 +42,11 @@ def test_evaluate_a_short_walk():
     assert r["stage"] == 1
     assert r["fitness"] == pytest.approx(100.0 * max(r["distance"], 0.0) / 0.6, rel=1e-12)
     assert r["total_activation"] > 0.0 and r["error"] == ""
+    assert np.isnan(r["min_speed"])   # 0.3 s: no stall window after the 2 s grace time
     again = ev.evaluate(get_space().defaults, s, seed=0)
-    assert {k: v for k, v in again.items() if k != "eval_wall"} == \
-        {k: v for k, v in r.items() if k != "eval_wall"}                     # deterministic
+    same = lambda a, b: a == b or (isinstance(a, float) and np.isnan(a) and np.isnan(b))
+    assert again.keys() == r.keys()
+    assert all(same(again[k], r[k]) for k in r if k != "eval_wall")     # deterministic
 
 
 def test_crashed_simulation_scores_as_fall(monkeypatch):
