@@ -6,7 +6,7 @@ import pytest
 
 from controller import geometry as geo
 from controller.params import (build_params, P_GEOM, N_G, G_R0, G_RHO, GEOMETRY_80KG,
-                               PAIR_SIGN, PAIR_MUSCLE, PAIR_JOINT, SOL, TA, GAS, VAS,
+                               PAIR_MUSCLE, PAIR_JOINT, SOL, TA, GAS, VAS,
                                HAM, GLU, HFL, scaled_muscle_data)
 
 D = math.pi / 180
@@ -114,7 +114,7 @@ def test_moment_arm_is_length_jacobian_over_rho():
     ang0 = np.array([170 * D, 150 * D, 100 * D])  # hip, knee, ankle
     eps = 1e-6
     for pair in range(9):
-        m, j, s = PAIR_MUSCLE[pair], PAIR_JOINT[pair], PAIR_SIGN[pair]
+        m, j = PAIR_MUSCLE[pair], PAIR_JOINT[pair]
         hi, lo = ang0.copy(), ang0.copy()
         hi[j] += eps
         lo[j] -= eps

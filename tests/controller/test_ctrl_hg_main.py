@@ -106,7 +106,6 @@ def test_soft_limit_only_beyond_limit_and_low_pass_filtered():
     cfg = ControllerConfig(noise_amp=0.0)
     p = build_params(config=cfg)
     c = 0.3 / D * 0.354 * 0.427          # scaled stiffness [N m/rad]
-    om = 1.0 * D
     tau_f = 0.05
     # inside every limit: no soft torque at all
     outs, r, _ = run(posture(100), p)
