@@ -106,6 +106,10 @@ def main(argv=None):
                     help="steps in the unit cube (default -0.2 -0.1 -0.05 0.05 0.1 0.2)")
     ap.add_argument("--params", nargs="+", default=None, metavar="NAME",
                     help="parameters to move (default all of the gait's space)")
+    ap.add_argument("--space", default=None, metavar="NAME",
+                    help="search space whose parameters are moved (default the gait's own; "
+                         "e.g. gh2010+placement also moves the swing-leg placement that a "
+                         "gait file keeps among its controller options)")
     ap.add_argument("--seeds", type=int, default=1, help="noise seeds per walk (default 1)")
     ap.add_argument("--t-end", type=float, default=None,
                     help="walk duration [s] (default the gait's own)")
@@ -122,7 +126,7 @@ def main(argv=None):
     from controller import ParameterError
     from coman_model.optimize.executors import run_walks
     from coman_model.optimize.gaitfile import SHIPPED, gait_vector, load_gait
-    from coman_model.optimize.space import get_space
+    from coman_model.optimize.space import SPACES, get_space, reflex_space_name
 
     path = args.gait or SHIPPED
     try:
@@ -133,6 +137,16 @@ def main(argv=None):
     if args.t_end is not None:
         settings = replace(settings, t_end=args.t_end)
     settings = replace(settings, noise=True, push=None)
+    if args.space is not None:
+        if args.space not in SPACES:
+            print(f"error: --space {args.space!r}: not a search space ({', '.join(SPACES)})",
+                  file=sys.stderr)
+            return 2
+        if reflex_space_name(args.space) != reflex_space_name(settings.space):
+            print(f"error: --space {args.space!r}: the gait {path} has the reflex space "
+                  f"{settings.space!r}", file=sys.stderr)
+            return 2
+        settings = replace(settings, space=args.space)
     space = get_space(settings.space)
     names = list(args.params or space.names)
     unknown = [n for n in names if n not in space.names]

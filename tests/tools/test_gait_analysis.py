@@ -3,6 +3,7 @@ and one tiny run of the shipped gait through it; validate_gait.py's success inte
 and its --refine check."""
 import csv
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +12,7 @@ from coman_model.optimize.space import get_space
 from test_tools_bad_input import tool
 
 sens = tool("gait_sensitivity")
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_perturbations_move_one_parameter_and_clip_to_the_cube():
@@ -54,6 +56,24 @@ def test_the_tool_runs_a_step_of_the_shipped_gait(tmp_path, capsys):
     assert (out / "sensitivity.png").stat().st_size > 0
     assert sens.main(["--params", "k_q", "--out", str(out)]) == 2
     assert "k_q" in capsys.readouterr().err
+
+
+def test_the_tool_moves_placement_kept_among_controller_options(tmp_path, capsys):
+    # R2's gait keeps its swing-leg placement in settings.config (space "gh2010");
+    # --space gh2010+placement moves it in the unit cube of PLACEMENT_BOUNDS (0..0.6 rad)
+    gait = ROOT / "docs" / "continuation" / "R2" / "walk_0p425_15s.json"
+    out = tmp_path / "p"
+    assert sens.main([str(gait), "--space", "gh2010+placement", "--params", "place_alpha0",
+                      "--steps", "0.05", "--t-end", "0.2", "--workers", "1",
+                      "--out", str(out)]) == 0
+    rows = list(csv.DictReader(open(out / "sensitivity.csv")))
+    from coman_model.optimize.gaitfile import load_gait
+    alpha0 = load_gait(gait)[1].config["place_alpha0"]
+    assert float(rows[1]["value"]) == pytest.approx(alpha0 + 0.05 * 0.6)
+    assert sens.main([str(gait), "--space", "nope", "--out", str(out)]) == 2
+    assert "nope" in capsys.readouterr().err
+    assert sens.main([str(gait), "--space", "reflex+start_servo", "--out", str(out)]) == 2
+    assert "reflex space" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("k,n", [(19, 20), (55, 60), (0, 5), (5, 5), (1, 3)])
