@@ -127,10 +127,14 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
             if (folder / "checkpoint.pkl").exists():
                 opt = Optimization.resume(folder)
             else:
+                # a retry's corrector (a stage after `splits` halvings) draws with seed +
+                # splits: the first attempt's seed, from the same start, would repeat
+                # its failed search sample for sample
+                run_seed = seed + splits
                 opt = Optimization(folder, settings, space,
-                                   make_optimizer(method, space.dim, population, seed,
+                                   make_optimizer(method, space.dim, population, run_seed,
                                                   space.to_unit(x), sigma),
-                                   evals, seed, dict(stage=name, stage_settings=fields)).start()
+                                   evals, run_seed, dict(stage=name, stage_settings=fields)).start()
             n0 = opt.n_evaluations
             while opt.iteration < max_iterations:
                 opt.run(max_iterations, executor, progress=progress, target=target)

@@ -52,6 +52,30 @@ def test_continuation_halves_a_step_it_cannot_take(tmp_path):
         assert -np.sum((np.array(d["x"]) - d["settings"]["offset"]) ** 2) >= -0.05
 
 
+def test_a_retry_draws_other_samples_than_the_failed_attempt(tmp_path, monkeypatch):
+    """After a halving, the correctors of the half step and of the retried stage run
+    with seed + splits, not the first attempt's seed (which, from the same start, would
+    repeat its failed search)."""
+    import coman_model.optimize.continuation as cont
+    used = []
+    make = cont.make_optimizer
+
+    def spy(method, dim, population, seed, *a, **k):
+        used.append(seed)
+        return make(method, dim, population, seed, *a, **k)
+    monkeypatch.setattr(cont, "make_optimizer", spy)
+    base = SyntheticSettings(function="sphere", dim=2, lower=-3, upper=3)
+    state = run_continuation(tmp_path, base, _schedule([0.0, 2.0]), np.zeros(2),
+                             SerialExecutor(), evals=1, population=6, sigma=0.02,
+                             max_iterations=5, target=-0.05, max_splits=3, seed=5,
+                             progress=False, log=lambda m: None)
+    assert state["halvings"] >= 1
+    assert used[0] == 5 and set(used[1:]) <= {6, 7, 8} and len(used) > 1
+    first = (tmp_path / "o2" / "evaluations.csv").read_text().splitlines()[1:3]
+    retry = sorted(tmp_path.glob("*retry1"))[0]
+    assert (retry / "evaluations.csv").read_text().splitlines()[1:3] != first
+
+
 def test_continuation_resumes_to_the_same_result(tmp_path):
     """Stopped after its first stages and run again on the same folder, the
     continuation ends where an uninterrupted one ends (noise seeds are fixed by the
