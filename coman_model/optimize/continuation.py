@@ -84,7 +84,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
     corrector (worst counts); validate: further noise seeds a stage's parameters must
     also pass (a corrector's best is re-scored on them, so a candidate that was lucky on
     its seeds is not taken: its best fitness drops to the validated worst and the search
-    goes on); population, sigma (unit cube), max_iterations: the corrector CMA-ES of
+    goes on; every candidate validated gets seeds of its own); population, sigma (unit cube), max_iterations: the corrector CMA-ES of
     each stage; target: fitness that counts as walking (paced fitness: 100 = on pace for
     the whole run in every seed); max_splits: how often one step may be halved. Returns
     the state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the
@@ -140,6 +140,12 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
                 opt.run(max_iterations, executor, progress=progress, target=target)
                 if not opt.reached(target) or not vseeds:
                     break
+                # fresh validation seeds for every candidate validated (named by the
+                # iteration, so a resumed stage draws the same): with one fixed set, a
+                # corrector that validates many candidates ends up taking one that passes
+                # those seeds by chance (R5's v_ref 0.41 stage: 8 of 8 on its seeds, 10 of
+                # 20 fresh; docs/gait.md, "The stall margin")
+                vseeds = seeds_of(f"{name}/validate@{opt.iteration}", validate)
                 vf, vres = score(opt.best["x"], settings, vseeds, executor)
                 state["evaluations"] += len(vseeds)
                 opt.best["validated"] = float(vf)

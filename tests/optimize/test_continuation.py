@@ -76,6 +76,31 @@ def test_a_retry_draws_other_samples_than_the_failed_attempt(tmp_path, monkeypat
     assert (retry / "evaluations.csv").read_text().splitlines()[1:3] != first
 
 
+def test_every_validation_draws_its_own_seeds(tmp_path, monkeypatch):
+    """A candidate that fails its validation sends the corrector on; the next candidate
+    validated is scored on other seeds than the first (one fixed validation set lets
+    repeated validations take a candidate that passes those seeds by chance)."""
+    import coman_model.optimize.continuation as cont
+    calls = []
+    real = cont.score
+
+    def spy(x, settings, seeds, executor):
+        worst, results = real(x, settings, seeds, executor)
+        if len(seeds) == 2:                # validate=2; the predictor scores 1 + 2 seeds
+            calls.append(list(seeds))
+            if len(calls) == 1:
+                worst = -np.inf            # the first validated candidate fails
+        return worst, results
+    monkeypatch.setattr(cont, "score", spy)
+    base = SyntheticSettings(function="sphere", dim=2, lower=-3, upper=3)
+    state = run_continuation(tmp_path, base, _schedule([0.0, 0.3]), np.zeros(2),
+                             SerialExecutor(), evals=1, validate=2, population=6,
+                             sigma=0.1, max_iterations=20, target=-0.05, max_splits=0,
+                             progress=False, log=lambda m: None)
+    assert [d["name"] for d in state["done"]] == ["o0", "o0.3"]
+    assert len(calls) >= 2 and calls[0] != calls[1]
+
+
 def test_continuation_resumes_to_the_same_result(tmp_path):
     """Stopped after its first stages and run again on the same folder, the
     continuation ends where an uninterrupted one ends (noise seeds are fixed by the
