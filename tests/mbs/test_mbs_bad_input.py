@@ -228,7 +228,9 @@ def test_model_json_wrong_types_name_the_field(tmp_path_factory, data):
     with pytest.raises(ModelError) as err:
         Model.load(file)
     msg = str(err.value)
-    assert str(file) in msg and (f".{key}" in msg or f"'{key}'" in msg), (path, value, msg)
+    # the field by name: ".key", "'key'", or an item of it ("bodies[0] must be an object")
+    named = f".{key}" in msg or f"'{key}'" in msg or msg.split(": ")[-1].startswith(f"{key}[")
+    assert str(file) in msg and named, (path, value, msg)
 
 
 def test_model_json_examples_of_the_issue(tmp_path):
