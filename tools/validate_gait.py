@@ -158,9 +158,14 @@ def main(argv=None):
         opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
         try:
             config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
-            base = WalkSettings(t_end=args.t_end, fitness="paced", config=config,
-                                start=args.start or opt_settings.get("start", "home"),
-                                space=opt_settings.get("space", "reflex"))
+            start = args.start or opt_settings.get("start", "home")
+            try:   # the whole walk it was tuned for (walker, bridge, step, start servo, ...)
+                base = WalkSettings(**opt_settings)
+            except TypeError:   # no settings, or of another version: the fields we know
+                base = WalkSettings(fitness="paced", space=opt_settings.get("space", "reflex"))
+            from dataclasses import replace
+            base = replace(base, t_end=args.t_end, push=None, noise=True, config=config,
+                           start=start)
             x = get_space(base.space).load(args.params)
         except (ParameterError, ValueError) as exc:
             print(f"error: {args.params}: {exc}", file=sys.stderr)

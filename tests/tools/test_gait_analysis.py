@@ -89,3 +89,36 @@ def test_validate_gait_refine_factor_is_checked(capsys):
     with pytest.raises(SystemExit) as e:
         tool("validate_gait").main(["coman_model/params/walk.json", "--refine", "0"])
     assert e.value.code == 2 and "--refine" in capsys.readouterr().err
+
+
+def test_validate_gait_walks_a_best_params_file_with_its_whole_walk(tmp_path, monkeypatch):
+    """A corrector's best_params.json carries the whole WalkSettings it was scored with
+    (walker, bridge, step, start servo); validate_gait walks that, not the default walk
+    with its rules (a coman-morph gait's best used to be read as coman2013 parameters)."""
+    from coman_model.optimize.gaitfile import gait_vector, load_gait
+    from coman_model.optimize.space import get_space as space_of
+    gait = ROOT / "docs" / "continuation" / "R2" / "walk_0p425_15s.json"
+    reflex, settings, _ = load_gait(gait)
+    from dataclasses import replace
+    settings = replace(settings, space="gh2010+placement")
+    space = space_of(settings.space)
+    x = gait_vector(space, reflex, settings)
+    best = tmp_path / "best_params.json"
+    import json
+    best.write_text(json.dumps(dict(params=space.to_dict(x),
+                                    provenance=dict(settings=settings.to_dict()))))
+    out = tmp_path / "v"
+    # as a script, tools/ is on sys.path and `optimize` is tools/optimize.py (its
+    # parse_config), not the tests' optimize folder
+    import importlib.util
+    import sys
+    spec = importlib.util.spec_from_file_location("optimize", ROOT / "tools" / "optimize.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    monkeypatch.setitem(sys.modules, "optimize", script)   # restored after the test
+    assert tool("validate_gait").main([str(best), "--seeds", "1", "--t-end", "0.3",
+                                       "--push-N", "--workers", "1", "--out", str(out)]) == 0
+    ran = json.loads((out / "validation.json").read_text())["settings"]
+    assert ran["walker"] == "coman-morph" and ran["bridge"]["dt"] == settings.bridge["dt"]
+    assert ran["config"]["place_alpha0"] == settings.config["place_alpha0"]
+    assert ran["t_end"] == 0.3 and ran["noise"] is True
