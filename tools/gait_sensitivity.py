@@ -126,7 +126,7 @@ def main(argv=None):
     from controller import ParameterError
     from coman_model.optimize.executors import run_walks
     from coman_model.optimize.gaitfile import SHIPPED, gait_vector, load_gait
-    from coman_model.optimize.space import SPACES, get_space, reflex_space_name
+    from coman_model.optimize.space import get_space, reflex_space_name
 
     path = args.gait or SHIPPED
     try:
@@ -138,9 +138,10 @@ def main(argv=None):
         settings = replace(settings, t_end=args.t_end)
     settings = replace(settings, noise=True, push=None)
     if args.space is not None:
-        if args.space not in SPACES:
-            print(f"error: --space {args.space!r}: not a search space ({', '.join(SPACES)})",
-                  file=sys.stderr)
+        try:
+            get_space(args.space)
+        except ValueError as exc:
+            print(f"error: --space: {exc}", file=sys.stderr)
             return 2
         if reflex_space_name(args.space) != reflex_space_name(settings.space):
             print(f"error: --space {args.space!r}: the gait {path} has the reflex space "

@@ -131,6 +131,7 @@ def main(argv=None):
         ap.error("--push-N forces are magnitudes (>= 0); both directions are tried")
     if args.push_N and args.push_time >= args.t_end:
         ap.error("--push-time must be before --t-end")
+    from dataclasses import replace
     from controller import ParameterError
     from coman_model.optimize.evaluate import WalkSettings
     from coman_model.optimize.executors import run_walks
@@ -143,7 +144,6 @@ def main(argv=None):
     except (OSError, json.JSONDecodeError):
         pass  # space.load reports it
     if isinstance(doc, dict) and {"reflex", "settings"} <= set(doc):   # a gait file
-        from dataclasses import replace
         from coman_model.optimize.gaitfile import load_gait
         if args.start or args.config is not None:
             ap.error("--start and --config do not apply to a gait file (it fixes its walk)")
@@ -158,14 +158,14 @@ def main(argv=None):
         opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
         try:
             config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})
-            start = args.start or opt_settings.get("start", "home")
             try:   # the whole walk it was tuned for (walker, bridge, step, start servo, ...)
-                base = WalkSettings(**opt_settings)
-            except TypeError:   # no settings, or of another version: the fields we know
+                base = WalkSettings(**opt_settings) if opt_settings else None
+            except TypeError:   # settings of another version
+                base = None
+            if base is None:    # the fields we know
                 base = WalkSettings(fitness="paced", space=opt_settings.get("space", "reflex"))
-            from dataclasses import replace
             base = replace(base, t_end=args.t_end, push=None, noise=True, config=config,
-                           start=start)
+                           start=args.start or opt_settings.get("start", "home"))
             x = get_space(base.space).load(args.params)
         except (ParameterError, ValueError) as exc:
             print(f"error: {args.params}: {exc}", file=sys.stderr)

@@ -84,13 +84,14 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
     corrector (worst counts); validate: further noise seeds a stage's parameters must
     also pass (a corrector's best is re-scored on them, so a candidate that was lucky on
     its seeds is not taken: its best fitness drops to the validated worst and the search
-    goes on; every candidate validated gets seeds of its own); population, sigma (unit cube), max_iterations: the corrector CMA-ES of
-    each stage; target: fitness that counts as walking (paced fitness: 100 = on pace for
-    the whole run in every seed); max_splits: how often one step may be halved. Returns
-    the state dict (also in out/continuation.json); state["done"][-1]["x"] walks at the
-    last stage reached; state["failed"] names the stage that could not be reached.
-    method: the corrector, "cmaes" (sigma: its initial step) or "pso" (sigma: the side
-    of the start box around the parameters, in the unit cube)."""
+    goes on; every candidate validated gets seeds of its own); population, sigma (unit
+    cube), max_iterations: the corrector CMA-ES of each stage; target: fitness that
+    counts as walking (paced fitness: 100 = on pace for the whole run in every seed);
+    max_splits: how often one step may be halved. Returns the state dict (also in
+    out/continuation.json); state["done"][-1]["x"] walks at the last stage reached;
+    state["failed"] names the stage that could not be reached. method: the corrector,
+    "cmaes" (sigma: its initial step) or "pso" (sigma: the side of the start box around
+    the parameters, in the unit cube)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     space = base.space() if callable(base.space) else get_space(base.space)
@@ -115,7 +116,6 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
         stage = Stage(name, fields)
         settings = _settings(base, stage)
         seeds = seeds_of(name, evals) + seeds_of(name + "/validate", validate)
-        vseeds = seeds[evals:]
         folder = out / (name if not splits else f"{name}_retry{splits}")
         worst, results = score(x, settings, seeds, executor)
         state["evaluations"] += len(seeds)
@@ -138,7 +138,7 @@ def run_continuation(out, base: WalkSettings, schedule, x0, executor, *, evals=3
             n0 = opt.n_evaluations
             while opt.iteration < max_iterations:
                 opt.run(max_iterations, executor, progress=progress, target=target)
-                if not opt.reached(target) or not vseeds:
+                if not opt.reached(target) or not validate:
                     break
                 # fresh validation seeds for every candidate validated (named by the
                 # iteration, so a resumed stage draws the same): with one fixed set, a

@@ -181,8 +181,10 @@ def min_speed(rec: WalkRecord, t_from: float, window: float) -> float:
     """The least mean forward speed of the waist [m/s], (x(t + window) - x(t)) / window,
     over the windows that start at a sample t >= t_from [s from the record's start] and
     end within the record (x linear between samples); nan if no window fits."""
-    t = rec.t - rec.t[0] if rec.t.size else rec.t
-    start = t[(t >= t_from - 1e-12) & (t + window <= t[-1] + 1e-12)] if t.size else t
+    if rec.t.size == 0:
+        return float("nan")
+    t = rec.t - rec.t[0]
+    start = t[(t >= t_from - 1e-12) & (t + window <= t[-1] + 1e-12)]
     if start.size == 0:
         return float("nan")
     x0 = np.interp(start, t, rec.waist_x)
@@ -205,7 +207,7 @@ def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
         max_abs_pitch=float(np.abs(rec.pitch).max()) if n else 0.0,
         min_waist_z=float(rec.waist_z.min()) if n else float("nan"),
         n_strikes=len(strikes), n_alternating=len(alt),
-        min_speed=min_speed(rec, s.t_grace, s.stall_window) if n else float("nan"))
+        min_speed=min_speed(rec, s.t_grace, s.stall_window))
 
 
 def _staged(terms, gates):
