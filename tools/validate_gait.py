@@ -8,14 +8,17 @@ PARAMS is a reflex parameter JSON ({name: value}) or a best_params.json of
 tools/optimize.py; for the latter, the walk set-up it was optimised with (controller
 options, start) is used, unless --config / --start are given.
 
-1. seeds: --seeds walks with fresh stimulation-noise seeds (5 %, 10 Hz; seeds 10^6 +
-   k, never used by tools/optimize.py's generator in practice);
+1. seeds: --seeds walks with fresh stimulation-noise seeds (5 %, 10 Hz; seeds
+   --first-seed + k, by default 10^6 + k, never used by tools/optimize.py's generator in
+   practice). A gait picked among several by its success on these seeds is confirmed on
+   another set (--first-seed 2000000): on the seeds it was picked by, it is lucky;
 2. pushes (report s.7.1.3 kind of perturbation): for every force in --push-N, a
    horizontal force on the trunk centre of mass, forward and backward, during
    --push-duration from --push-time, on --push-seeds noise seeds each.
 
-A walk succeeds when it lasts --t-end without falling (waist above 0.35 m). Prints a
-table and writes validation.csv, validation.json and validation.png into --out.
+A walk succeeds when it lasts --t-end without falling (waist above 0.35 m). With
+--band LO HI, the table also counts the walks that succeed at a mean speed within
+[LO, HI] m/s (issue 12's gait: 0.35 0.45). Prints a table and writes validation.csv, validation.json and validation.png into --out.
 
 --refine K repeats the check with the RK4 step divided by K and the model unchanged
 (WalkSettings.refined: the coman-morph walker's ground damping cap stays the one of the
@@ -42,7 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 SEED0 = 10**6
 COLUMNS = ("condition", "push_N", "runs", "successes", "success_rate", "success_low",
            "success_high", "mean_duration",
-           "mean_distance", "mean_speed", "max_abs_torque")
+           "mean_distance", "mean_speed", "speed_min", "speed_max", "in_band", "max_abs_torque")
 
 
 def wilson_interval(k, n, z=1.959963984540054):
@@ -58,14 +61,20 @@ def wilson_interval(k, n, z=1.959963984540054):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def _summary(condition, push, results, t_end):
+def _summary(condition, push, results, t_end, band=None):
+    """One table row: success count and its interval, means, the speed range of the walks
+    that succeed (nan if none) and how many of them are within `band` (lo, hi) [m/s]
+    (None: not counted, -1)."""
     ok = [r["duration"] >= t_end - 1e-9 and not r["fell"] for r in results]
     low, high = wilson_interval(int(sum(ok)), len(ok))
+    v_ok = [r["mean_speed"] for r, good in zip(results, ok) if good]
     return dict(condition=condition, push_N=push, runs=len(results), successes=int(sum(ok)),
                 success_rate=float(np.mean(ok)), success_low=low, success_high=high,
                 mean_duration=float(np.mean([r["duration"] for r in results])),
                 mean_distance=float(np.mean([r["distance"] for r in results])),
                 mean_speed=float(np.mean([r["mean_speed"] for r in results])),
+                speed_min=float(min(v_ok, default=np.nan)), speed_max=float(max(v_ok, default=np.nan)),
+                in_band=-1 if band is None else sum(band[0] <= v <= band[1] for v in v_ok),
                 max_abs_torque=float(np.max([r["max_abs_torque"] for r in results])))
 
 
@@ -106,6 +115,10 @@ def main(argv=None):
                     help="gait file (coman_model/params/walk.json format: parameters with the "
                          "walk they were tuned for), or a parameter JSON / best_params.json")
     ap.add_argument("--seeds", type=int, default=20, help="fresh noise seeds (default 20)")
+    ap.add_argument("--first-seed", type=int, default=SEED0,
+                    help=f"first noise seed; walks use it + 0, 1, ... (default {SEED0})")
+    ap.add_argument("--band", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                    help="count the successful walks with a mean speed in [LO, HI] m/s")
     ap.add_argument("--t-end", type=float, default=15.0, help="walk duration [s] (default 15)")
     ap.add_argument("--push-N", type=float, nargs="*", default=[10.0, 20.0, 40.0, 60.0, 80.0],
                     metavar="F", help="push forces [N], each forward and backward "
@@ -131,6 +144,10 @@ def main(argv=None):
         ap.error("--push-N forces are magnitudes (>= 0); both directions are tried")
     if args.push_N and args.push_time >= args.t_end:
         ap.error("--push-time must be before --t-end")
+    if args.first_seed < 0:
+        ap.error("--first-seed must be >= 0")
+    if args.band and not 0 <= args.band[0] < args.band[1]:
+        ap.error("--band LO HI needs 0 <= LO < HI")
     from dataclasses import replace
     from controller import ParameterError
     from coman_model.optimize.evaluate import WalkSettings
@@ -177,10 +194,10 @@ def main(argv=None):
             print(f"error: --refine: {exc}", file=sys.stderr)
             return 2
     tasks, groups = [], []
-    seeds = [SEED0 + k for k in range(args.seeds)]
+    seeds = [args.first_seed + k for k in range(args.seeds)]
     groups.append(("noise seeds", 0.0, len(tasks), len(seeds)))
     tasks += [(base, x, s) for s in seeds]
-    push_seeds = [SEED0 + k for k in range(args.push_seeds)]
+    push_seeds = [args.first_seed + k for k in range(args.push_seeds)]
     for f in args.push_N:
         for sign, name in ((1.0, "forward push"), (-1.0, "backward push")):
             push = dict(force=sign * f, t_start=args.push_time, duration=args.push_duration)
@@ -188,7 +205,7 @@ def main(argv=None):
             groups.append((name, sign * f, len(tasks), len(push_seeds)))
             tasks += [(s, x, k) for k in push_seeds]
     results = run_walks(tasks, args.workers, args.scheduler, chunks=20)
-    rows = [_summary(name, f, results[a:a + n], args.t_end) for name, f, a, n in groups]
+    rows = [_summary(name, f, results[a:a + n], args.t_end, args.band) for name, f, a, n in groups]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "validation.csv", "w", newline="") as fh:
@@ -197,18 +214,22 @@ def main(argv=None):
         w.writerows(rows)
     (out / "validation.json").write_text(json.dumps(dict(
         params=args.params, t_end=args.t_end, push_time=args.push_time,
-        push_duration=args.push_duration, refine=args.refine, settings=base.to_dict(), rows=rows,
+        push_duration=args.push_duration, refine=args.refine, first_seed=args.first_seed,
+        band=args.band, settings=base.to_dict(), rows=rows,
         runs=[dict(condition=g[0], push_N=g[1], seed=int(tasks[i][2]),
                    **{k: results[i][k] for k in ("duration", "fell", "distance", "mean_speed",
                                                   "max_abs_torque", "error")})
               for g in groups for i in range(g[2], g[2] + g[3])]), indent=2) + "\n")
     print(f"{'condition':15s} {'push [N]':>8s} {'success':>9s} {'95 % interval':>13s} "
-          f"{'mean t [s]':>10s} {'speed [m/s]':>11s} {'max |tau|':>9s}")
+          f"{'mean t [s]':>10s} {'speed [m/s]':>11s} {'walks at [m/s]':>14s}"
+          + (f" {'in band':>7s}" if args.band else "") + f" {'max |tau|':>9s}")
     for r in rows:
         band = f"{100 * r['success_low']:.0f}-{100 * r['success_high']:.0f} %"
         print(f"{r['condition']:15s} {r['push_N']:8.0f} {r['successes']:4d}/{r['runs']:<4d} "
               f"{band:>13s} {r['mean_duration']:10.2f} {r['mean_speed']:11.3f} "
-              f"{r['max_abs_torque']:9.1f}")
+              f"{r['speed_min']:8.3f}-{r['speed_max']:.3f}"
+              + (f" {r['in_band']:3d}/{r['runs']:<3d}" if args.band else "")
+              + f" {r['max_abs_torque']:9.1f}")
     step = f", RK4 step / {args.refine}" if args.refine > 1 else ""
     png = plot(rows, out / "validation.png", f"{args.params}: {args.t_end:g} s walks{step}, pushes "
                f"{args.push_duration:g} s at t = {args.push_time:g} s")

@@ -1,6 +1,6 @@
 """The gait analysis tools: gait_sensitivity.py's one-at-a-time perturbations, its table
-and one tiny run of the shipped gait through it; validate_gait.py's success interval
-and its --refine check."""
+and one tiny run of the shipped gait through it; validate_gait.py's success interval,
+its speed band, its seeds and its --refine check."""
 import csv
 import math
 from pathlib import Path
@@ -85,6 +85,27 @@ def test_validate_gait_success_interval_is_wilsons(k, n):
     assert low == pytest.approx(ci.low, abs=1e-12) and high == pytest.approx(ci.high, abs=1e-12)
 
 
+def test_validate_gait_row_counts_the_band_among_walks_that_succeed():
+    """The speed range and the band count come from the walks that last the run: a fall
+    at 0.40 m/s, in the band, is not a walk in the band."""
+    walk = lambda v, d=15.0: dict(duration=d, fell=d < 15.0, distance=v * d, mean_speed=v,
+                                  max_abs_torque=40.0)
+    results = [walk(0.36), walk(0.44), walk(0.46), walk(0.40, d=7.0)]
+    row = tool("validate_gait")._summary("noise seeds", 0.0, results, 15.0, (0.35, 0.45))
+    assert (row["successes"], row["in_band"]) == (3, 2)
+    assert (row["speed_min"], row["speed_max"]) == (0.36, 0.46)
+    none = tool("validate_gait")._summary("noise seeds", 0.0, results[3:], 15.0)
+    assert none["in_band"] == -1 and math.isnan(none["speed_min"])
+
+
+@pytest.mark.parametrize("args,name", [(["--band", "0.45", "0.35"], "--band"),
+                                       (["--first-seed", "-1"], "--first-seed")])
+def test_validate_gait_band_and_first_seed_are_checked(capsys, args, name):
+    with pytest.raises(SystemExit) as e:
+        tool("validate_gait").main(["coman_model/params/walk.json", *args])
+    assert e.value.code == 2 and name in capsys.readouterr().err
+
+
 def test_validate_gait_refine_factor_is_checked(capsys):
     with pytest.raises(SystemExit) as e:
         tool("validate_gait").main(["coman_model/params/walk.json", "--refine", "0"])
@@ -117,8 +138,11 @@ def test_validate_gait_walks_a_best_params_file_with_its_whole_walk(tmp_path, mo
     spec.loader.exec_module(script)
     monkeypatch.setitem(sys.modules, "optimize", script)   # restored after the test
     assert tool("validate_gait").main([str(best), "--seeds", "1", "--t-end", "0.3",
-                                       "--push-N", "--workers", "1", "--out", str(out)]) == 0
-    ran = json.loads((out / "validation.json").read_text())["settings"]
+                                       "--push-N", "--workers", "1", "--first-seed", "7",
+                                       "--out", str(out)]) == 0
+    record = json.loads((out / "validation.json").read_text())
+    assert [r["seed"] for r in record["runs"]] == [7] and record["first_seed"] == 7
+    ran = record["settings"]
     assert ran["walker"] == "coman-morph" and ran["bridge"]["dt"] == settings.bridge["dt"]
     assert ran["config"]["place_alpha0"] == settings.config["place_alpha0"]
     assert ran["t_end"] == 0.3 and ran["noise"] is True
