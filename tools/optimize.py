@@ -69,7 +69,8 @@ def parse_config(items):
 
 
 def parse_fitness_params(items):
-    """--fitness-param KEY=VALUE list -> dict of FitnessSettings fields (floats)."""
+    """--fitness-param KEY=VALUE list -> dict of FitnessSettings fields (floats; the text
+    itself for the fields that are names, such as last_term or over_seeds)."""
     from coman_model.optimize.fitness import FitnessSettings
     known = FitnessSettings().to_dict()
     out = {}
@@ -78,6 +79,9 @@ def parse_fitness_params(items):
         if not sep or key not in known:
             raise ValueError(f"--fitness-param {item!r}: expected KEY=VALUE with KEY one of "
                              + ", ".join(sorted(known)))
+        if isinstance(known[key], str):
+            out[key] = text
+            continue
         try:
             out[key] = float(text)
         except ValueError:

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .evaluate import WalkSettings, run_task
+from .fitness import over_seeds
 from .gaitfile import gait_inputs
 from .run import Optimization, atomic_write, make_optimizer, run_summary
 from .space import get_space
@@ -62,9 +63,11 @@ def _settings(base: WalkSettings, stage: Stage) -> WalkSettings:
 
 
 def score(x, settings, seeds, executor):
-    """Worst-of-seeds fitness of parameter vector x and its per-seed results."""
+    """Fitness of parameter vector x over the seeds (the worst, or as
+    settings.over_seeds says: fitness.over_seeds) and its per-seed results."""
     results = executor.map(run_task, [(settings, np.asarray(x, float), int(s)) for s in seeds])
-    return min(r["fitness"] for r in results), results
+    value, _ = over_seeds([r["fitness"] for r in results], settings.over_seeds)
+    return float(value), results
 
 
 def _load(out: Path):

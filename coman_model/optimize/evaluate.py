@@ -119,6 +119,11 @@ class WalkSettings:
     def term_names(self):
         return fit.TERM_NAMES + ("error", "eval_wall")
 
+    @property
+    def over_seeds(self):
+        """How a candidate's K runs make its fitness (fitness.over_seeds)."""
+        return fit.FitnessSettings(**self.fitness_settings).over_seeds
+
     def evaluate(self, x, seed):
         return evaluate(x, self, seed)
 
@@ -253,6 +258,7 @@ class SyntheticSettings:
     t_end: float = 0.0
     fitness: str = "synthetic"
     offset: float = 0.0
+    over_seeds: str = "worst"
 
     def space(self):
         from .space import ParameterSpace

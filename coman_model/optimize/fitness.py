@@ -3,7 +3,8 @@
 Both are staged like the report's figure 5.1: four terms, each 0..100, a term is added
 only when the previous one is complete, so the fitness ranges 0..400 and its hundreds
 digit tells the stage reached. Larger is better; a candidate scores the worst of its K
-noisy runs (report s.5.3.1), done by the caller.
+noisy runs (report s.5.3.1), or with ``over_seeds="mean"`` their mean
+(:func:`over_seeds`, used by the callers).
 
 ``report`` (report s.5.2.2, Table 5.1)
     1. distance: 100 min(1, d / d_min), d = forward waist travel (>= 0), d_min 0.6 m;
@@ -97,6 +98,29 @@ class WalkRecord:
         return np.r_[np.diff(self.t), 0.0]
 
 
+#: how a candidate's K noisy runs make its fitness (:func:`over_seeds`)
+OVER_SEEDS = ("worst", "mean")
+
+
+def over_seeds(fit, how="worst"):
+    """A candidate's fitness from the fitnesses of its K noisy runs `fit` (..., K), and
+    the index of its worst run (whose stage is the candidate's).
+
+    "worst": the least, the report's rule (s.5.3.1): a candidate must walk every seed.
+    "mean": the mean. Near the edge of a gait family, where most candidates fall on one
+    seed of K, the worst ranks them by that one seed's luck; the mean ranks them by how
+    many seeds walk and how well, which is what a gait that must walk every fresh seed
+    is short of (docs/gait.md, "The mean over seeds"). A mean that reaches a target can
+    include a fall: select on fresh seeds after (tools/validate_gait.py)."""
+    fit = np.asarray(fit, dtype=float)
+    worst_k = np.argmin(fit, axis=-1)
+    if how == "worst":
+        return np.take_along_axis(fit, worst_k[..., None], axis=-1)[..., 0], worst_k
+    if how == "mean":
+        return fit.mean(axis=-1), worst_k
+    raise ValueError(f"over_seeds: one of {OVER_SEEDS}, got {how!r}")
+
+
 @dataclass
 class FitnessSettings:
     """Constants of both fitnesses (see the module docstring)."""
@@ -118,11 +142,15 @@ class FitnessSettings:
     v_pace_max: float | None = None  # [m/s] upper pace line; None: none
     last_term: str = "effort"     # paced stage 4: "effort" or "stall" (module docstring)
     stall_window: float = 0.1     # [s] window of the stall margin's mean speed
+    over_seeds: str = "worst"     # a candidate's fitness over its K runs (over_seeds)
 
     def __post_init__(self):
         if self.last_term not in ("effort", "stall"):
             raise ValueError(f"fitness_settings.last_term: 'effort' or 'stall', "
                              f"got {self.last_term!r}")
+        if self.over_seeds not in OVER_SEEDS:
+            raise ValueError(f"fitness_settings.over_seeds: one of {OVER_SEEDS}, "
+                             f"got {self.over_seeds!r}")
         if not self.stall_window > 0:
             raise ValueError(f"fitness_settings.stall_window must be positive [s], "
                              f"got {self.stall_window!r}")

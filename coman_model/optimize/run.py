@@ -2,7 +2,8 @@
 
 One iteration: ``optimizer.ask()`` (unit cube) -> parameters -> K noise seeds (drawn
 for the iteration, shared by its candidates) -> ``K x population`` evaluations through
-the executor -> each candidate's fitness is the worst of its K runs (report s.5.3.1) ->
+the executor -> each candidate's fitness is the worst of its K runs (report s.5.3.1; or
+their mean, fitness.over_seeds, ``settings.over_seeds``) ->
 ``optimizer.tell(-fitness)`` -> logs -> checkpoint.
 
 Files in the output folder:
@@ -37,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from .cmaes import CMAES
+from .fitness import over_seeds
 from .pso import PSO
 
 CHECKPOINT = "checkpoint.pkl"
@@ -190,13 +192,12 @@ class Optimization:
         K = self.evals
         fit = np.array([r["fitness"] for r in results], dtype=float).reshape(len(X), K)
         fit = np.where(np.isfinite(fit), fit, -np.inf)
-        worst_k = np.argmin(fit, axis=1)
-        worst = fit[np.arange(len(X)), worst_k]
-        self.optimizer.tell(U, -worst)
-        j = int(np.argmax(worst))
+        score, worst_k = over_seeds(fit, getattr(self.settings, "over_seeds", "worst"))
+        self.optimizer.tell(U, -score)
+        j = int(np.argmax(score))
         stage_j = results[j * K + int(worst_k[j])].get("stage", 0)
-        if self.best is None or worst[j] > self.best["fitness"]:
-            self.best = dict(fitness=float(worst[j]), stage=int(stage_j), iteration=self.iteration,
+        if self.best is None or score[j] > self.best["fitness"]:
+            self.best = dict(fitness=float(score[j]), stage=int(stage_j), iteration=self.iteration,
                              candidate=j, x=X[j].tolist(), seeds=[int(s) for s in seeds],
                              runs=[run_summary(results[j * K + k]) for k in range(K)])
         self.n_evaluations += len(tasks)
@@ -205,8 +206,8 @@ class Optimization:
         rows = [(self.iteration, i // K, i % K, int(seeds[i % K]))
                 + tuple(r.get(t, "") for t in terms) + tuple(float(v) for v in X[i // K])
                 for i, r in enumerate(results)]
-        hist = (self.iteration, float(worst[j]), int(stage_j), float(self.best["fitness"]),
-                float(np.mean(worst[np.isfinite(worst)])) if np.isfinite(worst).any() else float("nan"),
+        hist = (self.iteration, float(score[j]), int(stage_j), float(self.best["fitness"]),
+                float(np.mean(score[np.isfinite(score)])) if np.isfinite(score).any() else float("nan"),
                 self.n_evaluations, round(self.wall_time, 3))
         self.offsets[EVALUATIONS] = _append(self.out / EVALUATIONS, _csv_bytes(rows))
         self.offsets[HISTORY] = _append(self.out / HISTORY, _csv_bytes([hist]))

@@ -203,3 +203,14 @@ def test_final_gait_of_a_named_stage():
     assert final_gait(root, "v_ref=0.5")[0] == last
     with pytest.raises(ValueError, match="v_ref=0.65, v_ref=0.6"):
         final_gait(root, "v_ref=0.7")
+
+
+@pytest.mark.parametrize("how", ["worst", "mean"])
+def test_stage_score_is_the_worst_or_the_mean_over_its_seeds(how):
+    from coman_model.optimize.continuation import score
+    s = SyntheticSettings(function="sphere", dim=2, noise_amp=0.3, over_seeds=how)
+    x, seeds = np.array([0.5, -0.2]), [1, 2, 3, 4]
+    value, results = score(x, s, seeds, SerialExecutor())
+    f = [s.evaluate(x, k)["fitness"] for k in seeds]
+    assert [r["fitness"] for r in results] == f
+    assert value == pytest.approx(min(f) if how == "worst" else np.mean(f), abs=1e-12)

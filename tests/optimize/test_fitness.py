@@ -180,3 +180,17 @@ def test_bad_last_term_and_window_are_named():
         fit.FitnessSettings(last_term="speed")
     with pytest.raises(ValueError, match="stall_window"):
         fit.FitnessSettings(stall_window=0.0)
+
+
+def test_over_seeds_worst_and_mean_by_hand():
+    f = [[310.0, 120.0, 305.0], [180.0, 175.0, 178.0]]
+    worst, k = fit.over_seeds(f)
+    assert list(worst) == [120.0, 175.0] and list(k) == [1, 1]
+    mean, k = fit.over_seeds(f, "mean")
+    assert list(mean) == [245.0, 533.0 / 3] and list(k) == [1, 1]
+    # one candidate's runs alone
+    assert fit.over_seeds([3.0, 1.0, 2.0], "mean")[0] == 2.0
+    with pytest.raises(ValueError, match="over_seeds"):
+        fit.over_seeds(f, "median")
+    with pytest.raises(ValueError, match="over_seeds"):
+        fit.FitnessSettings(over_seeds="median")

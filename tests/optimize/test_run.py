@@ -119,3 +119,25 @@ def test_resume_refuses_a_truncated_log(tmp_path):
     log.write_bytes(log.read_bytes()[:-10])
     with pytest.raises(ValueError, match="shorter"):
         Optimization.resume(tmp_path)
+
+
+def test_mean_over_seeds_ranks_candidates_by_the_mean_of_their_runs(tmp_path, monkeypatch):
+    """With over_seeds="mean" a candidate's fitness, the one the optimizer is told and the
+    history logs, is the mean of its K runs, not the worst (fitness.over_seeds)."""
+    from coman_model.optimize import run as run_module
+    settings = SyntheticSettings(function="rastrigin", dim=3, noise_amp=0.5, over_seeds="mean")
+    space = settings.space()
+    opt = Optimization(tmp_path, settings, space, make_optimizer("cmaes", 3, 6, seed=3),
+                       evals=3, seed=3).start()
+    told = []
+    real = run_module.over_seeds
+    monkeypatch.setattr(run_module, "over_seeds",
+                        lambda f, how: told.append((how, real(f, how)[0])) or real(f, how))
+    opt.run(2, SerialExecutor(), progress=False)
+    with open(tmp_path / "evaluations.csv") as f:
+        fit = np.array([float(r["fitness"]) for r in csv.DictReader(f)]).reshape(2, 6, 3)
+    assert [how for how, _ in told] == ["mean", "mean"]
+    np.testing.assert_allclose([v for _, v in told], fit.mean(axis=2), rtol=0, atol=1e-12)
+    h = read_history(tmp_path / "history.csv")
+    np.testing.assert_allclose(h["best_fitness"], fit.mean(axis=2).max(axis=1), rtol=0, atol=1e-12)
+    assert not np.allclose(fit.mean(axis=2), fit.min(axis=2))   # the noise makes them differ

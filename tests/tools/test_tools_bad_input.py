@@ -101,3 +101,13 @@ def test_continue_gait_refine_and_stage_options(tmp_path, capsys, argv, expect, 
     argv = [str(tmp_path / a) if a == "g.json" else a for a in argv]
     assert tool("continue_gait").main(argv + ["--out", str(tmp_path / "c")]) == 2
     assert expect in capsys.readouterr().err
+
+
+def test_optimize_fitness_params_keep_names_and_check_numbers():
+    parse = tool("optimize").parse_fitness_params
+    assert parse(["over_seeds=mean", "last_term=stall", "k_v=50"]) == dict(
+        over_seeds="mean", last_term="stall", k_v=50.0)
+    with pytest.raises(ValueError, match="k_v"):
+        parse(["k_v=fast"])
+    with pytest.raises(ValueError, match="KEY=VALUE"):
+        parse(["v_top=1"])
