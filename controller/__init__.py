@@ -22,11 +22,12 @@ Use from compiled code (simulator RK4 loop, robot loop)::
     # io.robot_to_inputs / io.outputs_to_robot map CoMan joint angles and torques.
 
 Numba caching: ``cache=True`` keys each cached function on its own source file only, so
-after an edit of, say, muscles.py a cached ``hg_main.step`` (which inlines the muscle
-code) would be stale. The simulator keys these caches on the sources they depend on
-(``mbs.cache``, used by ``mbs.dirdyn`` before it compiles a loop); code that calls this
-package's compiled functions directly after editing it can run ``python -m mbs.cache
-clear`` (the test suite keys them in its conftest).
+after an edit of, say, muscles.py or params.py a cached ``hg_main.step`` (which inlines
+the muscle code and the parameter offsets) would be stale. Every compiled function of
+this package therefore keys its cache entries also on the digest of all the package's
+modules (controller.jit.SOURCE_DIGEST), in every process (the robot runtime, tools
+calling the controller directly); the simulator and the test suite key them on the
+sources they depend on instead (``mbs.cache.key_caches``).
 """
 from .io import ControllerInputs, ControllerOutputs, N_IN, N_OUT
 from .params import (ControllerConfig, build_params, default_reflex_params,
