@@ -18,7 +18,8 @@ options, start) is used, unless --config / --start are given.
 
 A walk succeeds when it lasts --t-end without falling (waist above 0.35 m). With
 --band LO HI, the table also counts the walks that succeed at a mean speed within
-[LO, HI] m/s (issue 12's gait: 0.35 0.45). Prints a table and writes validation.csv, validation.json and validation.png into --out.
+[LO, HI] m/s (issue 12's gait: 0.35 0.45). Prints a table and writes validation.csv,
+validation.json and validation.png into --out.
 
 --refine K repeats the check with the RK4 step divided by K and the model unchanged
 (WalkSettings.refined: the coman-morph walker's ground damping cap stays the one of the
@@ -116,7 +117,8 @@ def main(argv=None):
                          "walk they were tuned for), or a parameter JSON / best_params.json")
     ap.add_argument("--seeds", type=int, default=20, help="fresh noise seeds (default 20)")
     ap.add_argument("--first-seed", type=int, default=SEED0,
-                    help=f"first noise seed; walks use it + 0, 1, ... (default {SEED0})")
+                    help=f"first noise seed; the walks, pushed or not, use it + 0, 1, ... "
+                         f"(default {SEED0})")
     ap.add_argument("--band", type=float, nargs=2, default=None, metavar=("LO", "HI"),
                     help="count the successful walks with a mean speed in [LO, HI] m/s")
     ap.add_argument("--t-end", type=float, default=15.0, help="walk duration [s] (default 15)")
