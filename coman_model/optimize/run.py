@@ -102,7 +102,7 @@ class Optimization:
     """State and loop of one optimisation (see the module docstring).
 
     out: folder; settings: WalkSettings or SyntheticSettings (has evaluate(x, seed),
-    term_names, to_dict()); space: ParameterSpace; optimizer: PSO or CMAES; evals: K
+    term_names, over_seeds, to_dict()); space: ParameterSpace; optimizer: PSO or CMAES; evals: K
     runs per candidate; seed: seed of the noise-seed generator; provenance: dict stored
     in best_params.json (command line, ...); on_event: optional callback(name,
     iteration) at 'evaluated' (after the evaluations), 'logged' (CSV rows written) and
@@ -192,7 +192,7 @@ class Optimization:
         K = self.evals
         fit = np.array([r["fitness"] for r in results], dtype=float).reshape(len(X), K)
         fit = np.where(np.isfinite(fit), fit, -np.inf)
-        score, worst_k = over_seeds(fit, getattr(self.settings, "over_seeds", "worst"))
+        score, worst_k = over_seeds(fit, self.settings.over_seeds)
         self.optimizer.tell(U, -score)
         j = int(np.argmax(score))
         stage_j = results[j * K + int(worst_k[j])].get("stage", 0)
