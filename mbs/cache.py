@@ -102,6 +102,34 @@ def _lock(path: str):
             time.sleep(0.05)
 
 
+def _wait_if_locked(path: str) -> bool:
+    """If another process holds the compile lock `path`, wait until it lets go (at most
+    LOCK_WAIT) and return True; False at once if nobody holds it (or it cannot be read).
+    The lock is not kept: a nested compile never holds one."""
+    try:
+        import fcntl
+        fd = os.open(path, os.O_RDONLY)
+    except (ImportError, OSError):  # no flock, or no such lock file: nobody compiles it
+        return False
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return False
+        except BlockingIOError:
+            pass
+        deadline = time.monotonic() + LOCK_WAIT
+        while time.monotonic() < deadline:
+            time.sleep(0.02)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                continue
+        return True
+    finally:
+        os.close(fd)
+
+
 class KeyedCache(FunctionCache):
     """numba's per-function cache with one more part in each entry's key (``key``, a
     string): entries of the same function under different keys live side by side in
@@ -113,8 +141,13 @@ class KeyedCache(FunctionCache):
     exclusive lock beside the function's index file from the cache miss until its entry
     is saved: another process that misses the same function waits for it and then loads
     the entry instead of compiling it again (it waits no longer than the compile it
-    saves would take). Compiles nested in another (its callees) take no lock, so no
-    process ever waits while holding one: no deadlock. A failed compile lets its lock go
+    saves would take). Compiles nested in another (its callees) take no lock; a nested
+    cache miss waits only while another process holds that function's lock (an
+    outermost compile of it, e.g. ``mbs.aside`` compiling a loop's hooks), then loads
+    its entry. A process can so wait while it holds the lock of its outermost function
+    f, for a function g that f calls; the process holding g's lock waits only for
+    functions that g calls. A cycle of waits would need a cycle of calls, which numba
+    does not compile (no recursion here): no deadlock. A failed compile lets its lock go
     at once, a dead process's lock goes with it, and no wait lasts beyond LOCK_WAIT."""
 
     def __init__(self, py_func, key: str):
@@ -133,11 +166,24 @@ class KeyedCache(FunctionCache):
         except UNREADABLE:
             return None
 
+    def has_entry(self, sig, target_context) -> bool:
+        """Whether the cache holds an entry for sig under this key (its index is read,
+        the entry is not loaded)."""
+        key = self._index_key(sig, target_context.codegen())
+        try:
+            return key in self._cache_file._load_index()
+        except (OSError, *UNREADABLE):
+            return False
+
     def load_overload(self, sig, target_context):
         data = self._load(sig, target_context)
-        if data is not None or _compiling.depth > 0 or _compiling.held is not None:
+        if data is not None:
             return data
         path = self._cache_file._index_path + LOCK_SUFFIX
+        if _compiling.depth > 0:  # nested: wait only for a compile under way elsewhere
+            return self._load(sig, target_context) if _wait_if_locked(path) else None
+        if _compiling.held is not None:
+            return None
         fd = _lock(path)
         if fd is None:
             return None

@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 from numba.core.registry import CPUDispatcher
 
+from . import aside as _aside
 from . import cache as _cache
 from . import loop as _loop
 from . import results as _results
@@ -586,6 +587,7 @@ def _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every, ctrl_every,
     recs = (rec["t"], rec["q"], rec["qd"], rec["qdd"], rec["Qq"], rec["Qc"], rec["ux"], rec["ch"])
     bar = _progress_bar(progress, n_steps, dt)
     done, start = 0, True
+    helper = _aside.start(loop, w, rec["ch"])  # a cold loop: its hooks compile aside too
     try:
         while True:
             n = min(chunk_steps, n_steps - done)
@@ -593,6 +595,8 @@ def _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every, ctrl_every,
             status, steps = loop._run_steps(t_origin, dt, step0 + done, n, method, save_every,
                                             ctrl_every, start, finish, y, stage, K, w, *recs,
                                             counter)
+            if start:
+                _aside.stop(helper)
             start = False
             done += steps
             if bar is not None:
@@ -600,6 +604,7 @@ def _fixed_step(data, hooks, w, loop, y, n_steps, dt, save_every, ctrl_every,
             if status != 0 or finish:
                 return status, done
     finally:
+        _aside.stop(helper)
         if bar is not None:
             bar.close()
 

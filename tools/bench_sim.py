@@ -23,8 +23,10 @@ gait, with its plots), in a fresh process with empty caches, --repeat times: the
 own figures (its loop: the first simulate() with its compile; its total) and the
 process's wall and CPU time (user + system, of the process and its children). CPU time
 moves less than wall time on a shared machine; compare runs made in the same period.
+``--aside both`` times it with and without the helper process that compiles the
+hooks aside (mbs.aside), interleaved.
 
-    python tools/bench_sim.py --readme --repeat 2
+    python tools/bench_sim.py --readme --repeat 2 --aside both
 
 --walk: the wall time of a 15 s (--t-end) GroundWalker walk under the reflex controller
 (coman_model.walking.walk: Table 5.2, seed 0, SEAs; 0.5 ms RK4, 1 ms controller with 20
@@ -193,16 +195,18 @@ def main_cold(args):
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
 
-def readme_command(t_end=10.0) -> dict:
+def readme_command(t_end=10.0, aside=True) -> dict:
     """The README's main command (tools/walk.py --t-end T --out DIR) in a fresh process
     with empty numba and loop caches: the tool's loop and total time [s] (what it
-    prints), the process wall and CPU time [s]."""
+    prints), the process wall and CPU time [s] (the CPU time includes the helper that
+    compiles the hooks aside, mbs.aside; aside=False: MBS_COMPILE_ASIDE=0, one process
+    compiles everything)."""
     import re
     import resource
     root = Path(__file__).resolve().parent.parent
     with tempfile.TemporaryDirectory(prefix="mbs_readme_") as tmp:
         env = dict(os.environ, NUMBA_CACHE_DIR=f"{tmp}/numba", MBS_CACHE_DIR=f"{tmp}/mbs",
-                   PYTHONPATH=str(root))
+                   PYTHONPATH=str(root), MBS_COMPILE_ASIDE="1" if aside else "0")
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t = time.perf_counter()
         proc = subprocess.run([sys.executable, str(root / "tools" / "walk.py"), "--t-end",
@@ -219,18 +223,22 @@ def readme_command(t_end=10.0) -> dict:
 
 def main_readme(args):
     rows = []
+    modes = {"on": [True], "off": [False], "both": [True, False]}[args.aside]
     for k in range(args.repeat):
-        r = dict(readme_command(), load=os.getloadavg()[0])
-        print(f"run {k + 1}: loop {r['loop_s']:.1f} s, total {r['total_s']:.1f} s, process "
-              f"{r['process_s']:.1f} s wall, {r['cpu_s']:.1f} s CPU (load {r['load']:.1f})",
-              file=sys.stderr)
-        rows.append(r)
-    print("| run | tool loop (first simulate()) [s] | tool total [s] | process wall [s] | "
-          "process CPU [s] | load |")
-    print("|---:|---:|---:|---:|---:|---:|")
-    for k, r in enumerate(rows):
-        print(f"| {k + 1} | {r['loop_s']:.1f} | {r['total_s']:.1f} | {r['process_s']:.1f} | "
-              f"{r['cpu_s']:.1f} | {r['load']:.1f} |")
+        for aside in modes:  # interleaved
+            load = os.getloadavg()[0]
+            r = dict(readme_command(aside=aside), load=load, run=k + 1,
+                     aside="on" if aside else "off")
+            print(f"run {k + 1}, aside {r['aside']}: loop {r['loop_s']:.1f} s, total "
+                  f"{r['total_s']:.1f} s, process {r['process_s']:.1f} s wall, "
+                  f"{r['cpu_s']:.1f} s CPU (load before {load:.1f})", file=sys.stderr)
+            rows.append(r)
+    print("| run | hooks compiled aside | tool loop (first simulate()) [s] | tool total [s] | "
+          "process wall [s] | process CPU [s] | load before |")
+    print("|---:|---|---:|---:|---:|---:|---:|")
+    for r in rows:
+        print(f"| {r['run']} | {r['aside']} | {r['loop_s']:.1f} | {r['total_s']:.1f} | "
+              f"{r['process_s']:.1f} | {r['cpu_s']:.1f} | {r['load']:.1f} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
@@ -293,6 +301,10 @@ def main(argv=None):
     ap.add_argument("--readme", action="store_true",
                     help="time the README's main command from empty caches (tools/walk.py "
                          "--t-end 10), --repeat times")
+    ap.add_argument("--aside", choices=["on", "off", "both"], default="on",
+                    help="--readme: compile the hooks aside in a second process (mbs.aside; "
+                         "on, the default, as a user's run does), not (off: "
+                         "MBS_COMPILE_ASIDE=0), or both, interleaved")
     ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept; "
                     "--readme: runs (default 3)")
     ap.add_argument("--gait", metavar="FILE", help="--walk: a gait file's walk (e.g. "

@@ -2,7 +2,8 @@
 """Where the cold compile of a first simulate() goes: per numba function and per stage.
 
 Runs a walk's first simulate() (10 steps) in a fresh process with empty numba and loop
-caches (NUMBA_CACHE_DIR, MBS_CACHE_DIR in a temporary folder), with timers on numba's
+caches (NUMBA_CACHE_DIR, MBS_CACHE_DIR in a temporary folder; MBS_COMPILE_ASIDE=0, so
+that every compile happens in the profiled process), with timers on numba's
 compile stages, and prints one row per compiled function (its exclusive time: the
 compiles of its callees, nested in its type inference, are their own rows):
 
@@ -206,7 +207,7 @@ def run_process(case: str, cache: str, root: Path = ROOT) -> dict:
     """Profile `case` in a fresh process on the project tree `root` with the caches in
     folder `cache`."""
     env = dict(os.environ, NUMBA_CACHE_DIR=f"{cache}/numba", MBS_CACHE_DIR=f"{cache}/mbs",
-               PYTHONPATH=str(root))
+               PYTHONPATH=str(root), MBS_COMPILE_ASIDE="0")  # every compile in the profile
     proc = subprocess.run([sys.executable, __file__, "--worker", case], capture_output=True,
                           text=True, env=env, cwd=root, timeout=3600)
     if proc.returncode:
