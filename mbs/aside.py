@@ -59,19 +59,29 @@ HOOK_ARGS = {
 ENV_SWITCH = "MBS_COMPILE_ASIDE"
 
 
+def others_running() -> float:
+    """How many other processes run now: the runnable tasks of /proc/loadavg (Linux, an
+    instant count) less this one; elsewhere the 1-minute load average less one, or 0."""
+    try:
+        with open("/proc/loadavg") as f:
+            return max(0, int(f.read().split()[3].split("/")[0]) - 1)
+    except (OSError, IndexError, ValueError):
+        pass
+    try:
+        return max(0.0, os.getloadavg()[0] - 1.0)
+    except (AttributeError, OSError):
+        return 0.0
+
+
 def enabled() -> bool:
-    """Whether :func:`start` may launch a helper: ``MBS_COMPILE_ASIDE`` is not 0, and a
-    core is to spare (more than one core, and a 1-minute load average at least half a
-    core below their number: beside a running optimisation or a parallel test run, a
-    helper would only take a core from other work)."""
+    """Whether :func:`start` may launch a helper: ``MBS_COMPILE_ASIDE`` is not 0 and a
+    core is to spare (this process and the others running now, :func:`others_running`,
+    leave one of the machine's cores free). Beside a running optimisation or a parallel
+    test run a helper would only take a core from other work."""
     if os.environ.get(ENV_SWITCH, "1") == "0":
         return False
     cores = os.cpu_count() or 1
-    try:
-        load = os.getloadavg()[0]
-    except (AttributeError, OSError):  # no load average on this system
-        load = 0.0
-    return cores > 1 and load <= cores - 0.5
+    return 1 + others_running() <= cores - 1
 
 
 def hook_signature(role: str, w, rec_ch) -> tuple:

@@ -95,13 +95,29 @@ def test_switch_and_spare_core(monkeypatch):
     assert not aside.enabled()
     monkeypatch.setenv(aside.ENV_SWITCH, "1")
     monkeypatch.setattr(os, "cpu_count", lambda: 2)
-    monkeypatch.setattr(os, "getloadavg", lambda: (0.4, 0.0, 0.0))
+    monkeypatch.setattr(aside, "others_running", lambda: 0)
     assert aside.enabled()
-    monkeypatch.setattr(os, "getloadavg", lambda: (1.8, 0.0, 0.0))  # both cores busy
+    monkeypatch.setattr(aside, "others_running", lambda: 1)  # both cores busy
     assert not aside.enabled()
+    monkeypatch.setattr(os, "cpu_count", lambda: 4)
+    assert aside.enabled()
     monkeypatch.setattr(os, "cpu_count", lambda: 1)
-    monkeypatch.setattr(os, "getloadavg", lambda: (0.0, 0.0, 0.0))
+    monkeypatch.setattr(aside, "others_running", lambda: 0)
     assert not aside.enabled()
+
+
+def test_others_running_counts_a_busy_process():
+    """A process spinning beside this one is counted (on Linux, at once)."""
+    if not os.path.exists("/proc/loadavg"):
+        pytest.skip("no /proc/loadavg")
+    spin = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        busy = max(aside.others_running() for _ in range(20))
+    finally:
+        spin.kill()
+        spin.wait()
+    assert busy >= 1
 
 
 @pytest.mark.parametrize("role", sorted(aside.HOOK_ARGS))
