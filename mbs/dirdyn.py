@@ -686,7 +686,12 @@ class Stepper:
         self.step = 0
         self.status = Status.T_END
         # the discrete state at the start: kinematics, step_update, the controller
-        if self._run(0, start=True) != 0:
+        helper = _aside.start(self.loop, self.w, self._recs[-1])  # a cold loop's hooks
+        try:
+            status = self._run(0, start=True)
+        finally:
+            _aside.stop(helper)
+        if status != 0:
             raise ModelError(f"{eq.name}: loop closure failed at the initial state")
 
     @property
