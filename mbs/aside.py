@@ -2,8 +2,8 @@
 the loop.
 
 A cold first ``simulate()`` is numba compiling one function after another on one core:
-for the README's walk, 24 s, of which the controller hook alone takes 9 s and is typed
-last (the loop types its hooks in :data:`TYPING_ORDER`). A hook is compiled on its own
+for the README's walk, 17-31 s depending on the machine's load, about 45 % of it the
+controller hook, which the loop types last (it types its hooks in :data:`TYPING_ORDER`). A hook is compiled on its own
 and saved to numba's cache as its own entry, so it can be compiled anywhere, ahead of
 the loop that calls it. When a run's hooks have no cache entry for the argument types
 the loop will call them with, :func:`start` launches ``python -m mbs.aside`` on the
