@@ -28,10 +28,13 @@ SCRIPT = textwrap.dedent("""
     from mbs.workspace import make_workspace
     import sim_models as sm
 
-    eq = mbs.load(sm.linked_pendulum(), folder={models!r})
+    from mbs.hooks import Hooks
+    eq = mbs.load(sm.double_pendulum(), folder={models!r})
     data = MbsData(eq)
     data.q[:] = [0.3, -0.2]
-    hooks = sm.hooks(sm.user(K=2.0, D=0.1), controller_period=0.01, n_ux=1)
+    hooks = Hooks(joint_forces=sm.joint_forces, stop=sm.stop, controller=sm.controller,
+                  record=sm.record, channels=sm.CHANNELS, user=sm.user(K=2.0, D=0.1),
+                  controller_period=0.01)
     w = make_workspace(data, hooks)
     loop = loop_module(eq, hooks, loop_structure(w))
     todo = aside.jobs(loop, w, np.zeros((3, sum(hooks.channels.values()))))
@@ -65,9 +68,8 @@ def test_helper_compiles_what_the_loop_loads(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     lines = r.stdout.splitlines()
     jobs = next(line for line in lines if line.startswith("jobs")).split()[1:]
-    # every hook of the set but the record-free defaults, controller first
-    assert jobs == ["controller", "stop", "record", "derivatives", "joint_forces",
-                    "link_forces", "driven_joints"]
+    # the hooks of the set (not mbs.hooks' do-nothing defaults), controller first
+    assert jobs == ["controller", "stop", "record", "joint_forces"]
     assert "saved True" in lines
     hits = {line.split()[1]: tuple(map(int, line.split()[2:])) for line in lines
             if line.startswith("hook")}
