@@ -164,11 +164,13 @@ def cold_worker(case, dt):
                       "compiled": eq.compiled.__name__}))
 
 
-def cold_simulate(case, backend, dt) -> dict:
-    """cold_worker in a fresh process with empty caches; its timings and the process wall time."""
+def cold_simulate(case, backend, dt, aside=True) -> dict:
+    """cold_worker in a fresh process with empty caches; its timings and the process wall
+    time (aside=False: MBS_COMPILE_ASIDE=0, no helper process compiles the hooks)."""
     with tempfile.TemporaryDirectory(prefix="mbs_cold_") as tmp:
         env = dict(os.environ, NUMBA_CACHE_DIR=f"{tmp}/numba", MBS_CACHE_DIR=f"{tmp}/mbs",
-                   MBS_BACKEND=backend, PYTHONPATH=str(Path(__file__).resolve().parent.parent))
+                   MBS_BACKEND=backend, PYTHONPATH=str(Path(__file__).resolve().parent.parent),
+                   MBS_COMPILE_ASIDE="1" if aside else "0")
         t = time.perf_counter()
         proc = subprocess.run([sys.executable, __file__, "--cold-worker", case, "--dt", str(dt)],
                               capture_output=True, text=True, env=env, timeout=3600)
@@ -180,16 +182,20 @@ def cold_simulate(case, backend, dt) -> dict:
 
 def main_cold(args):
     rows = []
+    modes = {"on": [True], "off": [False], "both": [True, False]}[args.aside]
     for case in args.cases:
         for backend in args.backends:
-            r = dict(cold_simulate(case, backend, args.dt), case=case, backend_requested=backend)
-            print(f"{case} {backend}: load {r['load_s']:.1f} s, first simulate() "
-                  f"{r['first_simulate_s']:.1f} s, process {r['process_s']:.1f} s", file=sys.stderr)
-            rows.append(r)
-    print("| case | backend | load [s] | first simulate() [s] | process [s] |")
-    print("|---|---|---:|---:|---:|")
+            for aside in modes:
+                r = dict(cold_simulate(case, backend, args.dt, aside), case=case,
+                         backend_requested=backend, aside="on" if aside else "off")
+                print(f"{case} {backend}, aside {r['aside']}: load {r['load_s']:.1f} s, first "
+                      f"simulate() {r['first_simulate_s']:.1f} s, process {r['process_s']:.1f} s",
+                      file=sys.stderr)
+                rows.append(r)
+    print("| case | backend | hooks compiled aside | load [s] | first simulate() [s] | process [s] |")
+    print("|---|---|---|---:|---:|---:|")
     for r in rows:
-        print(f"| {r['case']} | {r['backend_requested']} | {r['load_s']:.1f} | "
+        print(f"| {r['case']} | {r['backend_requested']} | {r['aside']} | {r['load_s']:.1f} | "
               f"{r['first_simulate_s']:.1f} | {r['process_s']:.1f} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
@@ -302,8 +308,8 @@ def main(argv=None):
                     help="time the README's main command from empty caches (tools/walk.py "
                          "--t-end 10), --repeat times")
     ap.add_argument("--aside", choices=["on", "off", "both"], default="on",
-                    help="--readme: compile the hooks aside in a second process (mbs.aside; "
-                         "on, the default, as a user's run does), not (off: "
+                    help="--readme, --cold: compile the hooks aside in a second process "
+                         "(mbs.aside; on, the default, as a user's run does), not (off: "
                          "MBS_COMPILE_ASIDE=0), or both, interleaved")
     ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept; "
                     "--readme: runs (default 3)")
