@@ -195,11 +195,24 @@ def compile_jobs(todo) -> int:
 def main(argv=None) -> int:
     """``python -m mbs.aside JOBFILE``: the helper's entry point (see the module
     docstring); JOBFILE is the pickle :func:`start` writes."""
-    argv = sys.argv[1:] if argv is None else argv
-    with open(argv[0], "rb") as f:
-        spec = pickle.load(f)
-    sys.path[:0] = [p for p in spec["path"] if p not in sys.path]
-    compile_jobs(spec["jobs"])
+    import argparse
+    ap = argparse.ArgumentParser(
+        prog="python -m mbs.aside",
+        description="Compile a simulation loop's hooks into numba's cache, in the order "
+                    "a job file lists them. simulate() starts this itself for a cold "
+                    "loop when a core is to spare (MBS_COMPILE_ASIDE=0: never); there is "
+                    "no need to run it by hand.")
+    ap.add_argument("jobfile", help="pickle of {'path': sys.path entries, 'jobs': "
+                                    "[(module, function, numba signature)]}")
+    args = ap.parse_args(argv)
+    try:
+        with open(args.jobfile, "rb") as f:
+            spec = pickle.load(f)
+        paths, todo = spec["path"], spec["jobs"]
+    except (OSError, pickle.UnpicklingError, EOFError, KeyError, TypeError) as exc:
+        ap.error(f"{args.jobfile}: not a job file of mbs.aside.start ({exc})")
+    sys.path[:0] = [p for p in paths if p not in sys.path]
+    compile_jobs(todo)
     return 0
 
 

@@ -130,3 +130,16 @@ def test_every_role_has_its_arguments(role):
     listed = doc.split("(", 1)[1].split(")", 1)[0].replace(" ", "").split(",")
     assert listed[0] == "t" and tuple(listed[1:]) == aside.HOOK_ARGS[role]
     assert role in aside.TYPING_ORDER
+
+
+def test_cli_help_and_bad_job_file(tmp_path):
+    """--help explains it; a file that is not a job file is a clear error, not a traceback."""
+    r = subprocess.run([sys.executable, "-m", "mbs.aside", "--help"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "hooks into numba's cache" in r.stdout
+    bad = tmp_path / "jobs.pkl"
+    bad.write_text("not a pickle")
+    r = subprocess.run([sys.executable, "-m", "mbs.aside", str(bad)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "not a job file" in r.stderr and "Traceback" not in r.stderr
+
