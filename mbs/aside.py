@@ -140,16 +140,21 @@ def start(loop, w, rec_ch):
     todo = jobs(loop, w, rec_ch)
     if not todo:
         return None
-    fd, path = tempfile.mkstemp(prefix="mbs_aside_", suffix=".pkl")
-    with os.fdopen(fd, "wb") as f:
-        pickle.dump({"path": [p for p in sys.path if p], "jobs": todo}, f)
-    env = dict(os.environ, **{ENV_SWITCH: "0"})
-    try:
+    path = None
+    try:  # anything in the way (no temporary folder, no process) only costs the speed-up
+        fd, path = tempfile.mkstemp(prefix="mbs_aside_", suffix=".pkl")
+        with os.fdopen(fd, "wb") as f:
+            pickle.dump({"path": [p for p in sys.path if p], "jobs": todo}, f)
+        env = dict(os.environ, **{ENV_SWITCH: "0"})
         proc = subprocess.Popen([sys.executable, "-m", "mbs.aside", path], env=env,
                                 stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
-    except OSError:
-        os.unlink(path)
+    except (OSError, pickle.PicklingError, TypeError, AttributeError):
+        if path is not None:
+            try:
+                os.unlink(path)
+            except OSError:
+                pass
         return None
     proc.job_file = path
     atexit.register(stop, proc)

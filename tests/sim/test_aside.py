@@ -143,3 +143,26 @@ def test_cli_help_and_bad_job_file(tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "not a job file" in r.stderr and "Traceback" not in r.stderr
 
+
+def test_no_helper_when_nothing_can_start_one(tmp_path, monkeypatch):
+    """A temporary folder that cannot be written costs only the speed-up: start() gives
+    None and the run goes on compiling in its own process."""
+    monkeypatch.setattr(aside, "enabled", lambda: True)
+    monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
+
+    class Loop:  # a loop copy whose _run_steps has not compiled yet
+        from numba import njit as _njit
+        _run_steps = _njit(lambda: 0)
+
+    def refuse(*args, **kwargs):
+        raise OSError("read-only temporary folder")
+    monkeypatch.setattr(aside.tempfile, "mkstemp", refuse)
+    assert aside.start(Loop, None, None) is None
+    monkeypatch.undo()
+    monkeypatch.setattr(aside, "enabled", lambda: True)
+    monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
+    monkeypatch.setattr(aside.subprocess, "Popen", refuse)
+    monkeypatch.setattr(aside.tempfile, "tempdir", str(tmp_path))
+    assert aside.start(Loop, None, None) is None
+    assert list(tmp_path.iterdir()) == []  # the job file is removed again
+
