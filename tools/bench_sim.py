@@ -164,6 +164,10 @@ def cold_worker(case, dt):
                       "compiled": eq.compiled.__name__}))
 
 
+#: --aside: whether the helper that compiles the hooks aside (mbs.aside) may run, per run
+ASIDE_MODES = {"on": [True], "off": [False], "both": [True, False]}
+
+
 def cold_simulate(case, backend, dt, aside=True) -> dict:
     """cold_worker in a fresh process with empty caches; its timings and the process wall
     time (aside=False: MBS_COMPILE_ASIDE=0, no helper process compiles the hooks)."""
@@ -182,7 +186,7 @@ def cold_simulate(case, backend, dt, aside=True) -> dict:
 
 def main_cold(args):
     rows = []
-    modes = {"on": [True], "off": [False], "both": [True, False]}[args.aside]
+    modes = ASIDE_MODES[args.aside]
     for case in args.cases:
         for backend in args.backends:
             for aside in modes:
@@ -229,7 +233,7 @@ def readme_command(t_end=10.0, aside=True) -> dict:
 
 def main_readme(args):
     rows = []
-    modes = {"on": [True], "off": [False], "both": [True, False]}[args.aside]
+    modes = ASIDE_MODES[args.aside]
     for k in range(args.repeat):
         for aside in modes:  # interleaved
             load = os.getloadavg()[0]
