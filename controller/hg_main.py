@@ -23,7 +23,8 @@ Order of one period (report s.3.1.1 list, appendix A):
     with swing-leg placement on (ControllerConfig.place_gain/place_damp > 0), the
     swing legs' HFL and GLU get its hip demand (_placement);
  4. noise S <- S (1 + n), n uniform in [-noise_amp, noise_amp], one value per muscle
-    held for noise_hold s (report s.3.1.2), then S clipped to [0.01, 1];
+    held for noise_hold s (report s.3.1.2; on the muscles of noise_muscles only, all of
+    them by default), then S clipped to [0.01, 1];
  5. n_lower sub-steps (HG_main_lower_step, report: 20 x 0.05 ms) of every muscle:
     explicit Euler on l_ce with the activation of the start of the sub-step, then the
     exact first-order update of the activation. Joint angles (hence l_mtu) and
@@ -44,6 +45,7 @@ from .io import (IN_TIME, IN_Q, IN_QD, IN_GRF, IN_GRF_R, IN_GRF_L, IN_THETA, IN_
                  N_IN, N_OUT, ControllerInputs, ControllerOutputs)
 from .params import (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S,
                      P_F_STANCE, P_THETA_OFFSET, P_THETA_REF, P_NOISE_AMP, P_NOISE_HOLD,
+                     P_NOISE_MASK,
                      P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU, P_ANK_LOW, P_ANK_UP, P_KNEE_LOW,
                      P_KNEE_UP, P_HIP_LOW, P_HIP_UP, P_TORQUE_LIMIT, P_PHI_KNEE_OFF,
                      P_MUSCLE, N_MD, MD_FMAX, MD_LOPT, MD_LSLACK, MD_VMAX, N_MUSCLES,
@@ -480,8 +482,12 @@ def step(inputs, state, params, out):
     else:
         for i in range(N_MUSCLES):
             state[S_NOISE + i] = 0.0
+    mask = int(p[P_NOISE_MASK])
     for i in range(N_MUSCLES):
-        state[S_STIM + i] = clip_stim(state[S_STIM_RAW + i] * (1.0 + state[S_NOISE + i]))
+        # noise_muscles: a muscle left out gets none (x 0.0); the others x 1.0, exactly
+        on = 1.0 if (mask >> (i % N_MUSCLES_LEG)) & 1 else 0.0
+        state[S_STIM + i] = clip_stim(state[S_STIM_RAW + i]
+                                      * (1.0 + state[S_NOISE + i] * on))
 
     # 5. lower steps. Muscles are independent within a period (S held; l_mtu held, or
     # moved with the joint rates under lmtu_interp), and

@@ -252,6 +252,7 @@ _CFG_NAMES = (
     "place_c_d",      # ... target per hip-ahead-of-stance-ankle distance [rad/m]
     "place_c_v",      # ... target per forward hip speed [rad s/m]
     "leg_length",     # thigh + shank length [m] (placement's distance and speed estimate)
+    "noise_mask",     # bit m set: muscle m (MUSCLE_NAMES order) of both legs gets the noise
 )
 (P_DT, P_N_LOWER, P_TAU_ACT, P_DELAY_L, P_DELAY_M, P_DELAY_S, P_F_STANCE, P_BODY_WEIGHT,
  P_K_GLU, P_THETA_OFFSET, P_NOISE_AMP, P_NOISE_HOLD, P_SOFT_C, P_SOFT_OMEGA, P_SOFT_TAU,
@@ -259,7 +260,7 @@ _CFG_NAMES = (
  P_TORQUE_LIMIT, P_RULES, P_DS_RULE, P_LOAD_TAU,
  P_STANCE_DELAY, P_LOAD_OFFSET, P_LOAD_NORM, P_LMTU_INTERP,
  P_PLACE_GAIN, P_PLACE_DAMP, P_PLACE_ALPHA0, P_PLACE_C_D, P_PLACE_C_V,
- P_LEG_LENGTH) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
+ P_LEG_LENGTH, P_NOISE_MASK) = range(N_REFLEX, N_REFLEX + len(_CFG_NAMES))
 P_MUSCLE = N_REFLEX + len(_CFG_NAMES)          # muscle block: params[P_MUSCLE + 4*m + MD_*]
 P_GEOM = P_MUSCLE + N_MUSCLES_LEG * N_MD        # geometry block: params[P_GEOM + 4*pair + G_*]
 N_PARAMS = P_GEOM + N_PAIRS * N_G
@@ -348,6 +349,11 @@ class ControllerConfig:
     theta_offset: float = 3.77 * _D
     noise_amp: float = 0.05   # report s.3.1.2: max 5 % at full stimulation
     noise_hold: float = 0.1   # report s.3.1.2: noise changed every 0.1 s
+    # The muscles (MUSCLE_NAMES, both legs) whose stimulation gets the noise: all of them
+    # as the report specifies; fewer only to ask which muscles' noise a fall needs (a
+    # diagnostic, docs/gait.md). The others keep their noise draws, unused, so the
+    # noise of the muscles kept is the same as with all of them.
+    noise_muscles: tuple = MUSCLE_NAMES
     # [GM] c = 0.3 N m/deg, scaled x lambda_M*lambda_L (report: soft-limit torque scaled).
     soft_c_80kg: float = 0.3 / _D
     soft_omega: float = 1.0 * _D   # [GM] 1 deg/s
@@ -412,6 +418,9 @@ class ControllerConfig:
 
     def __post_init__(self):
         check_config_values(self)
+        muscles = (self.noise_muscles,) if isinstance(self.noise_muscles, str) else self.noise_muscles
+        noise_mask(muscles)  # names checked here, kept as a tuple (JSON gives a list)
+        object.__setattr__(self, "noise_muscles", tuple(muscles))
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -433,6 +442,22 @@ class ControllerConfig:
 
 #: soft-limit bounds [rad] that may be infinite (-inf / +inf: no limit on that side)
 LIMIT_FIELDS = ("ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up")
+
+
+def noise_mask(muscles) -> int:
+    """The bit mask (bit m: MUSCLE_NAMES[m]) of the muscle names in `muscles` (a list or
+    tuple of names, or one name); ParameterError names an unknown one."""
+    if isinstance(muscles, str):
+        muscles = (muscles,)
+    try:
+        names = list(muscles)
+    except TypeError:
+        raise ParameterError(f"noise_muscles: expected muscle names, got {muscles!r}") from None
+    bad = [m for m in names if m not in MUSCLE_NAMES]
+    if bad:
+        raise ParameterError(f"noise_muscles: unknown muscle(s) {bad}; known: "
+                             f"{', '.join(MUSCLE_NAMES)}")
+    return sum(1 << MUSCLE_NAMES.index(m) for m in set(names))
 
 
 def check_config_values(config) -> None:
@@ -632,6 +657,7 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_THETA_OFFSET] = c.theta_offset
     p[P_NOISE_AMP] = c.noise_amp
     p[P_NOISE_HOLD] = c.noise_hold
+    p[P_NOISE_MASK] = noise_mask(c.noise_muscles)
     p[P_SOFT_C] = c.soft_c_80kg * scale_factor(DIMENSIONS["torque_per_rad"], lL, lM)
     p[P_SOFT_OMEGA] = c.soft_omega / t_fac
     p[P_SOFT_TAU] = c.soft_tau * t_fac

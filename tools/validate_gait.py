@@ -132,6 +132,11 @@ def main(argv=None):
                     help="initial state (default: the optimisation's, else home)")
     ap.add_argument("--config", nargs="*", default=None, metavar="KEY=VALUE",
                     help="controller options (default: the optimisation's, else the defaults)")
+    ap.add_argument("--set", nargs="*", default=[], metavar="PATH=VALUE",
+                    help="gait files only: change the walk the file describes, a WalkSettings "
+                         "field by dotted path with a JSON value, as tools/walk.py --set, e.g. "
+                         "'config.noise_muscles=[\"HAM\",\"GLU\"]' (noise on those muscles "
+                         "only) or config.hip_strength=1.02")
     ex = ap.add_mutually_exclusive_group()
     ex.add_argument("--workers", type=int, default=None, help="local processes (default all cores)")
     ex.add_argument("--scheduler", default=None, metavar="ADDR", help="dask scheduler address")
@@ -152,6 +157,7 @@ def main(argv=None):
         ap.error("--band LO HI needs 0 <= LO < HI")
     from dataclasses import replace
     from controller import ParameterError
+    from coman_model.optimize.continuation import apply_sets
     from coman_model.optimize.evaluate import WalkSettings
     from coman_model.optimize.executors import run_walks
     from coman_model.optimize.space import get_space
@@ -172,8 +178,14 @@ def main(argv=None):
             print(f"error: {exc}", file=sys.stderr)
             return 2
         base = replace(gsettings, t_end=args.t_end, push=None, noise=True)
+        try:
+            base = apply_sets(base, args.set)
+        except ValueError as exc:
+            ap.error(f"--set: {exc}")
         x = get_space(base.space).vector(reflex)
     else:   # a parameter file: the walk from its provenance
+        if args.set:
+            ap.error("--set: only with a gait file (a parameter file takes --config)")
         opt_settings = (doc.get("provenance") or {}).get("settings") or {} if isinstance(doc, dict) else {}
         try:
             config = parse_config(args.config) if args.config is not None else opt_settings.get("config", {})

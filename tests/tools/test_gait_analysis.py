@@ -106,13 +106,43 @@ def test_validate_gait_band_and_first_seed_are_checked(capsys, args, name):
     assert e.value.code == 2 and name in capsys.readouterr().err
 
 
+@pytest.fixture
+def tools_optimize(monkeypatch):
+    """As a script, validate_gait has tools/ on sys.path, so its `optimize` is
+    tools/optimize.py (parse_config), not the tests' optimize folder."""
+    import importlib.util
+    import sys
+    spec = importlib.util.spec_from_file_location("optimize", ROOT / "tools" / "optimize.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    monkeypatch.setitem(sys.modules, "optimize", script)   # restored after the test
+
+
+def test_validate_gait_set_changes_a_gait_files_walk(tmp_path, capsys, tools_optimize):
+    """--set changes the walk a gait file describes (here: the noise on one muscle
+    only), as tools/walk.py --set; a bad value names the field and the muscle."""
+    import json
+    out = tmp_path / "v"
+    assert tool("validate_gait").main(["coman_model/params/walk.json", "--seeds", "1",
+                                       "--t-end", "0.2", "--push-N", "--workers", "1",
+                                       "--set", 'config.noise_muscles=["SOL"]',
+                                       "--out", str(out)]) == 0
+    ran = json.loads((out / "validation.json").read_text())["settings"]
+    assert ran["config"]["noise_muscles"] == ["SOL"]
+    with pytest.raises(SystemExit) as e:
+        tool("validate_gait").main(["coman_model/params/walk.json",
+                                    "--set", 'config.noise_muscles=["GLUT"]'])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and "--set" in err and "GLUT" in err
+
+
 def test_validate_gait_refine_factor_is_checked(capsys):
     with pytest.raises(SystemExit) as e:
         tool("validate_gait").main(["coman_model/params/walk.json", "--refine", "0"])
     assert e.value.code == 2 and "--refine" in capsys.readouterr().err
 
 
-def test_validate_gait_walks_a_best_params_file_with_its_whole_walk(tmp_path, monkeypatch):
+def test_validate_gait_walks_a_best_params_file_with_its_whole_walk(tmp_path, tools_optimize):
     """A corrector's best_params.json carries the whole WalkSettings it was scored with
     (walker, bridge, step, start servo); validate_gait walks that, not the default walk
     with its rules (a coman-morph gait's best used to be read as coman2013 parameters)."""
@@ -129,14 +159,6 @@ def test_validate_gait_walks_a_best_params_file_with_its_whole_walk(tmp_path, mo
     best.write_text(json.dumps(dict(params=space.to_dict(x),
                                     provenance=dict(settings=settings.to_dict()))))
     out = tmp_path / "v"
-    # as a script, tools/ is on sys.path and `optimize` is tools/optimize.py (its
-    # parse_config), not the tests' optimize folder
-    import importlib.util
-    import sys
-    spec = importlib.util.spec_from_file_location("optimize", ROOT / "tools" / "optimize.py")
-    script = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(script)
-    monkeypatch.setitem(sys.modules, "optimize", script)   # restored after the test
     assert tool("validate_gait").main([str(best), "--seeds", "1", "--t-end", "0.3",
                                        "--push-N", "--workers", "1", "--first-seed", "7",
                                        "--out", str(out)]) == 0
