@@ -142,10 +142,13 @@ def start(loop, w, rec_ch):
         return None
     path = None
     try:  # anything in the way (no temporary folder, no process) only costs the speed-up
+        paths = [p for p in sys.path if p]
         fd, path = tempfile.mkstemp(prefix="mbs_aside_", suffix=".pkl")
         with os.fdopen(fd, "wb") as f:
-            pickle.dump({"path": [p for p in sys.path if p], "jobs": todo}, f)
-        env = dict(os.environ, **{ENV_SWITCH: "0"})
+            pickle.dump({"path": paths, "jobs": todo}, f)
+        # this process's sys.path, so that the helper finds mbs (and the hooks' modules)
+        # wherever this process found them, installed or not
+        env = dict(os.environ, **{ENV_SWITCH: "0", "PYTHONPATH": os.pathsep.join(paths)})
         proc = subprocess.Popen([sys.executable, "-m", "mbs.aside", path], env=env,
                                 stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
