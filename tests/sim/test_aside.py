@@ -166,3 +166,33 @@ def test_no_helper_when_nothing_can_start_one(tmp_path, monkeypatch):
     assert aside.start(Loop, None, None) is None
     assert list(tmp_path.iterdir()) == []  # the job file is removed again
 
+
+def test_helper_gets_this_process_path_and_job_file(monkeypatch):
+    """The helper is `python -m mbs.aside JOBFILE` with this process's sys.path as its
+    PYTHONPATH (it imports mbs and the hooks from where this process did) and the
+    switch off (it starts no helper of its own); stop() removes the job file."""
+    import pickle
+    seen = {}
+
+    class Proc:
+        def __init__(self, cmd, env, **kw):
+            seen.update(cmd=cmd, env=env)
+
+        def poll(self):
+            return 0
+    monkeypatch.setattr(aside, "enabled", lambda: True)
+    monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
+    monkeypatch.setattr(aside.subprocess, "Popen", Proc)
+
+    class Loop:
+        from numba import njit as _njit
+        _run_steps = _njit(lambda: 0)
+    proc = aside.start(Loop, None, None)
+    assert seen["cmd"][1:3] == ["-m", "mbs.aside"]
+    assert seen["env"]["PYTHONPATH"].split(os.pathsep) == [p for p in sys.path if p]
+    assert seen["env"][aside.ENV_SWITCH] == "0"
+    with open(seen["cmd"][3], "rb") as f:
+        assert pickle.load(f)["jobs"] == [("m", "f", ())]
+    aside.stop(proc)
+    assert not os.path.exists(seen["cmd"][3])
+
