@@ -144,26 +144,28 @@ def test_cli_help_and_bad_job_file(tmp_path):
     assert r.returncode == 2 and "not a job file" in r.stderr and "Traceback" not in r.stderr
 
 
+class ColdLoop:
+    """A loop copy whose _run_steps has not compiled yet (what start() looks at)."""
+    from numba import njit as _njit
+    _run_steps = _njit(lambda: 0)
+
+
 def test_no_helper_when_nothing_can_start_one(tmp_path, monkeypatch):
     """A temporary folder that cannot be written costs only the speed-up: start() gives
     None and the run goes on compiling in its own process."""
     monkeypatch.setattr(aside, "enabled", lambda: True)
     monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
 
-    class Loop:  # a loop copy whose _run_steps has not compiled yet
-        from numba import njit as _njit
-        _run_steps = _njit(lambda: 0)
-
     def refuse(*args, **kwargs):
         raise OSError("read-only temporary folder")
     monkeypatch.setattr(aside.tempfile, "mkstemp", refuse)
-    assert aside.start(Loop, None, None) is None
+    assert aside.start(ColdLoop, None, None) is None
     monkeypatch.undo()
     monkeypatch.setattr(aside, "enabled", lambda: True)
     monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
     monkeypatch.setattr(aside.subprocess, "Popen", refuse)
     monkeypatch.setattr(aside.tempfile, "tempdir", str(tmp_path))
-    assert aside.start(Loop, None, None) is None
+    assert aside.start(ColdLoop, None, None) is None
     assert list(tmp_path.iterdir()) == []  # the job file is removed again
 
 
@@ -183,11 +185,7 @@ def test_helper_gets_this_process_path_and_job_file(monkeypatch):
     monkeypatch.setattr(aside, "enabled", lambda: True)
     monkeypatch.setattr(aside, "jobs", lambda loop, w, rec_ch: [("m", "f", ())])
     monkeypatch.setattr(aside.subprocess, "Popen", Proc)
-
-    class Loop:
-        from numba import njit as _njit
-        _run_steps = _njit(lambda: 0)
-    proc = aside.start(Loop, None, None)
+    proc = aside.start(ColdLoop, None, None)
     assert seen["cmd"][1:3] == ["-m", "mbs.aside"]
     assert seen["env"]["PYTHONPATH"].split(os.pathsep) == [p for p in sys.path if p]
     assert seen["env"][aside.ENV_SWITCH] == "0"
