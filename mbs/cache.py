@@ -104,30 +104,24 @@ def _lock(path: str):
 
 def _wait_if_locked(path: str) -> bool:
     """If another process holds the compile lock `path`, wait until it lets go (at most
-    LOCK_WAIT) and return True; False at once if nobody holds it (or it cannot be read).
-    The lock is not kept: a nested compile never holds one."""
+    LOCK_WAIT, through :func:`_lock`) and return True; False at once if nobody holds it
+    (or it cannot be read). The lock is not kept: a nested compile never holds one."""
     try:
         import fcntl
         fd = os.open(path, os.O_RDONLY)
     except (ImportError, OSError):  # no flock, or no such lock file: nobody compiles it
         return False
     try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            return False
-        except BlockingIOError:
-            pass
-        deadline = time.monotonic() + LOCK_WAIT
-        while time.monotonic() < deadline:
-            time.sleep(0.02)
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-                break
-            except BlockingIOError:
-                continue
-        return True
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return False
+    except BlockingIOError:
+        pass
     finally:
-        os.close(fd)
+        os.close(fd)  # closing the descriptor drops a lock it took
+    held = _lock(path)
+    if held is not None:
+        os.close(held)
+    return True
 
 
 class KeyedCache(FunctionCache):
