@@ -418,9 +418,8 @@ class ControllerConfig:
 
     def __post_init__(self):
         check_config_values(self)
-        muscles = (self.noise_muscles,) if isinstance(self.noise_muscles, str) else self.noise_muscles
-        noise_mask(muscles)  # names checked here, kept as a tuple (JSON gives a list)
-        object.__setattr__(self, "noise_muscles", tuple(muscles))
+        # names checked here, kept as a tuple (JSON gives a list)
+        object.__setattr__(self, "noise_muscles", noise_muscle_names(self.noise_muscles))
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -444,20 +443,26 @@ class ControllerConfig:
 LIMIT_FIELDS = ("ank_low", "ank_up", "knee_low", "knee_up", "hip_low", "hip_up")
 
 
-def noise_mask(muscles) -> int:
-    """The bit mask (bit m: MUSCLE_NAMES[m]) of the muscle names in `muscles` (a list or
-    tuple of names, or one name); ParameterError names an unknown one."""
+def noise_muscle_names(muscles) -> tuple:
+    """The muscle names of `muscles` (a list or tuple of names, or one name) as a tuple;
+    ParameterError names an unknown one."""
     if isinstance(muscles, str):
         muscles = (muscles,)
     try:
-        names = list(muscles)
+        names = tuple(muscles)
     except TypeError:
         raise ParameterError(f"noise_muscles: expected muscle names, got {muscles!r}") from None
     bad = [m for m in names if m not in MUSCLE_NAMES]
     if bad:
         raise ParameterError(f"noise_muscles: unknown muscle(s) {bad}; known: "
                              f"{', '.join(MUSCLE_NAMES)}")
-    return sum(1 << MUSCLE_NAMES.index(m) for m in set(names))
+    return names
+
+
+def noise_mask(muscles) -> int:
+    """The bit mask (bit m: MUSCLE_NAMES[m]) of the muscle names in `muscles`
+    (:func:`noise_muscle_names`)."""
+    return sum(1 << MUSCLE_NAMES.index(m) for m in set(noise_muscle_names(muscles)))
 
 
 def check_config_values(config) -> None:
