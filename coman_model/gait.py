@@ -99,8 +99,10 @@ def summary(run, t_from=5.0, **kw):
     """Walking figures after the transient (t >= t_from [s]) as a dict: speed [m/s],
     cadence [steps/min], step length [m], stride time, stance and swing time [s], stance
     [% of the cycle], double support [% of the cycle], GRF humps [body weights], joint
-    ranges in Geyer's angles [deg] over the mean right-leg cycle, and for each muscle the
-    part of the mean cycle [%] where its activation exceeds half of its cycle maximum."""
+    ranges in Geyer's angles [deg] over the mean right-leg cycle, for each muscle the
+    part of the mean cycle [%] where its activation exceeds half of its cycle maximum,
+    and the parts of stance and swing where its stimulation is at the ceiling
+    (:func:`stimulation_at_ceiling`)."""
     t = run.t
     mask = t >= t_from
     x = run["waist_pos"][:, 0]
@@ -143,7 +145,32 @@ def summary(run, t_from=5.0, **kw):
                               for j in ("hip", "knee", "ankle")}
     res["activation_above_half_percent"] = {
         m: _on_ranges(mean[f"act_{m}"]) for m in MUSCLE_NAMES}
+    res["stimulation_at_ceiling_percent"] = stimulation_at_ceiling(run, t_from, **kw)
     return res
+
+
+def stimulation_at_ceiling(run, t_from=5.0, ceiling=0.99, **kw):
+    """Part [%] of stance and of swing time (both legs, t >= t_from [s]) in which each
+    muscle's stimulation is at its ceiling (>= `ceiling`; the controller clips it to
+    [0.01, 1], report s.3.1.2), as {"stance": {muscle: %}, "swing": {muscle: %}}.
+
+    A reflex whose muscle sits at the ceiling no longer answers its input: the muscle
+    gives what it can, whatever the feedback says. On the CoMan's slow gaits SOL and GAS
+    are there in nearly all of stance (docs/gait.md, "Saturated ankles")."""
+    t = run.t
+    late = t >= t_from
+    stim = run["stim"]
+    in_stance = np.zeros((len(t), 2), bool)
+    for s in stances(run, **kw):
+        in_stance[s.i_on:s.i_off, s.leg] = True
+    out = {}
+    for phase, mask in (("stance", in_stance), ("swing", ~in_stance)):
+        mask = mask & late[:, None]
+        n = mask.sum()
+        out[phase] = {m: (float(100.0 * sum((stim[mask[:, leg], 7 * leg + k] >= ceiling).sum()
+                                          for leg in range(2)) / n) if n else float("nan"))
+                      for k, m in enumerate(MUSCLE_NAMES)}
+    return out
 
 
 def _on_ranges(a):

@@ -33,6 +33,7 @@ import numpy as np
 # --------------------------------------------------------------------------------------
 MUSCLE_NAMES = ("SOL", "TA", "GAS", "VAS", "HAM", "GLU", "HFL")
 HIP_MUSCLES = ("HAM", "GLU", "HFL")   # ControllerConfig.hip_strength scales their F_max
+ANKLE_MUSCLES = ("SOL", "TA", "GAS")  # ControllerConfig.ankle_strength scales their F_max
 SOL, TA, GAS, VAS, HAM, GLU, HFL = range(7)
 N_MUSCLES_LEG = 7
 N_LEGS = 2
@@ -415,6 +416,12 @@ class ControllerConfig:
     # knob: the hip and trunk muscles against the CoMan's 19 kg trunk. Forces enter the
     # reflexes per F_max, so the gains keep their meaning.
     hip_strength: float = 1.0
+    # Strength of the ankle muscles (SOL, TA, GAS), the same way. On the CoMan's slow
+    # gaits SOL and GAS are at full stimulation in 96-99 % of stance (docs/gait.md,
+    # "Saturated muscles"): their force feedback has no authority left, and the stance
+    # ankle torque (26-34 N m, against the motors' 50 N m) is what the scaled muscles
+    # give at full stimulation.
+    ankle_strength: float = 1.0
 
     def __post_init__(self):
         check_config_values(self)
@@ -670,10 +677,12 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_KNEE_LOW], p[P_KNEE_UP] = c.knee_low, c.knee_up
     p[P_HIP_LOW], p[P_HIP_UP] = c.hip_low, c.hip_up
     p[P_TORQUE_LIMIT] = c.torque_limit
-    if not c.hip_strength > 0:
-        raise ParameterError(f"hip_strength must be > 0, got {c.hip_strength}")
     md = scaled_muscle_data(lL, lM)
-    md[[MUSCLE_NAMES.index(m) for m in HIP_MUSCLES], MD_FMAX] *= c.hip_strength
+    for name, muscles in (("hip_strength", HIP_MUSCLES), ("ankle_strength", ANKLE_MUSCLES)):
+        factor = getattr(c, name)
+        if not factor > 0:
+            raise ParameterError(f"{name} must be > 0, got {factor}")
+        md[[MUSCLE_NAMES.index(m) for m in muscles], MD_FMAX] *= factor
     p[P_MUSCLE:P_GEOM] = md.ravel()
     p[P_GEOM:N_PARAMS] = scaled_geometry(lL, lM).ravel()
     return p

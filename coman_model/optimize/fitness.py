@@ -57,6 +57,14 @@ noisy runs (report s.5.3.1), or with ``over_seeds="mean"`` their mean
        "The slow mode stalls"): v_stall is how far each step is from stopping. The
        worst of K seeds of it is a continuous measure of a gait's robustness that the
        optimizer can climb, where the number of seeds that walk is a step function.
+       Or, with ``last_term="unsaturated"``, 100 (1 - c), c = ``ceiling_share``: the part
+       of the muscle-time after t_g (14 muscles, rectangle rule) in which a muscle's
+       activation is at or above ``ceiling`` = 0.99, i.e. its stimulation has been at
+       the controller's ceiling of 1 for several activation time constants (10 ms).
+       A reflex whose muscle sits there no longer answers its input. The CoMan's slow
+       gaits found with the other terms are bang-bang: SOL and GAS at the ceiling in
+       96-99 % of stance, TA and HFL in 99-100 % of swing, against none of the human
+       walker's muscles (docs/gait.md, "Saturated muscles").
 """
 from __future__ import annotations
 
@@ -65,6 +73,8 @@ from dataclasses import dataclass, asdict
 import numpy as np
 
 A_MIN = 0.01
+#: the paced fitness's stage-4 terms (module docstring)
+LAST_TERMS = ("effort", "stall", "unsaturated")
 
 
 @dataclass
@@ -140,14 +150,18 @@ class FitnessSettings:
     k_tau: float = 0.01           # [1/(N^2 m^2 s)]
     min_swing: float = 0.05       # [s] strike debounce: swing at least this long
     v_pace_max: float | None = None  # [m/s] upper pace line; None: none
-    last_term: str = "effort"     # paced stage 4: "effort" or "stall" (module docstring)
+    last_term: str = "effort"     # paced stage 4: one of LAST_TERMS (module docstring)
     stall_window: float = 0.1     # [s] window of the stall margin's mean speed
+    ceiling: float = 0.99         # [-] activation counted as at the ceiling (ceiling_share)
     over_seeds: str = "worst"     # a candidate's fitness over its K runs (over_seeds)
 
     def __post_init__(self):
-        if self.last_term not in ("effort", "stall"):
-            raise ValueError(f"fitness_settings.last_term: 'effort' or 'stall', "
+        if self.last_term not in LAST_TERMS:
+            raise ValueError(f"fitness_settings.last_term: one of {LAST_TERMS}, "
                              f"got {self.last_term!r}")
+        if not 0.0 < self.ceiling <= 1.0:
+            raise ValueError(f"fitness_settings.ceiling must be in (0, 1], "
+                             f"got {self.ceiling!r}")
         if self.over_seeds not in OVER_SEEDS:
             raise ValueError(f"fitness_settings.over_seeds: one of {OVER_SEEDS}, "
                              f"got {self.over_seeds!r}")
@@ -220,6 +234,19 @@ def min_speed(rec: WalkRecord, t_from: float, window: float) -> float:
     return float(np.min(x1 - x0) / window)
 
 
+def ceiling_share(rec: WalkRecord, t_from: float, ceiling: float = 0.99) -> float:
+    """Part [-] of the muscle-time from t_from [s from the record's start] on (all 14
+    muscles, rectangle rule) in which the activation is at least `ceiling`; nan if no
+    time is left."""
+    if rec.t.size < 2:
+        return float("nan")
+    w = rec.sample_dt * (rec.t - rec.t[0] >= t_from - 1e-12)
+    total = w.sum() * rec.act.shape[1]
+    if not total > 0:
+        return float("nan")
+    return float(((rec.act >= ceiling).sum(axis=1) * w).sum() / total)
+
+
 def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
     """Plain figures of a run, logged with every fitness."""
     n = rec.t.size
@@ -235,7 +262,8 @@ def walk_measures(rec: WalkRecord, s: FitnessSettings) -> dict:
         max_abs_pitch=float(np.abs(rec.pitch).max()) if n else 0.0,
         min_waist_z=float(rec.waist_z.min()) if n else float("nan"),
         n_strikes=len(strikes), n_alternating=len(alt),
-        min_speed=min_speed(rec, s.t_grace, s.stall_window))
+        min_speed=min_speed(rec, s.t_grace, s.stall_window),
+        ceiling_share=ceiling_share(rec, s.t_grace, s.ceiling))
 
 
 def _staged(terms, gates):
@@ -305,8 +333,8 @@ def on_pace_time(rec: WalkRecord, s: FitnessSettings):
 
 
 def paced_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
-    """Our fitness (module docstring): on-pace time, speed, torque limit, effort or stall
-    margin."""
+    """Our fitness (module docstring): on-pace time, speed, torque limit, and effort,
+    stall margin or unsaturated muscle-time."""
     s = s or FitnessSettings()
     m = walk_measures(rec, s)
     t_ok, reason = on_pace_time(rec, s)
@@ -316,9 +344,12 @@ def paced_fitness(rec: WalkRecord, s: FitnessSettings | None = None) -> dict:
     f3 = _decreasing(s.k_tau, m["torque_excess"])
     if s.last_term == "effort":
         f4 = _decreasing(s.k_a, m["total_activation"])
-    else:   # "stall"
+    elif s.last_term == "stall":
         v_stall = m["min_speed"]
         f4 = 100.0 * min(1.0, max(0.0, v_stall) / s.v_ref) if np.isfinite(v_stall) else 0.0
+    else:   # "unsaturated"
+        c = m["ceiling_share"]
+        f4 = 100.0 * (1.0 - c) if np.isfinite(c) else 0.0
     fit, stage = _staged((f1, f2, f3, f4), (f1 >= 100.0, abs(v - s.v_ref) < s.v_margin,
                                             f3 >= 100.0))
     return dict(m, stage1=f1, stage2=f2, stage3=f3, stage4=f4, t_ok=t_ok,
@@ -340,4 +371,4 @@ def get_fitness(name):
 TERM_NAMES = ("fitness", "stage", "stage1", "stage2", "stage3", "stage4", "t_ok", "fail_reason",
               "duration", "fell", "crashed", "distance", "mean_speed", "total_activation",
               "torque_excess", "max_abs_torque", "max_abs_pitch", "min_waist_z", "n_strikes",
-              "n_alternating", "min_speed")
+              "n_alternating", "min_speed", "ceiling_share")

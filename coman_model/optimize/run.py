@@ -123,13 +123,13 @@ class Optimization:
         self.best = None
         self.provenance = dict(provenance or {})
         self.offsets = {}
+        self.terms = tuple(settings.term_names)   # the logged terms (resume: the log's own)
         self.on_event = None
 
     # ---- files ------------------------------------------------------------------------
     @property
     def eval_columns(self):
-        return (("iteration", "candidate", "run", "seed") + tuple(self.settings.term_names)
-                + tuple(self.space.names))
+        return ("iteration", "candidate", "run", "seed") + self.terms + tuple(self.space.names)
 
     def start(self):
         """Create the folder and the CSV headers (a new optimisation)."""
@@ -171,6 +171,10 @@ class Optimization:
                                  f"offset ({size} bytes): the log was edited or lost")
             with open(out / name, "r+b") as f:
                 f.truncate(size)
+        # a log begun before a term was added keeps its columns
+        with open(out / EVALUATIONS, newline="") as f:
+            header = next(csv.reader(f))
+        self.terms = tuple(header[4:len(header) - len(self.space.names)])
         return self
 
     def _event(self, name, iteration):
@@ -202,7 +206,7 @@ class Optimization:
                              runs=[run_summary(results[j * K + k]) for k in range(K)])
         self.n_evaluations += len(tasks)
         self.wall_time += time.perf_counter() - wall
-        terms = tuple(self.settings.term_names)
+        terms = self.terms
         rows = [(self.iteration, i // K, i % K, int(seeds[i % K]))
                 + tuple(r.get(t, "") for t in terms) + tuple(float(v) for v in X[i // K])
                 for i, r in enumerate(results)]

@@ -115,6 +115,27 @@ def test_gait_events_merge_brushes_and_drop_scuffs():
     assert (a, b) == (100, 700) and c.t_off == pytest.approx(0.8)
 
 
+def test_stimulation_at_ceiling_counts_stance_and_swing_time():
+    """Right leg in stance for samples 100-399 of 1000, left never; SOL (right) at the
+    ceiling for 150 of those stance samples, HFL (left) at it for 250 of its swing
+    samples, everything else at 0.5."""
+    n = 1000
+    r = np.zeros(n)
+    r[100:400] = 800.0
+    run = _synthetic_run(r, np.zeros(n))
+    stim = np.full((n, 14), 0.5)
+    stim[100:250, 0] = 1.0           # right SOL, half of the right stance
+    stim[500:750, 7 + 6] = 1.0       # left HFL, in the left leg's swing
+    run.channels["stim"] = stim
+    sat = gait.stimulation_at_ceiling(run, t_from=0.0)
+    # stance samples: 300 (right); swing samples: 700 (right) + 1000 (left)
+    assert sat["stance"]["SOL"] == pytest.approx(100 * 150 / 300)
+    assert sat["swing"]["HFL"] == pytest.approx(100 * 250 / 1700)
+    assert sat["swing"]["SOL"] == 0 and sat["stance"]["HFL"] == 0
+    late = gait.stimulation_at_ceiling(run, t_from=0.4)   # from sample 200 on
+    assert late["stance"]["SOL"] == pytest.approx(100 * 50 / 200)
+
+
 def test_grf_humps_on_a_synthetic_stance():
     n = 600
     x = np.linspace(0, 1, 300)

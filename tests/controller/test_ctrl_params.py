@@ -166,17 +166,22 @@ def test_config_dict_round_trip():
         P.ControllerConfig.from_dict({"nope": 1})
 
 
-def test_hip_strength_scales_only_the_hip_muscles_fmax():
+@pytest.mark.parametrize("field, rows, fmax_80kg", [
+    ("hip_strength", [4, 5, 6], [3000, 1500, 2000]),    # HAM, GLU, HFL [GM]
+    ("ankle_strength", [0, 1, 2], [4000, 800, 1500]),   # SOL, TA, GAS [GM]
+])
+def test_strength_scales_only_its_muscles_fmax(field, rows, fmax_80kg):
     base = P.build_params()
-    strong = P.build_params(config=P.ControllerConfig(hip_strength=1.5))
+    strong = P.build_params(config=P.ControllerConfig(**{field: 1.5}))
     md0 = base[P.P_MUSCLE:P.P_GEOM].reshape(P.N_MUSCLES_LEG, P.N_MD)
     md1 = strong[P.P_MUSCLE:P.P_GEOM].reshape(P.N_MUSCLES_LEG, P.N_MD)
-    # HAM, GLU, HFL: 3000, 1500, 2000 N x lambda_M x 1.5; everything else unchanged
-    assert md1[4:, P.MD_FMAX] == pytest.approx(np.array([3000, 1500, 2000]) * 0.354 * 1.5)
-    assert np.array_equal(md1[:4], md0[:4])
-    assert np.array_equal(md1[4:, 1:], md0[4:, 1:])
+    # Geyer's F_max x lambda_M x 1.5 for these muscles; everything else unchanged
+    assert md1[rows, P.MD_FMAX] == pytest.approx(np.array(fmax_80kg) * 0.354 * 1.5)
+    others = [k for k in range(P.N_MUSCLES_LEG) if k not in rows]
+    assert np.array_equal(md1[others], md0[others])
+    assert np.array_equal(md1[rows, 1:], md0[rows, 1:])
     assert np.array_equal(np.delete(strong, np.arange(P.P_MUSCLE, P.P_GEOM)),
                           np.delete(base, np.arange(P.P_MUSCLE, P.P_GEOM)))
     for bad in (0.0, -1.0):
-        with pytest.raises(P.ParameterError, match="hip_strength"):
-            P.build_params(config=P.ControllerConfig(hip_strength=bad))
+        with pytest.raises(P.ParameterError, match=field):
+            P.build_params(config=P.ControllerConfig(**{field: bad}))

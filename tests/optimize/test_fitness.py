@@ -175,6 +175,29 @@ def test_min_speed_of_a_stall_and_the_stall_term():
     assert steady["stage4"] == pytest.approx(100.0)
 
 
+def test_ceiling_share_and_the_unsaturated_term():
+    # activations 0.11 everywhere; muscles 0 and 1 at 1.0 from 5 s to 8 s, muscle 2 at
+    # the threshold 0.99 from 1 s to 3 s (half of it before the 2 s grace time)
+    rec = record()
+    t = rec.t
+    rec.act[(t >= 5.0) & (t < 8.0), :2] = 1.0
+    rec.act[(t >= 1.0) & (t < 3.0), 2] = 0.99
+    # after t_g: 13 s x 14 muscles of muscle-time; at the ceiling 2 x 3 s + 1 s
+    share = fit.ceiling_share(rec, 2.0)
+    assert share == pytest.approx(7.0 / (13.0 * 14), abs=1e-9)
+    assert fit.ceiling_share(rec, 2.0, ceiling=0.995) == pytest.approx(6.0 / (13.0 * 14), abs=1e-9)
+    assert fit.ceiling_share(record(), 2.0) == 0.0
+    assert np.isnan(fit.ceiling_share(record(t_stop=0.0), 2.0))
+    r = fit.paced_fitness(rec, fit.FitnessSettings(last_term="unsaturated"))
+    assert r["ceiling_share"] == pytest.approx(share, abs=1e-12)
+    assert r["stage"] == 4 and r["stage4"] == pytest.approx(100.0 * (1.0 - share), abs=1e-9)
+    # the other last terms log the share too, and ignore it
+    assert fit.paced_fitness(rec)["ceiling_share"] == pytest.approx(share, abs=1e-12)
+    assert fit.paced_fitness(rec)["stage4"] != pytest.approx(100.0 * (1.0 - share))
+    with pytest.raises(ValueError, match="ceiling"):
+        fit.FitnessSettings(ceiling=1.5)
+
+
 def test_bad_last_term_and_window_are_named():
     with pytest.raises(ValueError, match="last_term"):
         fit.FitnessSettings(last_term="speed")

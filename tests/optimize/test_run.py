@@ -141,3 +141,23 @@ def test_mean_over_seeds_ranks_candidates_by_the_mean_of_their_runs(tmp_path, mo
     h = read_history(tmp_path / "history.csv")
     np.testing.assert_allclose(h["best_fitness"], fit.mean(axis=2).max(axis=1), rtol=0, atol=1e-12)
     assert not np.allclose(fit.mean(axis=2), fit.min(axis=2))   # the noise makes them differ
+
+
+def test_resume_keeps_the_columns_of_a_log_begun_before_a_new_term(tmp_path, monkeypatch):
+    """A run resumed after a fitness term was added (fitness.TERM_NAMES grew) logs the
+    columns its evaluations.csv began with, so its rows stay aligned with the header."""
+    opt = _kill_runner.build(tmp_path, "cmaes")
+    opt.run(2, SerialExecutor(), progress=False)
+    header = _rows(tmp_path / "evaluations.csv")[0]
+    old = SyntheticSettings.term_names.fget
+    monkeypatch.setattr(SyntheticSettings, "term_names",
+                        property(lambda self: tuple(old(self)) + ("a_new_term",)))
+    opt = Optimization.resume(tmp_path)
+    opt.run(4, SerialExecutor(), progress=False)
+    rows = _rows(tmp_path / "evaluations.csv")
+    assert rows[0] == header and "a_new_term" not in header
+    assert len(rows) > 1 + 2 * opt.evals and all(len(r) == len(header) for r in rows)
+    # a new run logs the new term
+    fresh = _kill_runner.build(tmp_path / "new", "cmaes")
+    fresh.run(1, SerialExecutor(), progress=False)
+    assert "a_new_term" in _rows(tmp_path / "new" / "evaluations.csv")[0]
