@@ -156,7 +156,7 @@ def stimulation_at_ceiling(run, t_from=5.0, ceiling=0.99, **kw):
 
     A reflex whose muscle sits at the ceiling no longer answers its input: the muscle
     gives what it can, whatever the feedback says. On the CoMan's slow gaits SOL and GAS
-    are there in nearly all of stance (docs/gait.md, "Saturated ankles")."""
+    are there in nearly all of stance (docs/gait.md, "Saturated muscles")."""
     t = run.t
     late = t >= t_from
     stim = run["stim"]
