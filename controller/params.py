@@ -422,6 +422,9 @@ class ControllerConfig:
     # ankle torque (26-34 N m, against the motors' 50 N m) is what the scaled muscles
     # give at full stimulation.
     ankle_strength: float = 1.0
+    # Strength of all seven muscles, the same way (hip_strength and ankle_strength
+    # multiply on top): room for the reflexes to act below the stimulation ceiling.
+    muscle_strength: float = 1.0
 
     def __post_init__(self):
         check_config_values(self)
@@ -678,7 +681,8 @@ def build_params(reflex: dict | None = None, config: ControllerConfig | None = N
     p[P_HIP_LOW], p[P_HIP_UP] = c.hip_low, c.hip_up
     p[P_TORQUE_LIMIT] = c.torque_limit
     md = scaled_muscle_data(lL, lM)
-    for name, muscles in (("hip_strength", HIP_MUSCLES), ("ankle_strength", ANKLE_MUSCLES)):
+    for name, muscles in (("muscle_strength", MUSCLE_NAMES), ("hip_strength", HIP_MUSCLES),
+                          ("ankle_strength", ANKLE_MUSCLES)):
         factor = getattr(c, name)
         if not factor > 0:
             raise ParameterError(f"{name} must be > 0, got {factor}")

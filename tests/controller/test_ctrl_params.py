@@ -169,6 +169,7 @@ def test_config_dict_round_trip():
 @pytest.mark.parametrize("field, rows, fmax_80kg", [
     ("hip_strength", [4, 5, 6], [3000, 1500, 2000]),    # HAM, GLU, HFL [GM]
     ("ankle_strength", [0, 1, 2], [4000, 800, 1500]),   # SOL, TA, GAS [GM]
+    ("muscle_strength", list(range(7)), [4000, 800, 1500, 6000, 3000, 1500, 2000]),
 ])
 def test_strength_scales_only_its_muscles_fmax(field, rows, fmax_80kg):
     base = P.build_params()
@@ -178,7 +179,7 @@ def test_strength_scales_only_its_muscles_fmax(field, rows, fmax_80kg):
     # Geyer's F_max x lambda_M x 1.5 for these muscles; everything else unchanged
     assert md1[rows, P.MD_FMAX] == pytest.approx(np.array(fmax_80kg) * 0.354 * 1.5)
     others = [k for k in range(P.N_MUSCLES_LEG) if k not in rows]
-    assert np.array_equal(md1[others], md0[others])
+    assert np.array_equal(md1[others], md0[others])   # (none for muscle_strength)
     assert np.array_equal(md1[rows, 1:], md0[rows, 1:])
     assert np.array_equal(np.delete(strong, np.arange(P.P_MUSCLE, P.P_GEOM)),
                           np.delete(base, np.arange(P.P_MUSCLE, P.P_GEOM)))
