@@ -78,6 +78,9 @@ def build_parser():
                          "folders --legs (in order, the last one's parameters) as a gait file "
                          "with every leg's provenance (e.g. coman_model/params/walk.json)")
     ap.add_argument("--legs", nargs="*", default=[], metavar="DIR", help="with --ship")
+    ap.add_argument("--origin", metavar="GAIT.json", default=None,
+                    help="with --ship: the gait file the first leg started from (its --from); "
+                         "its legs go in front in the provenance and its start search is kept")
     ap.add_argument("--stage", default=None, metavar="NAME",
                     help="with --ship: the last leg's reached stage NAME (e.g. v_ref=0.6) "
                          "instead of its last one")
@@ -86,15 +89,16 @@ def build_parser():
 
 def ship(args):
     from coman_model.optimize.continuation import chain_provenance, final_gait
-    from coman_model.optimize.gaitfile import save_gait
+    from coman_model.optimize.gaitfile import load_gait, save_gait
     if not args.legs:
         print("error: --ship needs --legs DIR [DIR ...]", file=sys.stderr)
         return 2
     try:
         reflex, settings, _ = final_gait(args.legs[-1], args.stage)
-        prov = chain_provenance(args.legs, args.stage)
+        origin = load_gait(args.origin)[2].get("provenance") if args.origin else None
+        prov = chain_provenance(args.legs, args.stage, origin)
     except (OSError, ValueError) as exc:
-        print(f"error: --legs: {exc}", file=sys.stderr)
+        print(f"error: --legs/--origin: {exc}", file=sys.stderr)
         return 2
     path = save_gait(args.ship, reflex, settings, prov)
     print(f"-> {path}: {len(args.legs)} legs, {prov['evaluations']} evaluations, "

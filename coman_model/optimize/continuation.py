@@ -336,15 +336,23 @@ def leg_wall_time(out) -> float:
     return total
 
 
-def chain_provenance(legs, stage=None) -> dict:
+def chain_provenance(legs, stage=None, origin=None) -> dict:
     """Provenance of a gait found by a chain of continuations (folders in order): each
     leg's command, stages, evaluations and corrector wall time, and the totals; stage:
-    the last leg's stage the gait is (default its last)."""
-    out = []
+    the last leg's stage the gait is (default its last). origin: the provenance of the
+    gait file the first leg started from (``--from GAIT.json``): its legs go in front,
+    and its start search (a gait file's ``start``, tools/optimize_start.py) is kept
+    and counted, so the chain reads from its very beginning."""
+    origin = origin or {}
+    out = list(origin.get("legs", []))
     for k, leg in enumerate(legs):
         _, _, prov = final_gait(leg, stage if k == len(legs) - 1 else None)
         out.append(dict(prov, wall_time=round(leg_wall_time(leg), 1)))
+    start = origin.get("start")
+    extra = dict(start=start) if start else {}
     return dict(method="continuation (coman_model.optimize.continuation): predictor + CMA-ES "
                        "corrector with validation seeds, step halving",
-                legs=out, evaluations=sum(p["evaluations"] for p in out),
-                wall_time=round(sum(p["wall_time"] for p in out), 1))
+                legs=out, **extra,
+                evaluations=sum(p["evaluations"] for p in out) + (start or {}).get("evaluations", 0),
+                wall_time=round(sum(p["wall_time"] for p in out)
+                                + (start or {}).get("wall_time", 0.0), 1))

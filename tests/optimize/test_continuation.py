@@ -205,6 +205,25 @@ def test_final_gait_of_a_named_stage():
         final_gait(root, "v_ref=0.7")
 
 
+def test_chain_provenance_puts_the_origin_gaits_chain_in_front():
+    """A chain started --from a gait file: with origin=that file's provenance, its legs
+    come first, its start search is kept, and the totals count both (the committed
+    chain docs/continuation/L4 and a made-up origin)."""
+    from pathlib import Path
+    from coman_model.optimize.continuation import chain_provenance
+    root = Path(__file__).resolve().parents[2] / "docs" / "continuation" / "L4"
+    alone = chain_provenance([root])
+    origin = dict(legs=[dict(folder="A", command="python tools/continue_gait.py --out A",
+                             evaluations=100, wall_time=10.0)],
+                  start=dict(command="python tools/optimize_start.py --out S",
+                             evaluations=30, wall_time=3.0))
+    both = chain_provenance([root], origin=origin)
+    assert [leg["folder"] for leg in both["legs"]] == ["A"] + [leg["folder"] for leg in alone["legs"]]
+    assert both["start"] == origin["start"] and "start" not in alone
+    assert both["evaluations"] == alone["evaluations"] + 100 + 30
+    assert both["wall_time"] == pytest.approx(alone["wall_time"] + 13.0)
+
+
 @pytest.mark.parametrize("how", ["worst", "mean"])
 def test_stage_score_is_the_worst_or_the_mean_over_its_seeds(how):
     from coman_model.optimize.continuation import score
