@@ -34,7 +34,7 @@ muscle sub-steps, records every 2 ms), with the fall stop disabled so that every
 simulates the whole time; best of --repeat runs after a compiling warm-up.
 --walk --gait FILE: the same for a gait file's walk, what a gait optimisation evaluates
 (coman_model.optimize.evaluate.build_walk, noise seed --seed; its own RK4 step: the
-shipped coman_model/params/walk.json runs at 0.25 ms, 60,000 steps in 15 s).
+shipped coman_model/params/walk.json runs at 0.125 ms, 120,000 steps in 15 s).
 
     python tools/bench_sim.py --walk --gait coman_model/params/walk.json
 

@@ -6,8 +6,9 @@
     python tools/walk.py --t-end 5 --out runs/walk_nn --no-noise --params my_reflex.json
 
 By default runs the shipped gait (coman_model/params/walk.json: the 2D GroundWalker with
-its six sagittal SEAs under torque control, Geyer & Herr's reflex rules, the parameters
-and walk settings the gait optimisation found; coman_model.optimize.gaitfile). With
+ideal torque sources limited to 50 N m on its six sagittal joints, Geyer & Herr's reflex
+rules, the parameters and walk settings the gait optimisation found, from home through
+its start servo; coman_model.optimize.gaitfile). With
 ``--gait table5.2`` or ``--params FILE`` it runs the report's rules with the report's
 Table 5.2 (or the file's) parameters as the report did (coman_model.walking.walk), and
 --model, --start, --initial-speed, --hold and --dt apply. Writes the run folder

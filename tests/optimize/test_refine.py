@@ -5,11 +5,13 @@ import pytest
 from coman_model.optimize.evaluate import WalkSettings, build_walk
 from coman_model.optimize.gaitfile import load_gait
 
-SHIPPED = "coman_model/params/walk.json"
+# a gait file whose walk has no cap_dt of its own (its RK4 step sets its ground cap): the
+# gait shipped until 2026-12-21 (the shipped one now runs refined, with cap_dt set)
+GAIT = "docs/continuation/walk_0p7.json"
 
 
 def test_refined_coman_morph_walk_halves_the_step_and_keeps_the_ground_law():
-    reflex, settings, _ = load_gait(SHIPPED)
+    reflex, settings, _ = load_gait(GAIT)
     assert settings.walker == "coman-morph"
     data0, _, meta0, dt0 = build_walk(reflex, settings, 0)
     fine = settings.refined(2)

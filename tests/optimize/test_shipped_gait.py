@@ -41,13 +41,15 @@ def test_shipped_gait_stays_upright_and_moves_forward_3s():
 
 
 @pytest.mark.slow
-def test_shipped_gait_walks_15s_on_5_fresh_seeds():
+def test_shipped_gait_walks_15s_at_0p4_on_5_fresh_seeds():
     """python -m pytest -m slow tests/optimize/test_shipped_gait.py"""
     x, settings, _ = _gait()
     s = replace(settings, t_end=15.0)
     for seed in range(424242, 424247):
         r = evaluate(x, s, seed=seed)
         assert not r["fell"] and r["t_ok"] == pytest.approx(15.0), (seed, r["fail_reason"])
+        # issue 12: the report's 0.4 +- 0.05 m/s (Table 5.1), mean over the 15 s from home
+        assert 0.35 <= r["mean_speed"] <= 0.45, (seed, r["mean_speed"])
 
 
 @pytest.mark.slow
