@@ -108,9 +108,10 @@ def ship(args):
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    if args.stage is not None and not args.ship:
-        print("error: --stage goes with --ship", file=sys.stderr)
-        return 2
+    for name, value in (("--stage", args.stage), ("--origin", args.origin)):
+        if value is not None and not args.ship:
+            print(f"error: {name} goes with --ship", file=sys.stderr)
+            return 2
     if args.ship:
         return ship(args)
     if not args.out:

@@ -348,11 +348,10 @@ def chain_provenance(legs, stage=None, origin=None) -> dict:
     for k, leg in enumerate(legs):
         _, _, prov = final_gait(leg, stage if k == len(legs) - 1 else None)
         out.append(dict(prov, wall_time=round(leg_wall_time(leg), 1)))
-    start = origin.get("start")
-    extra = dict(start=start) if start else {}
+    start = origin.get("start") or {}
     return dict(method="continuation (coman_model.optimize.continuation): predictor + CMA-ES "
                        "corrector with validation seeds, step halving",
-                legs=out, **extra,
-                evaluations=sum(p["evaluations"] for p in out) + (start or {}).get("evaluations", 0),
+                legs=out, **(dict(start=start) if start else {}),
+                evaluations=sum(p["evaluations"] for p in out) + start.get("evaluations", 0),
                 wall_time=round(sum(p["wall_time"] for p in out)
-                                + (start or {}).get("wall_time", 0.0), 1))
+                                + start.get("wall_time", 0.0), 1))

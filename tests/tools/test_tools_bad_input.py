@@ -93,6 +93,7 @@ def test_simulate_time_options(tmp_path, capsys, argv, expect):
     (["--from", "coman_model/params/walk.json", "--ramp", "t_end=10", "--refine", "2",
       "--set", 'walker="scaled-human"'], "--refine"),
     (["--stage", "v_ref=0.6"], "--stage goes with --ship"),
+    (["--origin", "coman_model/params/walk.json"], "--origin goes with --ship"),
     (["--ship", "g.json", "--legs", "docs/continuation/L4", "--stage", "v_ref=0.7"],
      "no reached stage 'v_ref=0.7'"),
 ])
