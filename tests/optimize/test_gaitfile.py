@@ -84,7 +84,9 @@ def test_placement_space_round_trip_and_reaches_the_bridge_walker():
     searched = dataclasses.replace(settings, space="gh2010+placement")
     r2, s2 = gait_inputs(space, x, searched)
     assert r2 == reflex and s2.space == "gh2010"
-    assert s2.config == dict(zip(PLACEMENT_BOUNDS, [1.5, 0.1, 0.3, 0.5, 0.2]))
+    # the gait's own controller options (the shipped one's muscle_strength) stay
+    assert s2.config == {**settings.config,
+                         **dict(zip(PLACEMENT_BOUNDS, [1.5, 0.1, 0.3, 0.5, 0.2]))}
     np.testing.assert_array_equal(gait_vector(space, r2, s2), x)
     _, hooks, _, _ = build_walk(r2, s2, seed=0)
     params = hooks.user[interface.P0:interface.P0 + N_PARAMS]
