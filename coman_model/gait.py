@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from controller.params import MUSCLE_NAMES
+from controller.params import MUSCLE_NAMES, N_LEGS, N_MUSCLES_LEG
 
 LEGS = ("right", "left")
 
@@ -159,17 +159,18 @@ def stimulation_at_ceiling(run, t_from=5.0, ceiling=0.99, **kw):
     are there in nearly all of stance (docs/gait.md, "Saturated muscles")."""
     t = run.t
     late = t >= t_from
-    stim = run["stim"]
-    in_stance = np.zeros((len(t), 2), bool)
+    # (samples, leg, muscle): the record's 14 lanes are leg * 7 + muscle
+    at = (run["stim"] >= ceiling).reshape(len(t), N_LEGS, N_MUSCLES_LEG)
+    in_stance = np.zeros((len(t), N_LEGS), bool)
     for s in stances(run, **kw):
         in_stance[s.i_on:s.i_off, s.leg] = True
     out = {}
     for phase, mask in (("stance", in_stance), ("swing", ~in_stance)):
         mask = mask & late[:, None]
         n = mask.sum()
-        out[phase] = {m: (float(100.0 * sum((stim[mask[:, leg], 7 * leg + k] >= ceiling).sum()
-                                          for leg in range(2)) / n) if n else float("nan"))
-                      for k, m in enumerate(MUSCLE_NAMES)}
+        share = (100.0 * (at & mask[:, :, None]).sum(axis=(0, 1)) / n if n
+                 else np.full(N_MUSCLES_LEG, np.nan))
+        out[phase] = dict(zip(MUSCLE_NAMES, map(float, share)))
     return out
 
 

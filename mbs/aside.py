@@ -3,23 +3,24 @@ the loop.
 
 A cold first ``simulate()`` is numba compiling one function after another on one core:
 for the README's walk, 17-31 s depending on the machine's load, about 45 % of it the
-controller hook, which the loop types last (it types its hooks in :data:`TYPING_ORDER`). A hook is compiled on its own
-and saved to numba's cache as its own entry, so it can be compiled anywhere, ahead of
-the loop that calls it. When a run's hooks have no cache entry for the argument types
-the loop will call them with, :func:`start` launches ``python -m mbs.aside`` on the
-other core. It compiles the hooks in the reverse of the loop's typing order, each as an
-outermost compile under its compile lock (:class:`mbs.cache.KeyedCache`); the loop,
-typing in the forward order, waits for a hook the helper is compiling and loads one it
-has saved, so the two meet in the middle. The helper is stopped once the loop has
-compiled (it may be compiling a hook this process compiled as well).
+controller hook, which the loop types last (it types its hooks in :data:`TYPING_ORDER`).
+A hook is compiled on its own and saved to numba's cache as its own entry, so it can be
+compiled anywhere, ahead of the loop that calls it. When a run's hooks have no cache
+entry for the argument types the loop will call them with, :func:`start` launches
+``python -m mbs.aside`` on the other core. It compiles the hooks in the reverse of the
+loop's typing order, each as an outermost compile under its compile lock
+(:class:`mbs.cache.KeyedCache`); the loop, typing in the forward order, waits for a hook
+the helper is compiling and loads one it has saved, so the two meet in the middle. The
+helper is stopped once the loop has compiled (it may be compiling a hook this process
+compiled as well).
 
 Nothing changes in what is compiled: the same functions, for the same argument types,
 under the same cache keys (the helper keys its caches as the simulator does,
 ``mbs.cache.key_caches``), so runs are bit-identical whether a hook was compiled here,
 aside or in an earlier process. Set ``MBS_COMPILE_ASIDE=0`` to compile everything in
-this process (so does a machine with no core to spare, :func:`enabled`). Only hooks that the helper can import
-by name are sent (module-level numba functions of an importable module, not
-``__main__``).
+this process (so does a machine with no core to spare, :func:`enabled`). Only hooks that
+the helper can import by name are sent (module-level numba functions of an importable
+module, not ``__main__``).
 """
 from __future__ import annotations
 

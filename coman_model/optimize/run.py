@@ -44,6 +44,8 @@ from .pso import PSO
 CHECKPOINT = "checkpoint.pkl"
 HISTORY = "history.csv"
 EVALUATIONS = "evaluations.csv"
+#: the first columns of evaluations.csv, before the fitness terms and the parameters
+EVAL_KEYS = ("iteration", "candidate", "run", "seed")
 BEST = "best_params.json"
 HISTORY_COLUMNS = ("iteration", "best_fitness", "best_stage", "best_so_far", "mean_fitness",
                    "evaluations", "wall_time")
@@ -129,7 +131,7 @@ class Optimization:
     # ---- files ------------------------------------------------------------------------
     @property
     def eval_columns(self):
-        return ("iteration", "candidate", "run", "seed") + self.terms + tuple(self.space.names)
+        return EVAL_KEYS + self.terms + tuple(self.space.names)
 
     def start(self):
         """Create the folder and the CSV headers (a new optimisation)."""
@@ -174,7 +176,7 @@ class Optimization:
         # a log begun before a term was added keeps its columns
         with open(out / EVALUATIONS, newline="") as f:
             header = next(csv.reader(f))
-        self.terms = tuple(header[4:len(header) - len(self.space.names)])
+        self.terms = tuple(header[len(EVAL_KEYS):len(header) - len(self.space.names)])
         return self
 
     def _event(self, name, iteration):
