@@ -2,7 +2,7 @@
 
 The joint-space mass matrix of a tree has the branch-induced sparsity pattern: entry
 (i, j) is structurally non-zero only when one coordinate is an ancestor of the other.
-Factorising M = L^T L leaf-first along the parent array has no fill-in (Featherstone,
+Factorising M = L^T D L leaf-first along the parent array has no fill-in (Featherstone,
 "Efficient factorization of the joint-space inertia matrix for branched kinematic
 trees", IJRR 2005), which is much cheaper than a dense Cholesky for a humanoid.
 
@@ -43,48 +43,68 @@ def _fill_compiled(a, z):
     return impl
 
 
-@njit(cache=True)
-def ltl_factor(H, parent, n):
-    """In place, H[:n, :n] -> L with H = L^T L (L lower triangular, tree sparsity).
+#: A pivot D[k] of the LTDL factorisation at most this fraction of M[k, k] (the diagonal
+#: entry it started from) is taken as zero: M is then singular to working precision and
+#: the factorisation fails. What is subtracted from M[k, k] is the part of coordinate k's
+#: inertia that its descendants' coordinates can take up; a pivot 1e-12 of M[k, k] has
+#: lost 12 of its 16 digits to that cancellation, and coordinate k's acceleration
+#: would be 1e12 times its forces (e.g. Cardan angles within about 1e-6 rad of gimbal
+#: lock). A test on the sign alone leaves the verdict at such a point to rounding: the
+#: free body at FB_R2 = pi/2 gives D = +1.4e-17 of M[k, k] = 0.09 with this order of
+#: operations and 0 with the L^T L factorisation this replaced.
+PIVOT_TOL = 1e-12
 
-    parent[i] is the parent coordinate of i (-1 at a root), parent[i] < i.
-    Returns False if H is not positive definite.
-    """
+
+@njit(cache=True)
+def ltdl_factor(H, parent, n):
+    """In place, H[:n, :n] -> L and D with H = L^T D L (tree sparsity, no fill-in).
+
+    The LTDL factorisation of Featherstone (IJRR 2005), leaf first: L is unit
+    lower triangular, its entries below the diagonal stored there, and the diagonal of H
+    becomes D. parent[i] is the parent coordinate of i (-1 at a root), parent[i] < i.
+    Returns False at the first pivot D[k] at most PIVOT_TOL times the M[k, k] it started
+    from (NaN passes the test). Those starting values are kept in the strictly upper
+    triangle, which is otherwise not read: M[k, k] at H[k, k + 1].
+
+    Each pivot's reciprocal r = 1 / D[k] is taken once and row k scaled by multiplying
+    by it: divisions are the slow operation of this factorisation (the CoMan's has 280,
+    one per entry of L), and LTDL has no square root on its chain of dependent
+    operations, unlike L^T L. ltdl_solve takes the same reciprocals again (the same
+    bits: 1.0 / D[k] is one correctly rounded division)."""
+    for k in range(n - 1):
+        H[k, k + 1] = H[k, k]
     for k in range(n - 1, -1, -1):
-        if H[k, k] <= 0.0:
+        d = H[k, k]
+        m = H[k, k + 1] if k < n - 1 else d  # the last has no descendants: d is M[k, k]
+        if d <= PIVOT_TOL * m:
             return False
-        H[k, k] = np.sqrt(H[k, k])
+        r = 1.0 / d
         i = parent[k]
-        while i >= 0:
-            H[k, i] /= H[k, k]
-            i = parent[i]
-        i = parent[k]
-        while i >= 0:
+        while i >= 0:  # row k, unscaled, updates the ancestors' rows; then L[k, i]
+            a = H[k, i] * r
             j = i
             while j >= 0:
-                H[i, j] -= H[k, i] * H[k, j]
+                H[i, j] -= a * H[k, j]
                 j = parent[j]
+            H[k, i] = a
             i = parent[i]
     return True
 
 
 @njit(cache=True)
-def ltl_solve(L, parent, n, x):
-    """Solve (L^T L) x = b in place (x holds b on entry)."""
-    # L^T y = b: L^T is upper triangular; process leaves first
-    for i in range(n - 1, -1, -1):
-        x[i] /= L[i, i]
+def ltdl_solve(L, parent, n, x):
+    """Solve (L^T D L) x = b in place (x holds b on entry; L and D from ltdl_factor)."""
+    for i in range(n - 1, -1, -1):  # L^T y = b: leaves first
         j = parent[i]
         while j >= 0:
             x[j] -= L[i, j] * x[i]
             j = parent[j]
-    # L x = y
-    for i in range(n):
+    for i in range(n):  # L x = D^-1 y: root first
+        x[i] *= 1.0 / L[i, i]
         j = parent[i]
         while j >= 0:
             x[i] -= L[i, j] * x[j]
             j = parent[j]
-        x[i] /= L[i, i]
 
 
 @njit(cache=True)
@@ -164,7 +184,7 @@ def reduced_parent(parent, keep):
     """Parent array of the coordinates `keep` (sorted) after removing the others.
 
     A principal sub-matrix of a tree-sparse M is tree-sparse with the nearest kept
-    ancestor as parent, so the LTL factorisation still has no fill-in.
+    ancestor as parent, so the LTDL factorisation still has no fill-in.
     """
     pos = {int(c): i for i, c in enumerate(keep)}
     out = np.full(len(keep), -1, dtype=np.int64)

@@ -44,7 +44,7 @@ from numba import njit
 # absolute imports: mbs.dirdyn.loop_module executes this file as other modules too
 from mbs.hooks import (never_stop, no_controller, no_derivatives, no_driven_joints,
                        no_ext_forces, no_joint_forces, no_link_forces, no_record, no_step_update)
-from mbs.linalg import (chol_factor, chol_solve, fill, ltl_factor, ltl_solve, lu_factor,
+from mbs.linalg import (chol_factor, chol_solve, fill, ltdl_factor, ltdl_solve, lu_factor,
                         lu_solve)
 
 
@@ -122,7 +122,7 @@ STRUCTURE = ("LOOPS", "DRIVEN", "REDUCED", "LINKS")
 #: the globals a specialised copy binds: model function names, then hook_<role>
 #: (the _trig variants read the table w.trig of sin q and cos q that joint_trig writes once
 #: per evaluation, instead of each computing them: the same values; tree_solve is the
-#: model's LTL factorisation and solve as straight-line code, mbs.symbolic.tree_solve)
+#: model's LTDL factorisation and solve as straight-line code, mbs.symbolic.tree_solve)
 MODEL_FUNCTIONS = ("joint_trig", "mass_matrix_trig", "nonlinear_terms_trig",
                    "point_kinematics_trig", "tree_solve", "link_kinematics", "constraints")
 #: The larger functions that call no hook are called, not inlined, by the loop of each
@@ -460,9 +460,9 @@ def _solve_accelerations(w):
             for b in range(a + 1):
                 w.L[a, b] = w.M[ia, w.iu[b]]
             w.tmp[a] = w.r[ia]
-        if not ltl_factor(w.L, w.parent_u, nu):
+        if not ltdl_factor(w.L, w.parent_u, nu):
             return False
-        ltl_solve(w.L, w.parent_u, nu, w.tmp)
+        ltdl_solve(w.L, w.parent_u, nu, w.tmp)
     else:
         # G = M T (n x nu); Mr = G[u] + B^T G[v]; rhs = r[u] + B^T r[v]
         for k in range(nu):
@@ -523,11 +523,11 @@ def _solve_accelerations(w):
 
 @njit(cache=True, inline="always", _nrt=False)
 def _solve_tree(M, c, Qq, qdd):
-    """qdd = M^-1 (Qq - c) by the model's tree_solve (the tree LTL factorisation and
+    """qdd = M^-1 (Qq - c) by the model's tree_solve (the tree LTDL factorisation and
     solve of mbs.linalg written out for its parent array, mbs.symbolic.tree_solve), when
     every coordinate is independent (no loops, nothing locked or driven): the same
     operations in the same order as :func:`_solve_accelerations` then does with
-    ltl_factor and ltl_solve, without its copy of M (M's lower triangle becomes the
+    ltdl_factor and ltdl_solve, without its copy of M (M's lower triangle becomes the
     factor: the factorisation and the solve read nothing else, and the evaluation needs
     M no more). False if M is not positive definite (qdd then 0, as
     _solve_accelerations leaves it)."""

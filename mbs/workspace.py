@@ -18,7 +18,7 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
 - loop closure: h, Jh (nh, n), jdqd (Jdot qd); B, bv, Jv, piv, G the reduced system;
 - driven joints: qc, qdc, qddc (their hook's output), qdd_c (imposed accelerations);
 - the partition (index arrays into q): iu independent, iv dependent, ic locked or driven,
-  idrv driven; parent_u the tree of the independent coordinates (LTL factorisation);
+  idrv driven; parent_u the tree of the independent coordinates (LTDL factorisation);
 - the model's point and body tables: point_body, point_dpt (params indices of each
   point's position), body_com (params indices of each CoM), link_pts;
 - params (the model parameters) and user (the hooks' array, the caller's);

@@ -10,7 +10,7 @@ Measured, median of --repeat runs, per call:
   mass matrix, nonlinear terms c (Q = M qdd + c), inverse dynamics, forward dynamics;
   ours: the numba-compiled functions called in a numba-compiled loop, and from Python;
   forward dynamics is what the simulator evaluates for a tree (mbs.loop._solve_tree):
-  the sin/cos table (joint_trig), M and c from it, and the model's generated tree LTL
+  the sin/cos table (joint_trig), M and c from it, and the model's generated tree LTDL
   solve (tree_solve); models generated without tree_solve use a dense Cholesky solve.
   Pinocchio: crba / nonLinearEffects / rnea / aba from Python; its C++ loop time through
   rneaInParallel / abaInParallel (1 thread, a batch of states; nonlinear terms = rnea at

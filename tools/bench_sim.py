@@ -100,7 +100,7 @@ def _dynamics_loop(tr, mm, nl, pk, ts, n, q, trig, qd, params, M, c, frc, trq, P
         nl(q, trig, qd, frc, trq, params, c)
         for i in range(q.shape[0]):
             x[i] = -c[i]
-        ts(M, x)  # the model's tree_solve (LTL factor + solve), as mbs.loop._solve_tree
+        ts(M, x)  # the model's tree_solve (LTDL factor + solve), as mbs.loop._solve_tree
 
 
 #: the clock of the timed runs and of dynamics_cost (--clock)

@@ -10,7 +10,7 @@ a record every save_every steps):
 
 * generated kernels: the sin/cos table (joint_trig), point kinematics, M (mass_matrix),
   c (nonlinear_terms) (their _trig variants, as the loop calls them), and the
-  solve for the accelerations (mbs.loop._solve_tree: the model's tree_solve, the LTL
+  solve for the accelerations (mbs.loop._solve_tree: the model's tree_solve, the LTDL
   factorisation and solve written out; or _solve_accelerations);
 * loop bookkeeping: state load/store, clears, force transfer to the bodies, NaN checks,
   RK4 stage inputs and combination;
@@ -173,7 +173,7 @@ def profile(args):
         solve = timed_restoring(lp["_solve_tree"], w.M.reshape(-1), w.M, w.c, w.Qq, w.qdd)
     else:
         solve = timed(lp["_solve_accelerations"], w)
-    add("kernels", "solve for qdd (LTL factor + solve)", solve, ev)
+    add("kernels", "solve for qdd (LTDL factor + solve)", solve, ev)
     add("loop", "load state", timed(lp["_load_state"], w, y), ev + 1)
     add("loop", "driven joints + loop closure", timed(lp["_driven_and_closed"], t, w), ev + 1)
     add("loop", "clear forces", timed(lp["_clear_forces"], w), ev)

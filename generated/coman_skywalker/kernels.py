@@ -20,7 +20,7 @@ _point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_p
 _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_point_kinematics_1dbd608aa36af9a5', own_table=True)
 _link_kinematics = declare(__file__, 'link_kinematics', 'mbs_coman_skywalker_link_kinematics_2320cc4325a4783f')
 _constraints = declare(__file__, 'constraints', 'mbs_coman_skywalker_constraints_14fa1bd9ddd7723c')
-_tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_skywalker_tree_solve_35075e6946e067f0')
+_tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_skywalker_tree_solve_4f80c5068aed983f')
 
 
 @njit(cache=True, inline='always')
@@ -119,9 +119,9 @@ def constraints(q, qd, params, h, Jh, jdqd):
 
 @njit(cache=True, inline='always')
 def tree_solve(M, x):
-    """Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its factor L in place
-    (M = L^T L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x. Returns
-    False at the first pivot that is not positive (x unchanged, M not to be used),
-    else True. The operations of mbs.linalg.ltl_factor and ltl_solve for this model's
-    parent array, in their order: the same bits."""
+    """Solve M x = b by the tree LTDL factorisation: M (nq, nq) becomes its factors in place
+    (M = L^T D L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x.
+    Returns False at the first pivot that is not positive (x unchanged, M not to be
+    used), else True. The operations of mbs.linalg.ltdl_factor and ltdl_solve for this
+    model's parent array, in their order: the same bits."""
     return _tree_solve((M, x,))

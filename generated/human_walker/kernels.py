@@ -18,7 +18,7 @@ _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_human_walker_inve
 _sensors = declare(__file__, 'sensors', 'mbs_human_walker_sensors_c9b72b3bc95fdfa8')
 _point_kinematics = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447')
 _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447', own_table=True)
-_tree_solve = declare(__file__, 'tree_solve', 'mbs_human_walker_tree_solve_8abaa2f55d6c1d56')
+_tree_solve = declare(__file__, 'tree_solve', 'mbs_human_walker_tree_solve_870c8322256994e2')
 
 
 @njit(cache=True, inline='always')
@@ -103,9 +103,9 @@ def point_kinematics(q, qd, params, P, R, V, OM):
 
 @njit(cache=True, inline='always')
 def tree_solve(M, x):
-    """Solve M x = b by the tree LTL factorisation: M (nq, nq) becomes its factor L in place
-    (M = L^T L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x. Returns
-    False at the first pivot that is not positive (x unchanged, M not to be used),
-    else True. The operations of mbs.linalg.ltl_factor and ltl_solve for this model's
-    parent array, in their order: the same bits."""
+    """Solve M x = b by the tree LTDL factorisation: M (nq, nq) becomes its factors in place
+    (M = L^T D L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x.
+    Returns False at the first pivot that is not positive (x unchanged, M not to be
+    used), else True. The operations of mbs.linalg.ltdl_factor and ltdl_solve for this
+    model's parent array, in their order: the same bits."""
     return _tree_solve((M, x,))

@@ -154,20 +154,20 @@ def test_trig_table(jit):
 
 
 def _reference_solve(M, parent, x):
-    """mbs.linalg's loops over the parent array: ltl_factor, then ltl_solve."""
-    from mbs.linalg import ltl_factor, ltl_solve
+    """mbs.linalg's loops over the parent array: ltdl_factor, then ltdl_solve."""
+    from mbs.linalg import ltdl_factor, ltdl_solve
     n = M.shape[0]
-    if not ltl_factor(M, parent, n):
+    if not ltdl_factor(M, parent, n):
         return False
-    ltl_solve(M, parent, n, x)
+    ltdl_solve(M, parent, n, x)
     return True
 
 
 @pytest.mark.parametrize("name", ["coman", "coman_groundwalker", "coman_skywalker"])
 @pytest.mark.parametrize("jit", [True, False])
-def test_tree_solve_is_the_ltl_loops(name, jit):
+def test_tree_solve_is_the_ltdl_loops(name, jit):
     """The generated tree_solve (LLVM kernel, or the Python source with jit=False) gives
-    the bits of mbs.linalg.ltl_factor + ltl_solve on the model's parent array: for its
+    the bits of mbs.linalg.ltdl_factor + ltdl_solve on the model's parent array: for its
     mass matrix at random states and for random tree-sparse SPD matrices (factor in M,
     solution in x), solves M x = b (numpy's dense solve, to rounding); when a pivot is
     not positive it returns False with x unchanged (and M unchanged by the kernel; the
@@ -222,3 +222,27 @@ def _sym(M, parent):
             S[i, j] = S[j, i] = M[i, j]
             j = parent[j]
     return S
+
+
+def test_a_pivot_lost_to_cancellation_fails_the_factorisation():
+    """A pivot at most PIVOT_TOL of the diagonal entry it started from counts as zero
+    (M singular to working precision), in the loops and in the generated source alike:
+    the chain 0 <- 1 with M = [[1, 1], [1, 1 + e]] has D[0] = 1 - 1 / (1 + e), about e.
+    e = 1e-14 fails, e = 1e-9 (D[0] about 1e-9 M[0, 0]) factorises and solves."""
+    from mbs.linalg import PIVOT_TOL, ltdl_factor
+    from mbs.symbolic import tree_solve as ts
+    parent = np.array([-1, 0])
+    namespace = {}  # the generated source as plain Python (its njit decorators left out)
+    exec(ts.python_source(parent).replace("@njit(cache=True)\n", ""), namespace)
+    assert PIVOT_TOL == 1e-12
+    for e, ok in ((1e-14, False), (1e-9, True)):
+        M = np.array([[1.0, 9.0], [1.0, 1.0 + e]])  # 9: the upper triangle is scratch
+        b = np.array([1.0, 2.0])
+        H, x = M.copy(), b.copy()
+        assert ltdl_factor(H, parent, 2) == ok
+        assert namespace["tree_solve"](M.copy(), x) == ok
+        if ok:
+            S = np.array([[1.0, 1.0], [1.0, 1.0 + e]])
+            np.testing.assert_allclose(x, np.linalg.solve(S, b), rtol=1e-5)
+        else:
+            assert np.array_equal(x, b)
