@@ -428,13 +428,19 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
         data.t_origin, data.step = t_origin, step0 + steps
     status, detail = fault_detail(eq, w, status)
     what = STATUS.get(status, f"status {status}")
-    info.update(stop_reason=what + (f": {detail}" if detail else ""), t_stop=t_stop, steps=steps,
+    stray = stray_forces(eq, w) if status < 2 and hooks.points is not None else ""
+    info.update(stop_reason=what + (f": {detail}" if detail else "") + (f"; {stray}" if stray else ""),
+                t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
                 user_final=w.user.tolist() if w.user.size < 10000 else None,
                 max_constraint_residual=float(np.abs(w.h).max()) if eq.nh else 0.0)
     run = _record_so_far(rec, counter, hooks, info, eq, data)
     if out is not None:
         run.save(out)
+    if stray:
+        raise SimulationError(f"simulation of '{eq.name}' ran to t={t_stop:.6g} s (step {steps}), "
+                              f"but {stray}" + (f"; the record is in {out}" if out else
+                                                "; the record is in .result"), run)
     if status >= 2:
         raise SimulationError(
             f"simulation of '{eq.name}' stopped at t={t_stop:.6g} s (step {steps}): {what}"
@@ -536,6 +542,24 @@ def _undeclared(eq, w) -> str:
         return ""
     return (f"; the hooks declare the points they read (hooks.points) and the kinematics of "
             f"the others are not computed (NaN): {', '.join(missing)}")
+
+
+def stray_forces(eq, w) -> str:
+    """What the hooks wrote into rows of w.F that the loop does not apply (points on a
+    body that the hooks do not declare, mbs.hooks.Hooks.points: the loop clears and
+    applies w.force_rows alone), or ''. Such a row is never cleared, so a value written
+    at any step is still there at the end of the run."""
+    stray = np.ones(eq.npt, dtype=bool)
+    stray[w.force_rows] = False
+    stray &= w.point_body >= 0
+    bad = np.argwhere(stray[:, None] & (w.F != 0.0))  # NaN != 0 too
+    if not bad.size:
+        return ""
+    k, j = bad[0]
+    names = ", ".join(eq.points[i] for i in np.flatnonzero(stray & (w.F != 0.0).any(axis=1)))
+    return (f"ext_forces wrote F[{eq.points[k]}, {POINT_COMPONENTS[j]}] = {w.F[k, j]}, at a "
+            f"point the hooks do not declare ({names}): the loop applies the forces at the "
+            f"declared points alone" + _undeclared(eq, w))
 
 
 def fault_detail(eq, w, status):
@@ -723,6 +747,14 @@ class Stepper:
         return self.status
 
     def _run(self, n_steps: int, start=False) -> int:
+        status = self._run_loop(n_steps, start)
+        if self.hooks.points is not None:
+            stray = stray_forces(self.eq, self.w)
+            if stray:
+                raise SimulationError(f"{self.eq.name} at t={self.t:.6g} s: {stray}")
+        return status
+
+    def _run_loop(self, n_steps: int, start=False) -> int:
         status, steps = self.loop._run_steps(self.t_origin, self.dt, self.step, n_steps,
                                              self.method, self._save_every, self.ctrl_every,
                                              start, False, self.y, self._stage, self._K, self.w,

@@ -103,6 +103,10 @@ class Hooks:
     other rows of P, R, V, OM stay NaN for the whole run, so a hook that reads one
     gives a non-finite force, which the loop's NaN guard stops the run on
     (SimulationError). The plain-Python loop (Python hooks) computes every point.
+    Declared, they are also the points where ext_forces acts, as Robotran's
+    user_ExtForces acts at its force sensors: the loop clears and applies their rows of
+    F alone, and a force written at another point (on a body) is not applied; the run
+    then ends with a SimulationError naming that point, its record kept.
     """
     joint_forces: object = None
     ext_forces: object = None

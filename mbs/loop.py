@@ -181,27 +181,36 @@ def _add_point_wrench(k, fx, fy, fz, mx, my, mz, Rs, params, point_body, point_d
 
 @njit(cache=True, inline="always", _nrt=False)
 def _clear_forces(w):
-    """Qq, frc, trq, F and Fl set to +0.0 before the hooks add to them. The zero is read
-    from memory (w.zero[0]), so LLVM writes the stores in the loop (vectorised) instead
-    of turning each clear into a call of the C library's memset. Five memset calls of
-    different sizes an evaluation cost 0.5 to 1 us of the GroundWalker walk's step in the
-    loop (a few ns each when timed alone); the stores cost a few ns. The same values."""
+    """Qq, frc, trq, F (its force rows) and Fl set to +0.0 before the hooks add to them.
+    The zero is read from memory (w.zero[0]), so LLVM writes the stores in the loop
+    (vectorised) instead of turning each clear into a call of the C library's memset.
+    Five memset calls of different sizes an evaluation cost 0.5 to 1 us of the
+    GroundWalker walk's step in the loop (a few ns each when timed alone); the stores
+    cost a few ns. The same values."""
     z = w.zero[0]
     fill(w.Qq, z)
     fill(w.frc, z)
     fill(w.trq, z)
-    fill(w.F, z)
+    F, rows = w.F, w.force_rows  # the rows the loop applies (the others stay as they are)
+    for a in range(rows.shape[0]):
+        k = rows[a]
+        for j in range(6):
+            F[k, j] = z
     fill(w.Fl, z)
 
 
 @njit(cache=True, _nrt=False)
 def _apply_point_forces(w):
-    """The point forces w.F (inertial frame) onto the bodies' w.frc, w.trq: the rows with
-    a non-zero (or NaN) entry, found without a branch per entry (a sum of non-negative
-    numbers is 0 only if each is; NaN and inf propagate)."""
-    F, R, params, point_body = w.F, w.R, w.params, w.point_body
+    """The point forces w.F (inertial frame) onto the bodies' w.frc, w.trq: of the force
+    rows (w.force_rows: the points on a body, the declared ones of those when the hooks
+    declare theirs), those with a non-zero (or NaN) entry, found without a branch per
+    entry (a sum of non-negative numbers is 0 only if each is; NaN and inf propagate).
+    The GroundWalker walk declares 6 of its 25 points (the scan of all 25 took about
+    0.05 us an evaluation)."""
+    F, R, params, point_body, rows = w.F, w.R, w.params, w.point_body, w.force_rows
     point_dpt, body_com, frc, trq = w.point_dpt, w.body_com, w.frc, w.trq
-    for k in range(F.shape[0]):
+    for a in range(rows.shape[0]):
+        k = rows[a]
         f = F[k]
         if abs(f[0]) + abs(f[1]) + abs(f[2]) + abs(f[3]) + abs(f[4]) + abs(f[5]) != 0.0:
             _add_point_wrench(k, f[0], f[1], f[2], f[3], f[4], f[5], R, params, point_body,

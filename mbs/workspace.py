@@ -20,7 +20,10 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
 - the partition (index arrays into q): iu independent, iv dependent, ic locked or driven,
   idrv driven; parent_u the tree of the independent coordinates (LTDL factorisation);
 - the model's point and body tables: point_body, point_dpt (params indices of each
-  point's position), body_com (params indices of each CoM), link_pts;
+  point's position), body_com (params indices of each CoM), link_pts; force_rows, the
+  rows of F the loop clears and applies to the bodies (the points on a body, or of
+  those the declared ones, mbs.hooks.Hooks.points: Robotran's force sensors, where
+  user_ExtForces acts);
 - params (the model parameters) and user (the hooks' array, the caller's);
 - scratch r, tmp; flags (mbs.loop.F_*), tol (Newton-Raphson tolerance), fault (the NaN
   guard's note: code, index, t, value); zero, one +0.0 that the loop's clears store
@@ -63,7 +66,7 @@ Workspace = namedtuple("Workspace", [
     "h", "Jh", "jdqd", "ux", "uxd", "params", "user",
     "iu", "iv", "ic", "idrv", "parent_u",
     "qc", "qdc", "qddc", "qdd_c",
-    "point_body", "point_dpt", "body_com", "link_pts",
+    "point_body", "point_dpt", "body_com", "link_pts", "force_rows",
     "B", "bv", "Jv", "piv", "G", "r", "tmp", "flags", "tol", "fault", "zero",
 ])
 
@@ -185,6 +188,9 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
         data.ux = np.resize(data.ux, hooks.n_ux)
         data.uxd = np.zeros(hooks.n_ux)
     pidx = {p: i for i, p in enumerate(eq.points)}
+    point_body = np.array(eq.meta["point_body"], dtype=np.int64)
+    rows = range(npt) if hooks.points is None else sorted({eq.point_index(p) for p in hooks.points})
+    force_rows = np.array([k for k in rows if point_body[k] >= 0], dtype=np.int64)
     link_pts = np.array([[pidx[a], pidx[b]] for _, a, b in eq.meta["links"]], dtype=np.int64).reshape(nl, 2)
     flags = np.zeros(N_FLAGS, dtype=np.int64)
     flags[F_EXT] = hooks.is_set("ext_forces")
@@ -207,7 +213,7 @@ def make_workspace(data: MbsData, hooks: Hooks, nr_tol=1e-12) -> Workspace:
         iu=iu, iv=iv, ic=ic, idrv=idrv,
         parent_u=reduced_parent(eq.parent, iu) if nv == 0 else np.full(nu, -1, np.int64),
         qc=np.zeros(len(idrv)), qdc=np.zeros(len(idrv)), qddc=np.zeros(len(idrv)), qdd_c=np.zeros(n),
-        point_body=np.array(eq.meta["point_body"], dtype=np.int64),
+        point_body=point_body, force_rows=force_rows,
         point_dpt=np.array(eq.meta["point_params"], dtype=np.int64).reshape(npt, 3),
         body_com=np.array(eq.meta["body_com_params"], dtype=np.int64).reshape(nb, 3),
         link_pts=link_pts, B=np.zeros((max(nv, 1), max(nu, 1))), bv=np.zeros(max(nv, 1)),

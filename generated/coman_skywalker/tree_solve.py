@@ -329,7 +329,6 @@ def _tree_solve_1(M, x):
     M_7_0 = a_7_0
     if M_6_6 <= 1e-12 * M_6_7:
         return False
-    r_6 = 1.0 / M_6_6
     M[0, 1] = M_0_1
     M[1, 2] = M_1_2
     M[2, 3] = M_2_3

@@ -141,12 +141,15 @@ def _chunk_lines(chunk) -> list:
                 lines.append(f"{_local(e)} = {_element(e)}")
         return _local(e)
 
+    used = {e for op in chunk for e in op[2:]}  # the values the chunk's operations read
     for op in chunk:
         kind = op[0]
         if kind == "check":
             lines += [f"if {read(op[1])} <= {PIVOT_TOL!r} * {read(op[2])}:", "    return False"]
             continue
         if kind == "recip":
+            if op[1] not in used:  # read in later chunks alone: each takes it again there
+                continue
             text = f"1.0 / {read(op[2])}"
         elif kind == "mul":
             text = f"{read(op[2])} * {read(op[3])}"

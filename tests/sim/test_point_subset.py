@@ -13,6 +13,7 @@ from mbs.data import MbsData
 from mbs.dirdyn import SimulationError, simulate
 from mbs.hooks import Hooks
 from mbs.model import ModelError
+from mbs.results import load_run
 
 import sim_models as sm
 
@@ -72,10 +73,45 @@ def test_undeclared_point_read_fails_declared_is_bit_identical(load):
         assert getattr(declared, k).tobytes() == getattr(every, k).tobytes(), k
     assert d_declared.q.tobytes() == d_every.q.tobytes()
     with pytest.raises(SimulationError) as err:
-        run(("tip",))  # the hook reads l2_com, not declared: NaN, the NaN guard stops
+        run(("tip",))  # the hook reads l2_com, not declared (NaN), and writes its row
     msg = str(err.value)
     assert "ext_forces wrote F[l2_com, Fz] = nan" in msg, msg
     assert "not computed (NaN): l1_com, l2_com" in msg, msg
+
+
+@njit(cache=True)
+def spring_from_tip(t, P, R, V, OM, ux, user, F):
+    """The spring of spring_at_point read at the tip, its force written at user[0]."""
+    i, tip = int(user[0]), int(user[1])
+    F[i, 2] -= K_GROUND * P[tip, 2] + 5.0 * V[tip, 2]
+
+
+def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_path):
+    """The loop clears and applies the force rows of the declared points alone
+    (mbs.workspace: force_rows): a finite force written at another point on a body is
+    not applied, and the run ends with a SimulationError that names that point (the
+    first entry and every such point), its record saved; declared, it is applied."""
+    eq = load(sm.double_pendulum())
+    user = np.array([float(eq.point_index("l2_com")), float(eq.point_index("tip"))])
+
+    def run(points, out=None):
+        data = MbsData(eq)
+        data.q[:] = [0.3, -0.2]
+        hooks = Hooks(ext_forces=spring_from_tip, user=user.copy(), points=points)
+        return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False, out=out)
+
+    data = MbsData(eq)
+    data.q[:] = [0.3, -0.2]
+    free = simulate(data, Hooks(), t_end=0.05, dt=1e-3, progress=False)
+    applied = run(("tip", "l2_com"))
+    assert not np.array_equal(applied.q, free.q)  # the spring acts
+    with pytest.raises(SimulationError) as err:
+        run(("tip",), out=tmp_path / "r")
+    msg = str(err.value)
+    assert "ran to t=0.05 s" in msg and "ext_forces wrote F[l2_com, Fz] = " in msg, msg
+    assert "do not declare (l2_com)" in msg and str(tmp_path / "r") in msg, msg
+    kept = load_run(tmp_path / "r")
+    assert kept.t[-1] == pytest.approx(0.05) and "F[l2_com, Fz]" in kept.stop_reason
 
 
 def test_unknown_point_is_named(load):
