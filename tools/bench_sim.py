@@ -6,10 +6,14 @@ point contacts per foot, and the 29-coordinate floating-base CoMan tree with con
 at its sole corners; each with numba hooks (the whole loop compiled) and with the
 same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
 time per step minus 4 x the cost of one evaluation's dynamics (M, c, point
-kinematics, tree solve) measured alone in a compiled loop.
+kinematics, tree solve) measured alone in a compiled loop. The hooks declare their
+contact points (``--points contact``, the default, as coman_model.plant's do), so the
+loop and the dynamics measured alone compute those points' kinematics alone;
+``--points all`` declares none (every point, every row of F).
 
     python tools/bench_sim.py                # everything (the 3D model compiles ~1 min cold)
     python tools/bench_sim.py --cases planar --t-end 5
+    python tools/bench_sim.py --cases planar 3d --points all   # every point computed
     python tools/bench_sim.py --cold --cases 3d  # first simulate() with empty caches, per backend
     python tools/bench_sim.py --walk             # the GroundWalker walk with the reflex controller
 
@@ -108,12 +112,14 @@ CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
 clock = CLOCKS["wall"]
 
 
-def dynamics_cost(eq, repeat=20000):
-    """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop."""
+def dynamics_cost(eq, repeat=20000, points=None):
+    """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop;
+    points: the names of the points whose kinematics are computed (None: every point),
+    the kernel the loop calls for hooks that declare them (mbs.hooks.Hooks.points)."""
     m = eq.compiled
     q, qd = eq.q0.copy(), np.zeros(eq.nq)
-    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig, m.point_kinematics_trig,
-            m.tree_solve)
+    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig,
+            eq.point_kinematics_for(points), m.tree_solve)
     arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
               np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
               np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq))
@@ -132,20 +138,33 @@ CASES = {
 }
 
 
-def run_case(name, t_end, dt, python_hooks):
+#: --points: which points the cases' hooks declare (mbs.hooks.Hooks.points): their
+#: contact points, as coman_model.plant does (the loop computes and applies those alone),
+#: or none, so that the loop computes every point and scans every row of F
+POINT_SETS = ("contact", "all")
+
+
+def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1):
     model, points = CASES[name]
     eq = mbs.load(model)
     idx = [eq.point_index(p) for p in points]
-    data = MbsData(eq)
-    if "FB_T3" in eq.joints:
-        data.set(FB_T3=eq.q0[eq.joint_index("FB_T3")] + 0.002)
+
+    def initial():  # the state each timed run starts from
+        data = MbsData(eq)
+        if "FB_T3" in eq.joints:
+            data.set(FB_T3=eq.q0[eq.joint_index("FB_T3")] + 0.002)
+        return data
+
     user = np.array([5e4, 500.0] + idx, dtype=float)
     jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
-    hooks = Hooks(joint_forces=jf, ext_forces=ef, user=user)
+    hooks = Hooks(joint_forces=jf, ext_forces=ef, user=user,
+                  points=tuple(points) if point_set == "contact" else None)
     simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)  # compile / warm up
-    wall = clock()
-    run = simulate(data, hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
-    wall = clock() - wall
+    wall = np.inf
+    for _ in range(repeat):  # the best of `repeat` runs from the same state
+        t0 = clock()
+        run = simulate(initial(), hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
+        wall = min(wall, clock() - t0)
     steps = run.meta["steps"]
     return eq, wall, steps, run
 
@@ -315,14 +334,20 @@ def main(argv=None):
                     help="--readme, --cold: compile the hooks aside in a second process "
                          "(mbs.aside; on, the default, as a user's run does), not (off: "
                          "MBS_COMPILE_ASIDE=0), or both, interleaved")
-    ap.add_argument("--repeat", type=int, default=3, help="--walk: timed runs, best kept; "
-                    "--readme: runs (default 3)")
+    ap.add_argument("--repeat", type=int, default=3, help="the cases (numba hooks) and "
+                    "--walk: timed runs, best kept; --readme: runs (default 3)")
     ap.add_argument("--gait", metavar="FILE", help="--walk: a gait file's walk (e.g. "
                     "coman_model/params/walk.json) instead of walking.walk()")
     ap.add_argument("--seed", type=int, default=3, help="--walk --gait: noise seed (default 3)")
     ap.add_argument("--clock", choices=list(CLOCKS), default="wall",
                     help="timed runs and dynamics loop: wall clock (default) or this "
                     "thread's CPU time")
+    ap.add_argument("--points", choices=POINT_SETS, default="contact",
+                    help="the cases' hooks declare their contact points (contact, the default, "
+                    "as coman_model.plant's do: the loop computes and applies those alone, and "
+                    "the dynamics measured alone use the same point kernel) or none (all: every "
+                    "point computed and every row of F scanned, the definition before "
+                    "2026-12-21)")
     ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     global clock
@@ -337,19 +362,20 @@ def main(argv=None):
         return main_readme(args)
     rows = []
     for case in args.cases:
-        eq, wall, steps, run = run_case(case, args.t_end, args.dt, python_hooks=False)
-        per_eval = dynamics_cost(eq)
+        eq, wall, steps, run = run_case(case, args.t_end, args.dt, False, args.points, args.repeat)
+        per_eval = dynamics_cost(eq, points=CASES[case][1] if args.points == "contact" else None)
         overhead = wall / steps - 4 * per_eval
-        _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, python_hooks=True)
+        _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
         scale = steps / steps_py
-        rows.append(dict(case=case, clock=args.clock, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
+        rows.append(dict(case=case, clock=args.clock, points=args.points, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
                          wall_numba=wall, rtf_numba=args.t_end / wall, wall_python=wall_py * scale,
                          rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
                          step_us=wall / steps * 1e6, loop_overhead_us=overhead * 1e6,
                          final_height=float(run.q[-1, eq.joint_index("FB_T3")])))
     print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
     print(f"\n15 s-type runs: t_end = {args.t_end} s, dt = {args.dt * 1e3:g} ms RK4 "
-          f"(Python-hook runs: {args.python_t_end} s, scaled)\n")
+          f"(Python-hook runs: {args.python_t_end} s, scaled); points: {args.points} "
+          f"({'the hooks declare their contact points' if args.points == 'contact' else 'every point'})\n")
     print("| case | nq | numba hooks wall [s] | real-time factor | Python hooks wall [s] | "
           "real-time factor | ratio | one evaluation's dynamics [us] | RK4 step [us] | "
           "loop overhead per step [us] |")
