@@ -22,9 +22,10 @@ K_GROUND = 2000.0  # [N/m] the test's one-sided ground spring
 
 @njit(cache=True)
 def spring_at_point(t, P, R, V, OM, ux, user, F):
-    """A vertical spring pulling point user[0] towards z = 0 (reads its P and V)."""
-    i = int(user[0])
-    F[i, 2] -= K_GROUND * P[i, 2] + 5.0 * V[i, 2]
+    """A vertical spring at point user[1] (its P and V read) pulling towards z = 0, its
+    force written at point user[0] (the same point, or another)."""
+    i, at = int(user[0]), int(user[1])
+    F[i, 2] -= K_GROUND * P[at, 2] + 5.0 * V[at, 2]
 
 
 def _kinematics(fn, eq, q, qd, fill):
@@ -59,7 +60,7 @@ def test_subset_kernel_equals_full_kernel_on_its_points(load, which):
 
 def test_undeclared_point_read_fails_declared_is_bit_identical(load):
     eq = load(sm.double_pendulum())
-    user = np.array([float(eq.point_index("l2_com"))])
+    user = np.array([float(eq.point_index("l2_com"))] * 2)
 
     def run(points):
         data = MbsData(eq)
@@ -79,32 +80,23 @@ def test_undeclared_point_read_fails_declared_is_bit_identical(load):
     assert "not computed (NaN): l1_com, l2_com" in msg, msg
 
 
-@njit(cache=True)
-def spring_from_tip(t, P, R, V, OM, ux, user, F):
-    """The spring of spring_at_point read at the tip, its force written at user[0]."""
-    i, tip = int(user[0]), int(user[1])
-    F[i, 2] -= K_GROUND * P[tip, 2] + 5.0 * V[tip, 2]
-
-
 def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_path):
     """The loop clears and applies the force rows of the declared points alone
-    (mbs.workspace: force_rows): a finite force written at another point on a body is
-    not applied, and the run ends with a SimulationError that names that point (the
-    first entry and every such point), its record saved; declared, it is applied."""
+    (mbs.workspace: force_rows): a finite force written at another point on a body (the
+    spring read at the tip, written at l2_com) is not applied, and the run ends with a
+    SimulationError that names that point (the first entry and every such point), its
+    record saved; with every point declared it is applied. (The loops of the test
+    above, compiled once.)"""
     eq = load(sm.double_pendulum())
     user = np.array([float(eq.point_index("l2_com")), float(eq.point_index("tip"))])
 
     def run(points, out=None):
         data = MbsData(eq)
         data.q[:] = [0.3, -0.2]
-        hooks = Hooks(ext_forces=spring_from_tip, user=user.copy(), points=points)
+        hooks = Hooks(ext_forces=spring_at_point, user=user.copy(), points=points)
         return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False, out=out)
 
-    data = MbsData(eq)
-    data.q[:] = [0.3, -0.2]
-    free = simulate(data, Hooks(), t_end=0.05, dt=1e-3, progress=False)
-    applied = run(("tip", "l2_com"))
-    assert not np.array_equal(applied.q, free.q)  # the spring acts
+    applied = run(None)
     with pytest.raises(SimulationError) as err:
         run(("tip",), out=tmp_path / "r")
     msg = str(err.value)
@@ -112,12 +104,13 @@ def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_p
     assert "do not declare (l2_com)" in msg and str(tmp_path / "r") in msg, msg
     kept = load_run(tmp_path / "r")
     assert kept.t[-1] == pytest.approx(0.05) and "F[l2_com, Fz]" in kept.stop_reason
+    assert not np.array_equal(applied.q, kept.q)  # there the spring acted, here not
 
 
 def test_unknown_point_is_named(load):
     eq = load(sm.double_pendulum())
     with pytest.raises(ModelError, match="no point 'knee'"):
-        simulate(MbsData(eq), Hooks(ext_forces=spring_at_point, user=np.zeros(1),
+        simulate(MbsData(eq), Hooks(ext_forces=spring_at_point, user=np.zeros(2),
                                     points=("tip", "knee")), t_end=1e-3, dt=1e-3)
 
 
