@@ -21,9 +21,9 @@ Arrays (n = nq coordinates, npt points, nb bodies, nl links, nh constraint equat
   idrv driven; parent_u the tree of the independent coordinates (LTDL factorisation);
 - the model's point and body tables: point_body, point_dpt (params indices of each
   point's position), body_com (params indices of each CoM), link_pts; force_rows, the
-  rows of F the loop clears and applies to the bodies (the points on a body, or of
-  those the declared ones, mbs.hooks.Hooks.points: Robotran's force sensors, where
-  user_ExtForces acts);
+  rows of F the loop clears and applies to the bodies: the points on a body, or with
+  declared points (mbs.hooks.Hooks.points) the declared ones on a body, as Robotran's
+  user_ExtForces acts at its force sensors;
 - params (the model parameters) and user (the hooks' array, the caller's);
 - scratch r, tmp; flags (mbs.loop.F_*), tol (Newton-Raphson tolerance), fault (the NaN
   guard's note: code, index, t, value); zero, one +0.0 that the loop's clears store

@@ -792,10 +792,11 @@ def _tree_solve_2(M, x):
 @njit(cache=True)
 def tree_solve(M, x):
     """Solve M x = b by the tree LTDL factorisation: M (nq, nq) becomes its factors in place
-    (M = L^T D L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x.
-    Returns False at the first pivot that is not positive (x unchanged, M not to be
-    used), else True. The operations of mbs.linalg.ltdl_factor and ltdl_solve for this
-    model's parent array, in their order: the same bits.
+    (M = L^T D L, leaf first, no fill-in: Featherstone 2005; its upper triangle is scratch),
+    x (nq) goes from b to x. Returns False at the first pivot at most 1e-12 times
+    its starting diagonal entry (x unchanged, M not to be used), else True. The
+    operations of mbs.linalg.ltdl_factor and ltdl_solve for this model's parent array,
+    in their order: the same bits.
 
     Operations: 388 multiplications, 319 additions, 12 divisions.
     """

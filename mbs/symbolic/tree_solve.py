@@ -15,11 +15,12 @@ loops'; only their loop and branch overhead is gone.
 
 The generated function is ``tree_solve(M, x)``: M (nq, nq) holds the mass matrix (only
 its lower triangle's tree entries are read) and becomes its factors in place (L below
-the diagonal, unit diagonal implied; D on the diagonal); x holds the right-hand side b
-and becomes the solution of M x = b. It returns False, as ltdl_factor does, at the first
-pivot that is not positive (NaN passes the test, as there), with x unchanged and M not
-to be used (the LLVM kernel leaves it unchanged, the Python source and the loops partly
-factorised).
+the diagonal, unit diagonal implied; D on the diagonal; the strictly upper triangle is
+scratch: M[k, k + 1] keeps the diagonal entry pivot k started from); x holds the
+right-hand side b and becomes the solution of M x = b. It returns False, as ltdl_factor
+does, at the first pivot at most mbs.linalg.PIVOT_TOL times its starting diagonal entry
+(NaN passes the test, as there), with x unchanged and M not to be used (the LLVM kernel
+leaves it unchanged, the Python source and the loops partly factorised).
 """
 from __future__ import annotations
 
@@ -30,10 +31,11 @@ from mbs.linalg import PIVOT_TOL
 NAME = "tree_solve"
 ARGS = ["M", "x"]
 DOC = ("Solve M x = b by the tree LTDL factorisation: M (nq, nq) becomes its factors in place\n"
-       "    (M = L^T D L, leaf first, no fill-in: Featherstone 2005), x (nq) goes from b to x.\n"
-       "    Returns False at the first pivot that is not positive (x unchanged, M not to be\n"
-       "    used), else True. The operations of mbs.linalg.ltdl_factor and ltdl_solve for this\n"
-       "    model's parent array, in their order: the same bits.")
+       "    (M = L^T D L, leaf first, no fill-in: Featherstone 2005; its upper triangle is scratch),\n"
+       f"    x (nq) goes from b to x. Returns False at the first pivot at most {PIVOT_TOL!r} times\n"
+       "    its starting diagonal entry (x unchanged, M not to be used), else True. The\n"
+       "    operations of mbs.linalg.ltdl_factor and ltdl_solve for this model's parent array,\n"
+       "    in their order: the same bits.")
 #: operations per function of the Python source (numba's compile time grows faster than
 #: linearly with a function's length, see mbs.symbolic.codegen). Written on local
 #: variables, the CoMan's 1,863 operations compile in about 40 s with numba (the
@@ -60,9 +62,8 @@ def units(parent) -> list:
     or temporaries ``("r", k)`` (1 / D[k]) and ``("a", k, i)`` (L[k, i] before it is
     stored): ``("check", a, m)`` (return False if a <= PIVOT_TOL * m, m the M[k, k] the
     pivot started from, kept at M[k, k + 1] by the first ``copy`` operations, as in
-    ltdl_factor), ``("recip", d, a)`` (d = 1.0 /
-    a), ``("mul", d, a, b)`` (d = a * b), ``("fms", d, a, b, c)`` (d = a - b * c),
-    ``("copy", d, a)`` (d = a).
+    ltdl_factor), ``("recip", d, a)`` (d = 1.0 / a), ``("mul", d, a, b)`` (d = a * b),
+    ``("fms", d, a, b, c)`` (d = a - b * c), ``("copy", d, a)`` (d = a).
     """
     parent = [int(p) for p in parent]
     n = len(parent)
