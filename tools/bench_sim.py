@@ -11,7 +11,7 @@ contact points (``--points contact``, the default, as coman_model.plant's do), s
 loop and the dynamics measured alone compute those points' kinematics alone;
 ``--points all`` declares none (every point, every row of F).
 
-    python tools/bench_sim.py                # everything (the 3D model compiles ~1 min cold)
+    python tools/bench_sim.py                # everything (the 3D model compiles in about 10 s cold)
     python tools/bench_sim.py --cases planar --t-end 5
     python tools/bench_sim.py --cases planar 3d --points all   # every point computed
     python tools/bench_sim.py --cold --cases 3d  # first simulate() with empty caches, per backend

@@ -92,7 +92,7 @@ def experiment(args):
     e = meta["experiment"]
     print(f"{args.scenario}: {experiments.MODEL}, t_end {t_end:g} s, physics dt {dt:g} s, "
           f"controller {e['controller_dt']:g} s, muscles {e['muscle_dt']:g} s "
-          f"(the first run compiles for about a minute)", flush=True)
+          f"(the first run compiles for up to half a minute)", flush=True)
     return run_and_report(args, lambda: simulate(data, hooks, t_end=t_end, dt=dt,
                                                  save_every=save_every, out=args.out, meta=meta))
 
@@ -147,7 +147,7 @@ def human_walk(args):
                                          dt=dt)
     print(f"human-walk: t_end {args.t_end} s, dt {dt}, seed {args.seed}, noise "
           f"{'off' if args.no_noise else 'on'}, params {args.params or 'shipped walking set'} "
-          "(the first run compiles for about a minute)", flush=True)
+          "(the first run compiles for up to half a minute)", flush=True)
     return run_and_report(data, hooks, meta, args.t_end, dt, out, plots=not args.no_plots,
                           wall=wall)
 

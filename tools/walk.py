@@ -330,7 +330,7 @@ def main(argv=None):
         meta["gait_changes"] = list(args.set)
         what = f"gait {path.name if gait == 'shipped' else path}"
     print(f"walk: {what}, t_end {args.t_end} s, dt {dt}, seed {args.seed}, "
-          f"noise {'off' if args.no_noise else 'on'} (first run compiles for 1-3 min)", flush=True)
+          f"noise {'off' if args.no_noise else 'on'} (the first run compiles for 10-30 s)", flush=True)
     return run_and_report(data, hooks, meta, args.t_end, dt, out, plots=not args.no_plots,
                           wall=wall)
 
