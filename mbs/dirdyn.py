@@ -544,14 +544,32 @@ def _undeclared(eq, w) -> str:
             f"the others are not computed (NaN): {', '.join(missing)}")
 
 
-def stray_forces(eq, w) -> str:
-    """What the hooks wrote into rows of w.F that the loop does not apply (points on a
-    body that the hooks do not declare, mbs.hooks.Hooks.points: the loop clears and
-    applies w.force_rows alone), or ''. Such a row is never cleared, so a value written
-    at any step is still there at the end of the run."""
-    stray = np.ones(eq.npt, dtype=bool)
+def stray_rows(w) -> np.ndarray:
+    """The rows of w.F that the loop does not apply although their point is on a body
+    (points the hooks do not declare, mbs.hooks.Hooks.points: the loop clears and
+    applies w.force_rows alone)."""
+    stray = w.point_body >= 0
     stray[w.force_rows] = False
-    stray &= w.point_body >= 0
+    return np.flatnonzero(stray).astype(np.int64)
+
+
+@njit(cache=True)
+def _any_written(F, rows) -> bool:
+    """True if a row of F listed in rows holds anything but +-0 (NaN too): the Stepper's
+    check after every advance, 0.4 us from Python (stray_forces' numpy takes 6 us)."""
+    for a in range(rows.shape[0]):
+        for j in range(F.shape[1]):
+            if F[rows[a], j] != 0.0:
+                return True
+    return False
+
+
+def stray_forces(eq, w) -> str:
+    """What the hooks wrote into the rows of w.F that the loop does not apply
+    (:func:`stray_rows`), or ''. Such a row is never cleared, so a value written at any
+    step is still there at the end of the run."""
+    stray = np.zeros(eq.npt, dtype=bool)
+    stray[stray_rows(w)] = True
     bad = np.argwhere(stray[:, None] & (w.F != 0.0))  # NaN != 0 too
     if not bad.size:
         return ""
@@ -694,6 +712,7 @@ class Stepper:
         self.dt = float(dt)
         self.method = 0 if integrator == "rk4" else 1
         self.w = make_workspace(data, self.hooks)
+        self._stray = stray_rows(self.w)  # rows of F a hook must not write (none: all declared)
         self.loop = loop_module(self.eq, self.hooks, loop_structure(self.w))
         self.ctrl_every = max(1, int(round(self.hooks.controller_period / self.dt)))
         self.y = np.concatenate([self.w.q[self.w.iu], self.w.qd[self.w.iu], self.w.ux])
@@ -748,7 +767,7 @@ class Stepper:
 
     def _run(self, n_steps: int, start=False) -> int:
         status = self._run_loop(n_steps, start)
-        if self.hooks.points is not None:
+        if self._stray.size and _any_written(self.w.F, self._stray):
             stray = stray_forces(self.eq, self.w)
             if stray:
                 raise SimulationError(f"{self.eq.name} at t={self.t:.6g} s: {stray}")

@@ -10,7 +10,7 @@ from numba import njit
 
 import mbs
 from mbs.data import MbsData
-from mbs.dirdyn import SimulationError, simulate
+from mbs.dirdyn import SimulationError, Stepper, simulate
 from mbs.hooks import Hooks
 from mbs.model import ModelError
 from mbs.results import load_run
@@ -105,6 +105,10 @@ def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_p
     kept = load_run(tmp_path / "r")
     assert kept.t[-1] == pytest.approx(0.05) and "F[l2_com, Fz]" in kept.stop_reason
     assert not np.array_equal(applied.q, kept.q)  # there the spring acted, here not
+    stepper = Stepper(MbsData(eq), Hooks(ext_forces=spring_at_point, user=user.copy(),
+                                         points=("tip",)), dt=1e-3)
+    with pytest.raises(SimulationError, match=r"ext_forces wrote F\[l2_com, Fz\]"):
+        stepper.advance(3)  # the Stepper checks after every advance
 
 
 def test_unknown_point_is_named(load):
