@@ -58,56 +58,52 @@ def test_subset_kernel_equals_full_kernel_on_its_points(load, which):
                 assert np.isfinite(b).all()
 
 
+def _pendulum_run(eq, write, read, points, out=None):
+    """The double pendulum from q = (0.3, -0.2) for 0.05 s with the spring read at point
+    `read` and its force written at point `write`, the hooks declaring `points`. The
+    tests below run two loops alone (every point; l2_com declared)."""
+    data = MbsData(eq)
+    data.q[:] = [0.3, -0.2]
+    user = np.array([float(eq.point_index(write)), float(eq.point_index(read))])
+    hooks = Hooks(ext_forces=spring_at_point, user=user, points=points)
+    return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False, out=out), data
+
+
 def test_undeclared_point_read_fails_declared_is_bit_identical(load):
     eq = load(sm.double_pendulum())
-    user = np.array([float(eq.point_index("l2_com"))] * 2)
-
-    def run(points):
-        data = MbsData(eq)
-        data.q[:] = [0.3, -0.2]
-        hooks = Hooks(ext_forces=spring_at_point, user=user.copy(), points=points)
-        return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False), data
-
-    every, d_every = run(None)
-    declared, d_declared = run(("l2_com",))
+    every, d_every = _pendulum_run(eq, "l2_com", "l2_com", None)
+    declared, d_declared = _pendulum_run(eq, "l2_com", "l2_com", ("l2_com",))
     for k in ("t", "q", "qd", "qdd", "Qq", "Qc"):
         assert getattr(declared, k).tobytes() == getattr(every, k).tobytes(), k
     assert d_declared.q.tobytes() == d_every.q.tobytes()
-    with pytest.raises(SimulationError) as err:
-        run(("tip",))  # the hook reads l2_com, not declared (NaN), and writes its row
+    with pytest.raises(SimulationError) as err:  # the tip is read, not declared: NaN
+        _pendulum_run(eq, "l2_com", "tip", ("l2_com",))
     msg = str(err.value)
     assert "ext_forces wrote F[l2_com, Fz] = nan" in msg, msg
-    assert "not computed (NaN): l1_com, l2_com" in msg, msg
+    assert "not computed (NaN): tip, l1_com" in msg, msg  # in the model's order
 
 
 def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_path):
     """The loop clears and applies the force rows of the declared points alone
     (mbs.workspace: force_rows): a finite force written at another point on a body (the
-    spring read at the tip, written at l2_com) is not applied, and the run ends with a
+    spring read at l2_com, written at the tip) is not applied, and the run ends with a
     SimulationError that names that point (the first entry and every such point), its
-    record saved; with every point declared it is applied. (The loops of the test
-    above, compiled once.)"""
+    record saved; with every point declared it is applied. A Stepper raises the same
+    after the advance."""
     eq = load(sm.double_pendulum())
-    user = np.array([float(eq.point_index("l2_com")), float(eq.point_index("tip"))])
-
-    def run(points, out=None):
-        data = MbsData(eq)
-        data.q[:] = [0.3, -0.2]
-        hooks = Hooks(ext_forces=spring_at_point, user=user.copy(), points=points)
-        return simulate(data, hooks, t_end=0.05, dt=1e-3, progress=False, out=out)
-
-    applied = run(None)
+    applied, _ = _pendulum_run(eq, "tip", "l2_com", None)
     with pytest.raises(SimulationError) as err:
-        run(("tip",), out=tmp_path / "r")
+        _pendulum_run(eq, "tip", "l2_com", ("l2_com",), out=tmp_path / "r")
     msg = str(err.value)
-    assert "ran to t=0.05 s" in msg and "ext_forces wrote F[l2_com, Fz] = " in msg, msg
-    assert "do not declare (l2_com)" in msg and str(tmp_path / "r") in msg, msg
+    assert "ran to t=0.05 s" in msg and "ext_forces wrote F[tip, Fz] = " in msg, msg
+    assert "do not declare (tip)" in msg and str(tmp_path / "r") in msg, msg
     kept = load_run(tmp_path / "r")
-    assert kept.t[-1] == pytest.approx(0.05) and "F[l2_com, Fz]" in kept.stop_reason
+    assert kept.t[-1] == pytest.approx(0.05) and "F[tip, Fz]" in kept.stop_reason
     assert not np.array_equal(applied.q, kept.q)  # there the spring acted, here not
-    stepper = Stepper(MbsData(eq), Hooks(ext_forces=spring_at_point, user=user.copy(),
-                                         points=("tip",)), dt=1e-3)
-    with pytest.raises(SimulationError, match=r"ext_forces wrote F\[l2_com, Fz\]"):
+    user = np.array([float(eq.point_index("tip")), float(eq.point_index("l2_com"))])
+    stepper = Stepper(MbsData(eq), Hooks(ext_forces=spring_at_point, user=user,
+                                         points=("l2_com",)), dt=1e-3)
+    with pytest.raises(SimulationError, match=r"ext_forces wrote F\[tip, Fz\]"):
         stepper.advance(3)  # the Stepper checks after every advance
 
 
