@@ -6,7 +6,9 @@ point contacts per foot, and the 29-coordinate floating-base CoMan tree with con
 at its sole corners; each with numba hooks (the whole loop compiled) and with the
 same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
 time per step minus 4 x the cost of one evaluation's dynamics (M, c, point
-kinematics, tree solve) measured alone in a compiled loop. The hooks declare their
+kinematics, tree solve) measured alone in a compiled loop, after each timed run, so
+that the best of the runs and the best of these come from the same minutes (this
+machine's speed drifts by up to 2x within a day). The hooks declare their
 contact points (``--points contact``, the default, as coman_model.plant's do), so the
 loop and the dynamics measured alone compute those points' kinematics alone;
 ``--points all`` declares none (every point, every row of F).
@@ -144,7 +146,7 @@ CASES = {
 POINT_SETS = ("contact", "all")
 
 
-def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1):
+def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1, between=None):
     model, points = CASES[name]
     eq = mbs.load(model)
     idx = [eq.point_index(p) for p in points]
@@ -165,6 +167,8 @@ def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1):
         t0 = clock()
         run = simulate(initial(), hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
         wall = min(wall, clock() - t0)
+        if between is not None:  # e.g. the dynamics measured alone, interleaved with the runs
+            between(eq)
     steps = run.meta["steps"]
     return eq, wall, steps, run
 
@@ -362,8 +366,12 @@ def main(argv=None):
         return main_readme(args)
     rows = []
     for case in args.cases:
-        eq, wall, steps, run = run_case(case, args.t_end, args.dt, False, args.points, args.repeat)
-        per_eval = dynamics_cost(eq, points=CASES[case][1] if args.points == "contact" else None)
+        points = CASES[case][1] if args.points == "contact" else None
+        costs = []  # the dynamics alone, measured after each timed run: the best of both
+        # then comes from the same minutes of a machine whose speed drifts
+        eq, wall, steps, run = run_case(case, args.t_end, args.dt, False, args.points, args.repeat,
+                                        between=lambda eq: costs.append(dynamics_cost(eq, points=points)))
+        per_eval = min(costs)
         overhead = wall / steps - 4 * per_eval
         _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
         scale = steps / steps_py
