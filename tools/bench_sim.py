@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Simulator benchmark: wall time and real-time factor of 15 s at 0.5 ms RK4.
 
-Cases (one run, same machine): the 9-coordinate planar GroundWalker tree with two
+Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalker tree with two
 point contacts per foot, and the 29-coordinate floating-base CoMan tree with contact
 at its sole corners; each with numba hooks (the whole loop compiled) and with the
 same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
