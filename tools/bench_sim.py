@@ -1,9 +1,9 @@
 #!/usr/bin/env python
 """Simulator benchmark: wall time and real-time factor of 15 s at 0.5 ms RK4.
 
-Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalker tree with two
-point contacts per foot, and the 29-coordinate floating-base CoMan tree with contact
-at its sole corners; each with numba hooks (the whole loop compiled) and with the
+Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalker tree
+with two point contacts per foot, and the 29-coordinate floating-base CoMan tree with
+contact at its sole corners; each with numba hooks (the whole loop compiled) and with the
 same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
 time per step minus 4 x the cost of one evaluation's dynamics (M, c, point
 kinematics, tree solve) measured alone in a compiled loop, after each timed run, so
