@@ -428,7 +428,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
         data.t_origin, data.step = t_origin, step0 + steps
     status, detail = fault_detail(eq, w, status)
     what = STATUS.get(status, f"status {status}")
-    stray = stray_forces(eq, w) if status < 2 and hooks.points is not None else ""
+    stray = stray_forces(eq, w) if status < 2 else ""
     info.update(stop_reason=what + (f": {detail}" if detail else "") + (f"; {stray}" if stray else ""),
                 t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
@@ -568,13 +568,14 @@ def stray_forces(eq, w) -> str:
     """What the hooks wrote into the rows of w.F that the loop does not apply
     (:func:`stray_rows`), or ''. Such a row is never cleared, so a value written at any
     step is still there at the end of the run."""
-    stray = np.zeros(eq.npt, dtype=bool)
-    stray[stray_rows(w)] = True
-    bad = np.argwhere(stray[:, None] & (w.F != 0.0))  # NaN != 0 too
+    written = np.zeros((eq.npt, 1), dtype=bool)
+    written[stray_rows(w)] = True
+    written = written & (w.F != 0.0)  # NaN != 0 too
+    bad = np.argwhere(written)
     if not bad.size:
         return ""
     k, j = bad[0]
-    names = ", ".join(eq.points[i] for i in np.flatnonzero(stray & (w.F != 0.0).any(axis=1)))
+    names = ", ".join(eq.points[i] for i in np.flatnonzero(written.any(axis=1)))
     return (f"ext_forces wrote F[{eq.points[k]}, {POINT_COMPONENTS[j]}] = {w.F[k, j]}, at a "
             f"point the hooks do not declare ({names}): the loop applies the forces at the "
             f"declared points alone" + _undeclared(eq, w))
@@ -768,9 +769,8 @@ class Stepper:
     def _run(self, n_steps: int, start=False) -> int:
         status = self._run_loop(n_steps, start)
         if self._stray.size and _any_written(self.w.F, self._stray):
-            stray = stray_forces(self.eq, self.w)
-            if stray:
-                raise SimulationError(f"{self.eq.name} at t={self.t:.6g} s: {stray}")
+            raise SimulationError(f"{self.eq.name} at t={self.t:.6g} s: "
+                                  f"{stray_forces(self.eq, self.w)}")
         return status
 
     def _run_loop(self, n_steps: int, start=False) -> int:

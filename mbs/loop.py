@@ -202,8 +202,8 @@ def _clear_forces(w):
 @njit(cache=True, _nrt=False)
 def _apply_point_forces(w):
     """The point forces w.F (inertial frame) onto the bodies' w.frc, w.trq: of the force
-    rows (w.force_rows: the points on a body, the declared ones of those when the hooks
-    declare theirs), those with a non-zero (or NaN) entry, found without a branch per
+    rows (w.force_rows: the points on a body; only the declared ones when the hooks
+    declare their points), those with a non-zero (or NaN) entry, found without a branch per
     entry (a sum of non-negative numbers is 0 only if each is; NaN and inf propagate).
     The GroundWalker walk declares 6 of its 25 points (the scan of all 25 took about
     0.05 us an evaluation)."""
