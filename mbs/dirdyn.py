@@ -185,7 +185,7 @@ def loop_module(eq, hooks: Hooks, structure: dict | None = None):
     cache entries are keyed on that key, the hooks' and the model's own cached functions
     on their sources (mbs.cache), so the cache holds across processes and an edit of any
     source involved is never served stale."""
-    group = loop_key(eq, hooks)  # the general copy's key: this model, hooks and sources
+    group = _group_key(eq, hooks)  # the general copy's key: this model, hooks and sources
     if structure is not None:
         need = _widened(eq, structure)
         for have, module in _BUILT.get(group, ()):
@@ -211,6 +211,22 @@ def loop_module(eq, hooks: Hooks, structure: dict | None = None):
 #: {general loop key: [(structure, loop copy)]}: the copies built in this process, which
 #: serve any run whose structure needs no flag they lack (loop_module)
 _BUILT: dict = {}
+
+#: {(model name, model functions and hooks bound): general loop key}: loop_key's source
+#: digest walks the globals of every module the loop and the hooks depend on and stats
+#: each file, some 15 ms, which was 10-15 % of an optimiser's evaluation of a 15 s walk
+#: (0.1 s). It is taken once per process and binding: the functions a process binds are
+#: the ones it loaded, which a later edit of their files on disk does not change.
+_GROUP_KEYS: dict = {}
+
+
+def _group_key(eq, hooks: Hooks) -> str:
+    """loop_key(eq, hooks), computed once per process for these bound functions."""
+    memo = (eq.name, tuple(_loop_bindings(eq, hooks).items()))
+    key = _GROUP_KEYS.get(memo)
+    if key is None:
+        key = _GROUP_KEYS[memo] = loop_key(eq, hooks)
+    return key
 
 
 PYTHON_CHECKS = ("_check_dynamics", "_check_output", "_first_nonfinite")
