@@ -94,8 +94,10 @@ def loop_structure(w: Workspace) -> dict:
     """{mbs.loop.STRUCTURE flag: bool}: what the runs of this workspace need of an
     evaluation (dependent coordinates, driven joints, the reduced equations, link
     forces), bound in the loop copy so that it compiles nothing else (mbs.loop)."""
+    in_order = np.array_equal(w.iu, np.arange(w.q.shape[0]))  # iu = 0 ... n-1 (mbs.loop._load_state)
     return {"LOOPS": w.iv.shape[0] > 0, "DRIVEN": w.idrv.shape[0] > 0,
-            "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0, "LINKS": bool(w.flags[F_LINK])}
+            "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0 or not in_order,
+            "LINKS": bool(w.flags[F_LINK])}
 
 
 def _widened(eq, structure: dict) -> dict:

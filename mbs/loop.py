@@ -111,8 +111,8 @@ hook_stop = never_stop
 #: What a run's model and partition can need, bound in each specialised copy from the
 #: run's workspace (:func:`mbs.dirdyn.loop_structure`, part of the copy's key): LOOPS,
 #: dependent coordinates (loop closure); DRIVEN, driven joints; REDUCED, dependent or
-#: locked/driven coordinates (the reduced equations, else the tree solve alone); LINKS,
-#: link forces. numba prunes a branch on a False global before typing it, so a copy
+#: locked/driven coordinates (the reduced equations, else the tree solve alone, and the
+#: state y = [q, qd, ux] copied without the index array iu); LINKS, link forces. numba prunes a branch on a False global before typing it, so a copy
 #: compiles none of what its runs never call (for a tree: the loop closure, the reduced
 #: solve and their LU and Cholesky factorisations, some 10 s of a cold compile). The
 #: run-time tests stay behind each flag. This plain module (the Python-hook loop, copies
@@ -237,20 +237,37 @@ def _apply_link_forces(w):
 
 @njit(cache=True, inline="always", _nrt=False)
 def _load_state(w, y):
+    """q_u, qd_u and ux from y = [q_u, qd_u, ux]. Without the reduced equations
+    (REDUCED False: every coordinate independent, iu = 0 ... n-1) these are plain copies,
+    which LLVM vectorises; else each goes through the index array iu."""
     nu = w.iu.shape[0]
-    for k in range(nu):
-        w.q[w.iu[k]] = y[k]
-        w.qd[w.iu[k]] = y[nu + k]
+    if REDUCED:
+        for k in range(nu):
+            w.q[w.iu[k]] = y[k]
+            w.qd[w.iu[k]] = y[nu + k]
+    else:
+        for k in range(nu):
+            w.q[k] = y[k]
+        for k in range(nu):
+            w.qd[k] = y[nu + k]
     for k in range(w.ux.shape[0]):
         w.ux[k] = y[2 * nu + k]
 
 
 @njit(cache=True, inline="always", _nrt=False)
 def _store_derivative(w, ydot):
+    """ydot = [qd_u, qdd_u, uxd] (plain copies without the reduced equations, as
+    :func:`_load_state`)."""
     nu = w.iu.shape[0]
-    for k in range(nu):
-        ydot[k] = w.qd[w.iu[k]]
-        ydot[nu + k] = w.qdd[w.iu[k]]
+    if REDUCED:
+        for k in range(nu):
+            ydot[k] = w.qd[w.iu[k]]
+            ydot[nu + k] = w.qdd[w.iu[k]]
+    else:
+        for k in range(nu):
+            ydot[k] = w.qd[k]
+        for k in range(nu):
+            ydot[nu + k] = w.qdd[k]
     for k in range(w.ux.shape[0]):
         ydot[2 * nu + k] = w.uxd[k]
 

@@ -114,12 +114,16 @@ CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
 clock = CLOCKS["wall"]
 
 
-def dynamics_cost(eq, repeat=20000, points=None):
+def dynamics_cost(eq, repeat=20000, points=None, state=None):
     """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop;
     points: the names of the points whose kinematics are computed (None: every point),
-    the kernel the loop calls for hooks that declare them (mbs.hooks.Hooks.points)."""
+    the kernel the loop calls for hooks that declare them (mbs.hooks.Hooks.points);
+    state: (q, qd) to evaluate at (None: eq.q0 at rest). The C library's sin and cos
+    take a shorter path for an argument of 0, which the joint angles of eq.q0 mostly
+    are: the CoMan's dynamics took 2.64 us at q0 and 2.71 us at a state of a run
+    (2026-12-21), 0.25 us of an RK4 step, which the loop overhead would have counted."""
     m = eq.compiled
-    q, qd = eq.q0.copy(), np.zeros(eq.nq)
+    q, qd = (eq.q0.copy(), np.zeros(eq.nq)) if state is None else (state[0].copy(), state[1].copy())
     args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig,
             eq.point_kinematics_for(points), m.tree_solve)
     arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
@@ -168,7 +172,7 @@ def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1, betwe
         run = simulate(initial(), hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
         wall = min(wall, clock() - t0)
         if between is not None:  # e.g. the dynamics measured alone, interleaved with the runs
-            between(eq)
+            between(eq, run)
     steps = run.meta["steps"]
     return eq, wall, steps, run
 
@@ -323,7 +327,8 @@ def main(argv=None):
     ap.add_argument("--t-end", type=float, default=15.0, help="simulated seconds (default 15)")
     ap.add_argument("--dt", type=float, default=5e-4)
     ap.add_argument("--python-t-end", type=float, default=1.0,
-                    help="simulated seconds for the Python-hook runs (scaled to --t-end in the table)")
+                    help="simulated seconds for the Python-hook runs (scaled to --t-end in the "
+                    "table; 0: none)")
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--cold", action="store_true",
                     help="time the first simulate() with empty caches, LLVM kernels vs numba")
@@ -354,6 +359,8 @@ def main(argv=None):
                     "2026-12-21)")
     ap.add_argument("--cold-worker", metavar="CASE", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.python_t_end < 0:
+        ap.error(f"--python-t-end must be 0 (no Python-hook run) or positive, got {args.python_t_end}")
     global clock
     clock = CLOCKS[args.clock]
     if args.cold_worker:
@@ -367,14 +374,20 @@ def main(argv=None):
     rows = []
     for case in args.cases:
         points = CASES[case][1] if args.points == "contact" else None
-        costs = []  # the dynamics alone, measured after each timed run: the best of both
-        # then comes from the same minutes of a machine whose speed drifts
-        eq, wall, steps, run = run_case(case, args.t_end, args.dt, False, args.points, args.repeat,
-                                        between=lambda eq: costs.append(dynamics_cost(eq, points=points)))
+        costs = []  # the dynamics alone, measured after each timed run at the state it
+        # ended in: the best of both then comes from the same minutes of a machine whose
+        # speed drifts, and the dynamics are evaluated where the loop evaluates them
+        eq, wall, steps, run = run_case(
+            case, args.t_end, args.dt, False, args.points, args.repeat,
+            between=lambda eq, run: costs.append(dynamics_cost(
+                eq, points=points, state=(run.q[-1], run.qd[-1]))))
         per_eval = min(costs)
         overhead = wall / steps - 4 * per_eval
-        _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
-        scale = steps / steps_py
+        if args.python_t_end > 0:
+            _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
+            scale = steps / steps_py
+        else:  # --python-t-end 0: no Python-hook run
+            wall_py, scale = float("nan"), 1.0
         rows.append(dict(case=case, clock=args.clock, points=args.points, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
                          wall_numba=wall, rtf_numba=args.t_end / wall, wall_python=wall_py * scale,
                          rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
