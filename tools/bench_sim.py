@@ -4,11 +4,13 @@
 Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalker tree
 with two point contacts per foot, and the 29-coordinate floating-base CoMan tree with
 contact at its sole corners; each with numba hooks (the whole loop compiled) and with the
-same hooks as plain Python functions. Also the loop's own cost per RK4 step: wall
-time per step minus 4 x the cost of one evaluation's dynamics (M, c, point
-kinematics, tree solve) measured alone in a compiled loop, after each timed run, so
-that the best of the runs and the best of these come from the same minutes (this
-machine's speed drifts by up to 2x within a day). The hooks declare their
+same hooks as plain Python functions. Also the loop's own cost per RK4 step: the time
+of a step minus 4 x the time of one evaluation's dynamics (sin/cos table, M, c, point
+kinematics, tree solve) measured alone in a compiled loop at the same state, as the
+median (and quartiles) of --pairs interleaved pairs of 400 steps and their 1600
+evaluations (:func:`paired_overhead`: the machine's speed drifts by up to 2x within a
+day, and by enough within minutes that the difference of two bests, also given, moved
+by +-1 us for the CoMan). The hooks declare their
 contact points (``--points contact``, the default, as coman_model.plant's do), so the
 loop and the dynamics measured alone compute those points' kinematics alone;
 ``--points all`` declares none (every point, every row of F).
@@ -68,7 +70,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import mbs  # noqa: E402
 from mbs.data import MbsData  # noqa: E402
-from mbs.dirdyn import simulate  # noqa: E402
+from mbs.dirdyn import Stepper, simulate  # noqa: E402
 from mbs.hooks import Hooks  # noqa: E402
 
 
@@ -114,6 +116,19 @@ CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
 clock = CLOCKS["wall"]
 
 
+def _dynamics_args(eq, points=None, state=None):
+    """The model's functions and the arrays of :func:`_dynamics_loop`; points as
+    :func:`dynamics_cost`; state: (q, qd) to evaluate at (None: eq.q0 at rest)."""
+    m = eq.compiled
+    q, qd = (eq.q0.copy(), np.zeros(eq.nq)) if state is None else (state[0].copy(), state[1].copy())
+    functions = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig,
+                 eq.point_kinematics_for(points), m.tree_solve)
+    arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
+              np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
+              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq))
+    return functions, arrays
+
+
 def dynamics_cost(eq, repeat=20000, points=None, state=None):
     """Seconds per (sin/cos table + point kinematics + M + c + tree solve), compiled loop;
     points: the names of the points whose kinematics are computed (None: every point),
@@ -122,18 +137,12 @@ def dynamics_cost(eq, repeat=20000, points=None, state=None):
     take a shorter path for an argument of 0, which the joint angles of eq.q0 mostly
     are: the CoMan's dynamics took 2.64 us at q0 and 2.71 us at a state of a run
     (2026-12-21), 0.25 us of an RK4 step, which the loop overhead would have counted."""
-    m = eq.compiled
-    q, qd = (eq.q0.copy(), np.zeros(eq.nq)) if state is None else (state[0].copy(), state[1].copy())
-    args = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig,
-            eq.point_kinematics_for(points), m.tree_solve)
-    arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
-              np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
-              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq))
-    _dynamics_loop(*args, 10, *arrays)
+    functions, arrays = _dynamics_args(eq, points, state)
+    _dynamics_loop(*functions, 10, *arrays)
     best = np.inf
     for _ in range(5):
         t = clock()
-        _dynamics_loop(*args, repeat, *arrays)
+        _dynamics_loop(*functions, repeat, *arrays)
         best = min(best, (clock() - t) / repeat)
     return best
 
@@ -150,26 +159,31 @@ CASES = {
 POINT_SETS = ("contact", "all")
 
 
+def _case_hooks(eq, points, python_hooks=False, point_set="contact"):
+    """The case's PD and contact hooks on these contact points (numba or plain Python)."""
+    user = np.array([5e4, 500.0] + [eq.point_index(p) for p in points], dtype=float)
+    jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
+    return Hooks(joint_forces=jf, ext_forces=ef, user=user,
+                 points=tuple(points) if point_set == "contact" else None)
+
+
+def _initial(eq):
+    """The state each timed run starts from: the model's q0, the CoMan 2 mm higher."""
+    data = MbsData(eq)
+    if "FB_T3" in eq.joints:
+        data.set(FB_T3=eq.q0[eq.joint_index("FB_T3")] + 0.002)
+    return data
+
+
 def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1, between=None):
     model, points = CASES[name]
     eq = mbs.load(model)
-    idx = [eq.point_index(p) for p in points]
-
-    def initial():  # the state each timed run starts from
-        data = MbsData(eq)
-        if "FB_T3" in eq.joints:
-            data.set(FB_T3=eq.q0[eq.joint_index("FB_T3")] + 0.002)
-        return data
-
-    user = np.array([5e4, 500.0] + idx, dtype=float)
-    jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
-    hooks = Hooks(joint_forces=jf, ext_forces=ef, user=user,
-                  points=tuple(points) if point_set == "contact" else None)
+    hooks = _case_hooks(eq, points, python_hooks, point_set)
     simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)  # compile / warm up
     wall = np.inf
     for _ in range(repeat):  # the best of `repeat` runs from the same state
         t0 = clock()
-        run = simulate(initial(), hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
+        run = simulate(_initial(eq), hooks, t_end=t_end, dt=dt, save_every=20, progress=False)
         wall = min(wall, clock() - t0)
         if between is not None:  # e.g. the dynamics measured alone, interleaved with the runs
             between(eq, run)
@@ -177,13 +191,40 @@ def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1, betwe
     return eq, wall, steps, run
 
 
+def paired_overhead(name, dt, point_set="contact", pairs=100, steps=400):
+    """The loop's own cost per RK4 step [s] as (median, first quartile, third quartile)
+    over `pairs` interleaved pairs: `steps` steps of the case's run (mbs.dirdyn.Stepper,
+    the compiled loop simulate() runs, nothing recorded), then 4 x `steps` evaluations of
+    its dynamics alone at the state the steps ended in; each pair gives (time of the
+    steps - time of the evaluations) / steps. A pair takes some 10 ms, so the machine's
+    drift (which moved a best-of-runs reference by 0.3 us, four times that in the
+    difference) cancels within a pair. The run goes on from pair to pair
+    (100 x 400 steps: 20 s simulated at 0.5 ms)."""
+    model, points = CASES[name]
+    eq = mbs.load(model)
+    stepper = Stepper(_initial(eq), _case_hooks(eq, points, False, point_set), dt=dt)
+    functions, arrays = _dynamics_args(eq, points if point_set == "contact" else None)
+    q, qd = arrays[0], arrays[2]
+    stepper.advance(10)
+    _dynamics_loop(*functions, 10, *arrays)
+    diffs = np.empty(pairs)
+    for k in range(pairs):
+        t0 = clock()
+        stepper.advance(steps)
+        t1 = clock()
+        q[:], qd[:] = stepper.q, stepper.qd
+        t2 = clock()
+        _dynamics_loop(*functions, 4 * steps, *arrays)
+        diffs[k] = ((t1 - t0) - (clock() - t2)) / steps
+    return tuple(np.percentile(diffs, [50, 25, 75]))
+
+
 def cold_worker(case, dt):
     """In this (fresh) process: seconds to load the model and run the first simulate()."""
     t = time.perf_counter()
     model, points = CASES[case]
     eq = mbs.load(model)
-    user = np.array([5e4, 500.0] + [eq.point_index(p) for p in points], dtype=float)
-    hooks = Hooks(joint_forces=joint_pd, ext_forces=penalty_contact, user=user)
+    hooks = _case_hooks(eq, points, point_set="all")
     t_load = time.perf_counter()
     simulate(MbsData(eq), hooks, t_end=10 * dt, dt=dt, progress=False)
     end = time.perf_counter()
@@ -329,6 +370,10 @@ def main(argv=None):
     ap.add_argument("--python-t-end", type=float, default=1.0,
                     help="simulated seconds for the Python-hook runs (scaled to --t-end in the "
                     "table; 0: none)")
+    ap.add_argument("--pairs", type=int, default=100,
+                    help="loop overhead: interleaved pairs of 400 steps and their dynamics "
+                    "alone (paired_overhead; the table gives the median and quartiles; "
+                    "default 100, 0: none)")
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--cold", action="store_true",
                     help="time the first simulate() with empty caches, LLVM kernels vs numba")
@@ -383,6 +428,8 @@ def main(argv=None):
                 eq, points=points, state=(run.q[-1], run.qd[-1]))))
         per_eval = min(costs)
         overhead = wall / steps - 4 * per_eval
+        paired = (paired_overhead(case, args.dt, args.points, args.pairs) if args.pairs
+                  else (float("nan"),) * 3)
         if args.python_t_end > 0:
             _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
             scale = steps / steps_py
@@ -391,7 +438,9 @@ def main(argv=None):
         rows.append(dict(case=case, clock=args.clock, points=args.points, model=eq.name, nq=eq.nq, t_end=args.t_end, steps=steps,
                          wall_numba=wall, rtf_numba=args.t_end / wall, wall_python=wall_py * scale,
                          rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
-                         step_us=wall / steps * 1e6, loop_overhead_us=overhead * 1e6,
+                         step_us=wall / steps * 1e6, loop_overhead_us=paired[0] * 1e6,
+                         loop_overhead_quartiles_us=[paired[1] * 1e6, paired[2] * 1e6],
+                         overhead_of_bests_us=overhead * 1e6,
                          final_height=float(run.q[-1, eq.joint_index("FB_T3")])))
     print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
     print(f"\n15 s-type runs: t_end = {args.t_end} s, dt = {args.dt * 1e3:g} ms RK4 "
@@ -399,12 +448,14 @@ def main(argv=None):
           f"({'the hooks declare their contact points' if args.points == 'contact' else 'every point'})\n")
     print("| case | nq | numba hooks wall [s] | real-time factor | Python hooks wall [s] | "
           "real-time factor | ratio | one evaluation's dynamics [us] | RK4 step [us] | "
-          "loop overhead per step [us] |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "loop overhead per step, paired [us] | step - 4 x dynamics, bests [us] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
+        q = r["loop_overhead_quartiles_us"]
         print(f"| {r['case']} ({r['model']}) | {r['nq']} | {r['wall_numba']:.3f} | {r['rtf_numba']:.0f} | "
               f"{r['wall_python']:.1f} | {r['rtf_python']:.2f} | {r['wall_python'] / r['wall_numba']:.0f}x | "
-              f"{r['dynamics_us']:.2f} | {r['step_us']:.2f} | {r['loop_overhead_us']:.2f} |")
+              f"{r['dynamics_us']:.2f} | {r['step_us']:.2f} | {r['loop_overhead_us']:.2f} "
+              f"({q[0]:.2f}-{q[1]:.2f}) | {r['overhead_of_bests_us']:.2f} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
