@@ -94,7 +94,7 @@ def loop_structure(w: Workspace) -> dict:
     """{mbs.loop.STRUCTURE flag: bool}: what the runs of this workspace need of an
     evaluation (dependent coordinates, driven joints, the reduced equations, link
     forces), bound in the loop copy so that it compiles nothing else (mbs.loop)."""
-    in_order = np.array_equal(w.iu, np.arange(w.q.shape[0]))  # iu = 0 ... n-1 (mbs.loop._load_state)
+    in_order = np.array_equal(w.iu, np.arange(w.q.shape[0]))  # mbs.loop._load_state
     return {"LOOPS": w.iv.shape[0] > 0, "DRIVEN": w.idrv.shape[0] > 0,
             "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0 or not in_order,
             "LINKS": bool(w.flags[F_LINK])}
@@ -216,9 +216,10 @@ _BUILT: dict = {}
 
 #: {(model name, model functions and hooks bound): general loop key}: loop_key's source
 #: digest walks the globals of every module the loop and the hooks depend on and stats
-#: each file, some 15 ms, which was 10-15 % of an optimiser's evaluation of a 15 s walk
-#: (0.1 s). It is taken once per process and binding: the functions a process binds are
-#: the ones it loaded, which a later edit of their files on disk does not change.
+#: each file: 4.8 ms of every evaluation of an optimiser (the evaluation of a 0.3 s walk
+#: took 11.8 ms with it, 7.0 ms without; some 3 % of a 15 s walk's). It is taken once per
+#: process and binding: the functions a process binds are the ones it loaded, which a
+#: later edit of their files on disk does not change.
 _GROUP_KEYS: dict = {}
 
 

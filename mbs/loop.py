@@ -111,8 +111,9 @@ hook_stop = never_stop
 #: What a run's model and partition can need, bound in each specialised copy from the
 #: run's workspace (:func:`mbs.dirdyn.loop_structure`, part of the copy's key): LOOPS,
 #: dependent coordinates (loop closure); DRIVEN, driven joints; REDUCED, dependent or
-#: locked/driven coordinates (the reduced equations, else the tree solve alone, and the
-#: state y = [q, qd, ux] copied without the index array iu); LINKS, link forces. numba prunes a branch on a False global before typing it, so a copy
+#: locked/driven coordinates, or independent ones out of order (the reduced equations;
+#: else the tree solve alone, and y = [q, qd, ux] copied without the index array iu);
+#: LINKS, link forces. numba prunes a branch on a False global before typing it, so a copy
 #: compiles none of what its runs never call (for a tree: the loop closure, the reduced
 #: solve and their LU and Cholesky factorisations, some 10 s of a cold compile). The
 #: run-time tests stay behind each flag. This plain module (the Python-hook loop, copies

@@ -137,6 +137,13 @@ def test_loop_structure_follows_the_partition(load):
     tree = load(sm.spatial_tree("sim_tree_locked", locked=True))
     assert structure(tree, lambda d: d.free("f3")) == off
     assert structure(tree) == dict(off, REDUCED=True)
+    # independent coordinates out of order (iu not 0 ... n-1) go through the reduced
+    # path too: without it, the loop copies y to q and qd as they stand (_load_state)
+    freed = MbsData(tree)
+    freed.free("f3")
+    w = make_workspace(freed, sm.hooks(sm.user()))
+    assert not loop_structure(w)["REDUCED"]
+    assert loop_structure(w._replace(iu=w.iu[::-1].copy()))["REDUCED"]
     link = load(sm.linked_pendulum())
     assert structure(link) == dict(off, LINKS=True)
     assert structure(link, hooks=Hooks()) == off
