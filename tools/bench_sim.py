@@ -406,6 +406,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
     if args.python_t_end < 0:
         ap.error(f"--python-t-end must be 0 (no Python-hook run) or positive, got {args.python_t_end}")
+    if args.pairs < 0:
+        ap.error(f"--pairs must be 0 (no paired overhead) or positive, got {args.pairs}")
     global clock
     clock = CLOCKS[args.clock]
     if args.cold_worker:
