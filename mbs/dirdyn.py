@@ -94,9 +94,11 @@ def loop_structure(w: Workspace) -> dict:
     """{mbs.loop.STRUCTURE flag: bool}: what the runs of this workspace need of an
     evaluation (dependent coordinates, driven joints, the reduced equations, link
     forces), bound in the loop copy so that it compiles nothing else (mbs.loop)."""
-    in_order = np.array_equal(w.iu, np.arange(w.q.shape[0]))  # mbs.loop._load_state
+    # the tree solve and the loop's plain state copies (mbs.loop._load_state) need every
+    # coordinate independent and in order, iu = 0 ... n-1: a dependent, locked or driven
+    # coordinate is missing from iu, so this one test covers those too
     return {"LOOPS": w.iv.shape[0] > 0, "DRIVEN": w.idrv.shape[0] > 0,
-            "REDUCED": w.iv.shape[0] > 0 or w.ic.shape[0] > 0 or not in_order,
+            "REDUCED": not np.array_equal(w.iu, np.arange(w.q.shape[0])),
             "LINKS": bool(w.flags[F_LINK])}
 
 
@@ -447,7 +449,8 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
         data.t_origin, data.step = t_origin, step0 + steps
     status, detail = fault_detail(eq, w, status)
     what = STATUS.get(status, f"status {status}")
-    stray = stray_forces(eq, w) if status < 2 else ""
+    failed = status >= Status.LOOP_CLOSURE  # mbs.loop.Status.failed: raises below
+    stray = "" if failed else stray_forces(eq, w)
     info.update(stop_reason=what + (f": {detail}" if detail else "") + (f"; {stray}" if stray else ""),
                 t_stop=t_stop, steps=steps,
                 final_state={"t": t_stop, "q": w.q.tolist(), "qd": w.qd.tolist(), "ux": w.ux.tolist()},
@@ -460,7 +463,7 @@ def simulate(data: MbsData, hooks: Hooks | None = None, t_end=1.0, dt=5e-4, inte
         raise SimulationError(f"simulation of '{eq.name}' ran to t={t_stop:.6g} s (step {steps}), "
                               f"but {stray}" + (f"; the record is in {out}" if out else
                                                 "; the record is in .result"), run)
-    if status >= 2:
+    if failed:
         raise SimulationError(
             f"simulation of '{eq.name}' stopped at t={t_stop:.6g} s (step {steps}): {what}"
             + (f": {detail}" if detail else "")
