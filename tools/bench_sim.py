@@ -159,12 +159,16 @@ CASES = {
 POINT_SETS = ("contact", "all")
 
 
+def _declared(points, point_set):
+    """The points the hooks declare for --points point_set (None: every point)."""
+    return tuple(points) if point_set == "contact" else None
+
+
 def _case_hooks(eq, points, python_hooks=False, point_set="contact"):
     """The case's PD and contact hooks on these contact points (numba or plain Python)."""
     user = np.array([5e4, 500.0] + [eq.point_index(p) for p in points], dtype=float)
     jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
-    return Hooks(joint_forces=jf, ext_forces=ef, user=user,
-                 points=tuple(points) if point_set == "contact" else None)
+    return Hooks(joint_forces=jf, ext_forces=ef, user=user, points=_declared(points, point_set))
 
 
 def _initial(eq):
@@ -203,7 +207,7 @@ def paired_overhead(name, dt, point_set="contact", pairs=100, steps=400):
     model, points = CASES[name]
     eq = mbs.load(model)
     stepper = Stepper(_initial(eq), _case_hooks(eq, points, False, point_set), dt=dt)
-    functions, arrays = _dynamics_args(eq, points if point_set == "contact" else None)
+    functions, arrays = _dynamics_args(eq, _declared(points, point_set))
     q, qd = arrays[0], arrays[2]
     stepper.advance(10)
     _dynamics_loop(*functions, 10, *arrays)
@@ -420,7 +424,7 @@ def main(argv=None):
         return main_readme(args)
     rows = []
     for case in args.cases:
-        points = CASES[case][1] if args.points == "contact" else None
+        points = _declared(CASES[case][1], args.points)
         costs = []  # the dynamics alone, measured after each timed run at the state it
         # ended in: the best of both then comes from the same minutes of a machine whose
         # speed drifts, and the dynamics are evaluated where the loop evaluates them
