@@ -19,6 +19,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 from .kernels import compiled_module
 from .manifest import StaleEquationsError, verify  # noqa: F401 (StaleEquationsError: API)
@@ -207,6 +208,12 @@ class SingularConfigurationError(ModelError):
     """A computation needs M^-1 where M is singular (aligned joint axes)."""
 
 
+@njit(cache=True)
+def no_point_kinematics(q, trig, qd, params, P, R, V, OM):
+    """The point kinematics of no point (GeneratedModel.point_kinematics_for of an empty
+    set): P, R, V, OM are not written."""
+
+
 class GeneratedModel:
     """Names, default parameters and wrappers of one generated model."""
 
@@ -372,11 +379,14 @@ class GeneratedModel:
         like the model's; its stores are those of the full kernel for these points (the
         same operations: the same bits). Without the LLVM kernels (MBS_BACKEND=numba or
         other numba/llvmlite versions, mbs.kernels) it is the full function, which
-        computes every point."""
+        computes every point. No point named (hooks that read no point, e.g. a free
+        fall or joint forces alone): a function that writes nothing."""
         full = self.compiled.point_kinematics_trig
         if points is None:
             return full
         keep = sorted({self.point_index(n) for n in points})
+        if not keep and self.npt:
+            return no_point_kinematics
         if len(keep) == self.npt or not hasattr(self.compiled, "_point_kinematics"):
             return full  # every point, or the numba-compiled Python functions
         if tuple(keep) in self._subsets:

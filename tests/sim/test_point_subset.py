@@ -107,6 +107,26 @@ def test_a_force_at_an_undeclared_point_is_named_and_the_record_kept(load, tmp_p
         stepper.advance(3)  # the Stepper checks after every advance
 
 
+def test_no_point_declared_computes_none(load):
+    """Hooks that read no point (points=(), e.g. a free fall or joint forces alone): the
+    loop's point kinematics write nothing, so P, R, V, OM stay NaN all run, and the
+    run is the one of the plain-Python loop, which computes every point."""
+    eq = load(sm.double_pendulum())
+    rng = np.random.default_rng(5)
+    q, qd = rng.uniform(-2, 2, eq.nq), rng.uniform(-3, 3, eq.nq)
+    assert all(np.isnan(a).all() for a in _kinematics(eq.point_kinematics_for(()), eq, q, qd, np.nan))
+    data = MbsData(eq)
+    data.q[:] = [0.3, -0.2]
+    stepper = Stepper(data, Hooks(points=()), dt=1e-3)
+    assert stepper.advance(50) == 0 and stepper.t == pytest.approx(0.05)  # Status.T_END
+    assert all(np.isnan(getattr(stepper.w, a)).all() for a in ("P", "R", "V", "OM"))
+    data.q[:], data.qd[:] = [0.3, -0.2], 0.0
+    every = simulate(data, Hooks(), t_end=0.05, dt=1e-3, python_hooks=True, progress=False)
+    assert every.t[-1] == pytest.approx(0.05) and np.abs(every.q[-1] - [0.3, -0.2]).max() > 1e-3
+    assert stepper.q.tobytes() == every.q[-1].tobytes()
+    assert stepper.qd.tobytes() == every.qd[-1].tobytes()
+
+
 def test_unknown_point_is_named(load):
     eq = load(sm.double_pendulum())
     with pytest.raises(ModelError, match="no point 'knee'"):
