@@ -10,8 +10,8 @@ from numba import njit
 from mbs.kernels import declare
 
 _joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_joint_trig_fa774f39da8ee513')
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_34248c25c223a547')
-_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_34248c25c223a547', own_table=True)
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_bb99646bca49de37')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_mass_matrix_bb99646bca49de37', own_table=True)
 _nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_nonlinear_terms_6463b8abf5f5ef78')
 _nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_nonlinear_terms_6463b8abf5f5ef78', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_inverse_dynamics_acd7685b07823def')

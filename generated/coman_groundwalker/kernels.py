@@ -10,8 +10,8 @@ from numba import njit
 from mbs.kernels import declare
 
 _joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_groundwalker_joint_trig_1e6b9d1768ce0591')
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_1c2e2c617c0c77e3')
-_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_1c2e2c617c0c77e3', own_table=True)
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_0f561ac6e70f6a0a')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_groundwalker_mass_matrix_0f561ac6e70f6a0a', own_table=True)
 _nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_groundwalker_nonlinear_terms_1111294ec6354942')
 _nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_groundwalker_nonlinear_terms_1111294ec6354942', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_groundwalker_inverse_dynamics_a27f2188e64d92e4')

@@ -10,16 +10,16 @@ from numba import njit
 from mbs.kernels import declare
 
 _joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_skywalker_joint_trig_f53832ad2fe9881e')
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_mass_matrix_29bbcbe33fd48147')
-_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_mass_matrix_29bbcbe33fd48147', own_table=True)
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_mass_matrix_5a8b06b4bf162ee4')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_mass_matrix_5a8b06b4bf162ee4', own_table=True)
 _nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_skywalker_nonlinear_terms_ba2716b7d2070a05')
 _nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_skywalker_nonlinear_terms_ba2716b7d2070a05', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_skywalker_inverse_dynamics_4f08b5ff49c189cc')
 _sensors = declare(__file__, 'sensors', 'mbs_coman_skywalker_sensors_0d06d99836d5cf76')
 _point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_point_kinematics_1dbd608aa36af9a5')
 _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_point_kinematics_1dbd608aa36af9a5', own_table=True)
-_link_kinematics = declare(__file__, 'link_kinematics', 'mbs_coman_skywalker_link_kinematics_2320cc4325a4783f')
-_constraints = declare(__file__, 'constraints', 'mbs_coman_skywalker_constraints_14fa1bd9ddd7723c')
+_link_kinematics = declare(__file__, 'link_kinematics', 'mbs_coman_skywalker_link_kinematics_c5bfcefb134adec3')
+_constraints = declare(__file__, 'constraints', 'mbs_coman_skywalker_constraints_2d4098fa7de6ba8b')
 _tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_skywalker_tree_solve_4f80c5068aed983f')
 
 

@@ -10,15 +10,15 @@ from numba import njit
 from mbs.kernels import declare
 
 _joint_trig = declare(__file__, 'joint_trig', 'mbs_coman_skywalker_ropes_joint_trig_f53832ad2fe9881e')
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_ropes_mass_matrix_29bbcbe33fd48147')
-_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_ropes_mass_matrix_29bbcbe33fd48147', own_table=True)
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_ropes_mass_matrix_5a8b06b4bf162ee4')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_coman_skywalker_ropes_mass_matrix_5a8b06b4bf162ee4', own_table=True)
 _nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_coman_skywalker_ropes_nonlinear_terms_412644ee14171285')
 _nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_coman_skywalker_ropes_nonlinear_terms_412644ee14171285', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_coman_skywalker_ropes_inverse_dynamics_3ba8bba2b94b0f1f')
 _sensors = declare(__file__, 'sensors', 'mbs_coman_skywalker_ropes_sensors_0d06d99836d5cf76')
 _point_kinematics = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_ropes_point_kinematics_1dbd608aa36af9a5')
 _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_coman_skywalker_ropes_point_kinematics_1dbd608aa36af9a5', own_table=True)
-_link_kinematics = declare(__file__, 'link_kinematics', 'mbs_coman_skywalker_ropes_link_kinematics_2320cc4325a4783f')
+_link_kinematics = declare(__file__, 'link_kinematics', 'mbs_coman_skywalker_ropes_link_kinematics_c5bfcefb134adec3')
 _tree_solve = declare(__file__, 'tree_solve', 'mbs_coman_skywalker_ropes_tree_solve_4f80c5068aed983f')
 
 

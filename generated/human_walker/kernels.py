@@ -10,12 +10,12 @@ from numba import njit
 from mbs.kernels import declare
 
 _joint_trig = declare(__file__, 'joint_trig', 'mbs_human_walker_joint_trig_1e6b9d1768ce0591')
-_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_994de440e71ff8fb')
-_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_994de440e71ff8fb', own_table=True)
+_mass_matrix = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_c6e2f3e42ecd638a')
+_mass_matrix_own_trig = declare(__file__, 'mass_matrix', 'mbs_human_walker_mass_matrix_c6e2f3e42ecd638a', own_table=True)
 _nonlinear_terms = declare(__file__, 'nonlinear_terms', 'mbs_human_walker_nonlinear_terms_bc9703328441fb2c')
 _nonlinear_terms_own_trig = declare(__file__, 'nonlinear_terms', 'mbs_human_walker_nonlinear_terms_bc9703328441fb2c', own_table=True)
 _inverse_dynamics = declare(__file__, 'inverse_dynamics', 'mbs_human_walker_inverse_dynamics_b25310b8c1993e69')
-_sensors = declare(__file__, 'sensors', 'mbs_human_walker_sensors_c9b72b3bc95fdfa8')
+_sensors = declare(__file__, 'sensors', 'mbs_human_walker_sensors_93b7c28a28bc632f')
 _point_kinematics = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447')
 _point_kinematics_own_trig = declare(__file__, 'point_kinematics', 'mbs_human_walker_point_kinematics_acc4ea7fb7f8e447', own_table=True)
 _tree_solve = declare(__file__, 'tree_solve', 'mbs_human_walker_tree_solve_870c8322256994e2')

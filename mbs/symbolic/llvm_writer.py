@@ -26,6 +26,7 @@ constant offsets; inputs are loaded once, where first used.
 from __future__ import annotations
 
 import ast
+import itertools
 import math
 
 from llvmlite import ir
@@ -214,6 +215,15 @@ class _Kernel:
         return "\n".join(out) + "\n"
 
 
+#: Output arrays of at most this many elements that the kernel sets to zero before its
+#: stores (Function.zero: M, JZ, Jh) get a store of 0.0 in each element no other store
+#: writes, instead of a memset of the whole array before the stores. The CoMan's
+#: 29 x 29 M (6,728 bytes, above glibc's `rep stosb` threshold): its kernel took 30 and
+#: 54 ns less a call (medians of 60 interleaved pairs in one process, 2026-12-21, of
+#: about 1.25 us; 376 stores of 0.0 replace the memset), the values the same. Larger
+#: arrays (the sensors' Jacobians J) keep the memset.
+ZERO_STORES_MAX = 1024
+
 _CONSTANTS = {}
 
 
@@ -233,8 +243,10 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     fn.shapes must give the shape of every argument array.
     """
     k = _Kernel(fn, symbol)
+    stored_zeros = [a for a in fn.zero if math.prod(fn.shapes[a]) <= ZERO_STORES_MAX]
     for name in fn.zero:
-        k.zero_fill(name)
+        if name not in stored_zeros:
+            k.zero_fill(name)
     body, stores = listing(fn)
     # statements parsed in batches (as the Python writer prints them): much faster than
     # one parse per expression, and than one parse of a very long text
@@ -259,6 +271,10 @@ def kernel_ir(fn: Function, symbol: str) -> str:
                     final[(a, (j, i))] = final[(a, (i, j))]
                 elif (a, (j, i)) in final:
                     final[(a, (j, i))] = zero  # the lower element is still zero-filled
+    for name in stored_zeros:  # the elements no store writes: a zero each, no memset
+        zero = _constant(0.0)
+        for index in itertools.product(*map(range, fn.shapes[name])):
+            final.setdefault((name, index), zero)
     for (name, index), value in final.items():
         k.store(value, name, list(index))
     k.instruction("ret void", result=False)

@@ -246,3 +246,21 @@ def test_a_pivot_lost_to_cancellation_fails_the_factorisation():
             np.testing.assert_allclose(x, np.linalg.solve(S, b), rtol=1e-5)
         else:
             assert np.array_equal(x, b)
+
+
+def test_small_zeroed_outputs_are_stored_not_memset():
+    """Outputs zeroed before their stores (M, the link and constraint Jacobians JZ, Jh)
+    get a store of 0.0 in each element no other store writes when they have at most
+    llvm_writer.ZERO_STORES_MAX elements, instead of a memset of the whole array (the
+    values are checked above, outputs prefilled with random numbers); the CoMan's
+    sensor Jacobians J, larger, keep the memset."""
+    from mbs.symbolic.llvm_writer import ZERO_STORES_MAX
+    for name in sorted(registry()):
+        eq = mbs.load(name)
+        for fn in ("mass_matrix", "link_kinematics", "constraints"):
+            path = eq.folder / f"{fn}.ll"
+            if path.exists():
+                assert "llvm.memset" not in path.read_text(), path
+    coman = mbs.load("coman")
+    assert 6 * coman.nq * coman.npt > ZERO_STORES_MAX  # J: (npt, 6, nq)
+    assert "llvm.memset" in (coman.folder / "sensors.ll").read_text()
