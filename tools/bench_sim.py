@@ -4,7 +4,8 @@
 Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalker tree
 with two point contacts per foot, and the 29-coordinate floating-base CoMan tree with
 contact at its sole corners; each with numba hooks (the whole loop compiled) and with the
-same hooks as plain Python functions. Also the loop's own cost per RK4 step: the time
+same hooks as plain Python functions; and both falling freely with no hook (planar-fall,
+3d-fall: the free fall that tools/bench_peers.py compares with MuJoCo). Also the loop's own cost per RK4 step: the time
 of a step minus 4 x the time of one evaluation's dynamics (sin/cos table, M, c, point
 kinematics, tree solve) measured alone in a compiled loop at the same state, as the
 median (and quartiles) of --pairs interleaved pairs of 400 steps and their 1600
@@ -111,6 +112,24 @@ def _dynamics_loop(tr, mm, nl, pk, ts, n, q, trig, qd, params, M, c, frc, trq, P
         ts(M, x)  # the model's tree_solve (LTDL factor + solve), as mbs.loop._solve_tree
 
 
+@njit  # not cached: it is specialised on the hook functions it is given
+def _dynamics_hooks_loop(tr, mm, nl, pk, ts, jf, ef, n, q, trig, qd, params, M, c, frc, trq, P,
+                         R, V, OM, x, ux, user, F, Qq):
+    """:func:`_dynamics_loop` with the case's hooks in each evaluation, called as the
+    loop calls them (contact forces after the point kinematics, joint forces before M
+    and c): the reference of the loop's own cost, whatever its hooks compute."""
+    for _ in range(n):
+        tr(q, trig)
+        pk(q, trig, qd, params, P, R, V, OM)
+        ef(0.0, P, R, V, OM, ux, user, F)
+        jf(0.0, q, qd, ux, user, Qq)
+        mm(q, trig, params, M)
+        nl(q, trig, qd, frc, trq, params, c)
+        for i in range(q.shape[0]):
+            x[i] = Qq[i] - c[i]
+        ts(M, x)
+
+
 #: the clock of the timed runs and of dynamics_cost (--clock)
 CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
 clock = CLOCKS["wall"]
@@ -147,9 +166,13 @@ def dynamics_cost(eq, repeat=20000, points=None, state=None):
     return best
 
 
+#: case -> (model, contact points); None: the free fall of issue 10's MuJoCo comparison
+#: (tools/bench_peers.py), no hook and no point declared (the loop computes none)
 CASES = {
     "planar": ("coman_groundwalker", ["r_heel", "r_ball", "l_heel", "l_ball"]),
     "3d": ("coman", [f"{s}_sole_{a}_{b}" for s in "rl" for a in ("front", "back") for b in ("left", "right")]),
+    "planar-fall": ("coman_groundwalker", None),
+    "3d-fall": ("coman", None),
 }
 
 
@@ -160,12 +183,18 @@ POINT_SETS = ("contact", "all")
 
 
 def _declared(points, point_set):
-    """The points the hooks declare for --points point_set (None: every point)."""
+    """The points the hooks declare for --points point_set (None: every point); a free
+    fall (points None) declares none."""
+    if points is None:
+        return ()
     return tuple(points) if point_set == "contact" else None
 
 
 def _case_hooks(eq, points, python_hooks=False, point_set="contact"):
-    """The case's PD and contact hooks on these contact points (numba or plain Python)."""
+    """The case's PD and contact hooks on these contact points (numba or plain Python);
+    points None: a free fall, no hook."""
+    if points is None:
+        return Hooks(points=())
     user = np.array([5e4, 500.0] + [eq.point_index(p) for p in points], dtype=float)
     jf, ef = (joint_pd.py_func, penalty_contact.py_func) if python_hooks else (joint_pd, penalty_contact)
     return Hooks(joint_forces=jf, ext_forces=ef, user=user, points=_declared(points, point_set))
@@ -196,31 +225,54 @@ def run_case(name, t_end, dt, python_hooks, point_set="contact", repeat=1, betwe
 
 
 def paired_overhead(name, dt, point_set="contact", pairs=100, steps=400):
-    """The loop's own cost per RK4 step [s] as (median, first quartile, third quartile)
-    over `pairs` interleaved pairs: `steps` steps of the case's run (mbs.dirdyn.Stepper,
-    the compiled loop simulate() runs, nothing recorded), then 4 x `steps` evaluations of
-    its dynamics alone at the state the steps ended in; each pair gives (time of the
-    steps - time of the evaluations) / steps. A pair takes some 10 ms, so the machine's
-    drift (which moved a best-of-runs reference by 0.3 us, four times that in the
-    difference) cancels within a pair. The run goes on from pair to pair
-    (100 x 400 steps: 20 s simulated at 0.5 ms)."""
+    """The loop's cost per RK4 step [s], each as (median, first quartile, third
+    quartile) over `pairs` interleaved triples: `steps` steps of the case's run
+    (mbs.dirdyn.Stepper, the compiled loop simulate() runs, nothing recorded), then
+    4 x `steps` evaluations of its dynamics alone at the state the steps ended in, then
+    as many of its dynamics and its hooks (:func:`_dynamics_hooks_loop`); every other
+    triple times these two before its steps, at the state the triple before ended in,
+    so that a steady drift of the machine favours neither side. Returns
+    (overhead, own): a step minus its dynamics (the loop and its hooks), and a step minus
+    its dynamics and hooks (the loop's own cost: state copies, clears, the transfer of
+    the point forces, the NaN guard, the RK4 stages); the same for a case without
+    hooks. A triple takes some 15 ms, so the machine's drift (which moved a
+    best-of-runs reference by 0.3 us, four times that in the difference) cancels within
+    it. The run goes on from triple to triple (100 x 400 steps: 20 s simulated at
+    0.5 ms)."""
     model, points = CASES[name]
     eq = mbs.load(model)
-    stepper = Stepper(_initial(eq), _case_hooks(eq, points, False, point_set), dt=dt)
+    hooks = _case_hooks(eq, points, False, point_set)
+    stepper = Stepper(_initial(eq), hooks, dt=dt)
     functions, arrays = _dynamics_args(eq, _declared(points, point_set))
     q, qd = arrays[0], arrays[2]
+    with_hooks = points is not None
+    if with_hooks:
+        hook_fns = (hooks.joint_forces, hooks.ext_forces)
+        hook_arrays = (np.zeros(0), hooks.user, np.zeros((eq.npt, 3)), np.zeros(eq.nq))
+        _dynamics_hooks_loop(*functions, *hook_fns, 10, *arrays, *hook_arrays)
     stepper.advance(10)
     _dynamics_loop(*functions, 10, *arrays)
-    diffs = np.empty(pairs)
+    def references():
+        t = clock()
+        _dynamics_loop(*functions, 4 * steps, *arrays)
+        t_dyn = clock() - t
+        if with_hooks:
+            _dynamics_hooks_loop(*functions, *hook_fns, 4 * steps, *arrays, *hook_arrays)
+        return t_dyn, (clock() - t - t_dyn) if with_hooks else t_dyn
+
+    diffs, own = np.empty(pairs), np.empty(pairs)
     for k in range(pairs):
+        if k % 2:
+            t_dyn, t_hooks = references()
         t0 = clock()
         stepper.advance(steps)
-        t1 = clock()
+        t_steps = clock() - t0
         q[:], qd[:] = stepper.q, stepper.qd
-        t2 = clock()
-        _dynamics_loop(*functions, 4 * steps, *arrays)
-        diffs[k] = ((t1 - t0) - (clock() - t2)) / steps
-    return tuple(np.percentile(diffs, [50, 25, 75]))
+        if not k % 2:
+            t_dyn, t_hooks = references()
+        diffs[k] = (t_steps - t_dyn) / steps
+        own[k] = (t_steps - t_hooks) / steps
+    return (tuple(np.percentile(diffs, [50, 25, 75])), tuple(np.percentile(own, [50, 25, 75])))
 
 
 def cold_worker(case, dt):
@@ -434,8 +486,8 @@ def main(argv=None):
                 eq, points=points, state=(run.q[-1], run.qd[-1]))))
         per_eval = min(costs)
         overhead = wall / steps - 4 * per_eval
-        paired = (paired_overhead(case, args.dt, args.points, args.pairs) if args.pairs
-                  else (float("nan"),) * 3)
+        paired, own = (paired_overhead(case, args.dt, args.points, args.pairs) if args.pairs
+                       else ((float("nan"),) * 3,) * 2)
         if args.python_t_end > 0:
             _, wall_py, steps_py, _ = run_case(case, args.python_t_end, args.dt, True, args.points)
             scale = steps / steps_py
@@ -446,6 +498,8 @@ def main(argv=None):
                          rtf_python=args.t_end / (wall_py * scale), dynamics_us=per_eval * 1e6,
                          step_us=wall / steps * 1e6, loop_overhead_us=paired[0] * 1e6,
                          loop_overhead_quartiles_us=[paired[1] * 1e6, paired[2] * 1e6],
+                         loop_own_us=own[0] * 1e6,
+                         loop_own_quartiles_us=[own[1] * 1e6, own[2] * 1e6],
                          overhead_of_bests_us=overhead * 1e6,
                          final_height=float(run.q[-1, eq.joint_index("FB_T3")])))
     print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
@@ -454,14 +508,16 @@ def main(argv=None):
           f"({'the hooks declare their contact points' if args.points == 'contact' else 'every point'})\n")
     print("| case | nq | numba hooks wall [s] | real-time factor | Python hooks wall [s] | "
           "real-time factor | ratio | one evaluation's dynamics [us] | RK4 step [us] | "
-          "loop overhead per step, paired [us] | step - 4 x dynamics, bests [us] |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "loop overhead per step, paired [us] | loop's own cost (hooks in the reference), "
+          "paired [us] | step - 4 x dynamics, bests [us] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
-        q = r["loop_overhead_quartiles_us"]
+        q, o = r["loop_overhead_quartiles_us"], r["loop_own_quartiles_us"]
         print(f"| {r['case']} ({r['model']}) | {r['nq']} | {r['wall_numba']:.3f} | {r['rtf_numba']:.0f} | "
               f"{r['wall_python']:.1f} | {r['rtf_python']:.2f} | {r['wall_python'] / r['wall_numba']:.0f}x | "
               f"{r['dynamics_us']:.2f} | {r['step_us']:.2f} | {r['loop_overhead_us']:.2f} "
-              f"({q[0]:.2f}-{q[1]:.2f}) | {r['overhead_of_bests_us']:.2f} |")
+              f"({q[0]:.2f}-{q[1]:.2f}) | {r['loop_own_us']:.2f} ({o[0]:.2f}-{o[1]:.2f}) | "
+              f"{r['overhead_of_bests_us']:.2f} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
