@@ -5,20 +5,22 @@ Cases (best of --repeat runs, same machine): the 9-coordinate planar GroundWalke
 with two point contacts per foot, and the 29-coordinate floating-base CoMan tree with
 contact at its sole corners; each with numba hooks (the whole loop compiled) and with the
 same hooks as plain Python functions; and both falling freely with no hook (planar-fall,
-3d-fall: the free fall that tools/bench_peers.py compares with MuJoCo). Also the loop's own cost per RK4 step: the time
-of a step minus 4 x the time of one evaluation's dynamics (sin/cos table, M, c, point
-kinematics, tree solve) measured alone in a compiled loop at the same state, as the
-median (and quartiles) of --pairs interleaved pairs of 400 steps and their 1600
-evaluations (:func:`paired_overhead`: the machine's speed drifts by up to 2x within a
-day, and by enough within minutes that the difference of two bests, also given, moved
-by +-1 us for the CoMan). The hooks declare their
-contact points (``--points contact``, the default, as coman_model.plant's do), so the
+3d-fall: the free fall that tools/bench_peers.py compares with MuJoCo). Also the loop
+overhead per RK4 step: the time of a step minus 4 x the time of one evaluation's
+dynamics (sin/cos table, M, c, point kinematics, tree solve) measured alone in a
+compiled loop at the same state, and the loop's own cost: the same with the case's
+hooks evaluated in the reference too (the hooks' work not counted), each as the
+median (and quartiles) of --pairs interleaved triples of 400 steps and their twice
+1600 evaluations (:func:`paired_overhead`: the machine's speed drifts by up to 2x
+within a day, and by enough within minutes that the difference of two bests, also
+given, moved by +-1 us for the CoMan). The hooks declare their contact points (``--points contact``, the default, as coman_model.plant's do), so the
 loop and the dynamics measured alone compute those points' kinematics alone;
 ``--points all`` declares none (every point, every row of F).
 
     python tools/bench_sim.py                # everything (the 3D model compiles in about 10 s cold)
     python tools/bench_sim.py --cases planar --t-end 5
     python tools/bench_sim.py --cases planar 3d --points all   # every point computed
+    python tools/bench_sim.py --cases 3d 3d-fall --python-t-end 0 --clock cpu  # loop costs
     python tools/bench_sim.py --cold --cases 3d  # first simulate() with empty caches, per backend
     python tools/bench_sim.py --walk             # the GroundWalker walk with the reflex controller
 
