@@ -218,6 +218,8 @@ ALLOC_SCRIPT = r"""
 import numpy as np, numba
 from numba.core.runtime import rtsys
 from controller import hg_main as hm
+from mbs.cache import key_caches
+key_caches([hm])   # as tests/conftest.py keys them: the suite's compiled step loads
 from controller.params import build_params
 from controller.io import N_IN
 
