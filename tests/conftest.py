@@ -28,16 +28,18 @@ def pytest_configure(config):
 #: files to the workers in collection order; starting the long ones first keeps one
 #: worker from finishing a long file alone at the end (longest-processing-time-first
 #: scheduling). A file missing from the list keeps its place after these.
-SLOW_FILES_FIRST = (   # measured 2026-12-21
-    "tests/tools/test_experiments.py",       # 61 s
-    "tests/sim/test_dirdyn.py",              # 40 s
-    "tests/mbs/test_mbs_llvm.py",            # 37 s
+SLOW_FILES_FIRST = (   # measured 2026-12-21, 14:25 UTC (a fresh clone, 4 min 25 s)
+    "tests/tools/test_experiments.py",       # 69 s
+    "tests/sim/test_dirdyn.py",              # 46 s
+    "tests/mbs/test_mbs_llvm.py",            # 40 s
     "tests/mbs/test_mbs_numba_cache.py",     # 30 s
-    "tests/coman/test_scenarios.py",         # 29 s
-    "tests/sim/test_point_subset.py",        # 28 s
+    "tests/coman/test_scenarios.py",         # 26 s
+    "tests/sim/test_point_subset.py",        # 22 s (and since then one loop more)
+    "tests/tools/test_gait_analysis.py",     # 20 s
+    "tests/runtime/test_rt_lockstep.py",     # 19 s
     "tests/sim/test_sim_bad_input.py",       # 17 s
+    "tests/mbs/test_mbs_expressions.py",     # 17 s
     "tests/coman/test_human.py",             # 17 s
-    "tests/runtime/test_rt_lockstep.py",     # 15 s
 )
 
 
