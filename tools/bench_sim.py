@@ -74,7 +74,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import mbs  # noqa: E402
 from mbs.data import MbsData  # noqa: E402
 from mbs.dirdyn import Stepper, simulate  # noqa: E402
-from mbs.hooks import Hooks  # noqa: E402
+from mbs.hooks import Hooks, no_ext_forces, no_joint_forces  # noqa: E402
 
 
 @njit(cache=True)
@@ -102,26 +102,15 @@ def joint_pd(t, q, qd, ux, user, Qq):
         Qq[i] = -300.0 * q[i] - 1.0 * qd[i]
 
 
-@njit(cache=True)
-def _dynamics_loop(tr, mm, nl, pk, ts, n, q, trig, qd, params, M, c, frc, trq, P, R, V, OM, x):
+@njit  # not cached: specialised on the functions it is given, it would never hit (mbs.loop)
+def _dynamics_loop(tr, mm, nl, pk, ts, jf, ef, n, q, trig, qd, params, M, c, frc, trq, P, R,
+                   V, OM, x, ux, user, F, Qq):
+    """n evaluations of the dynamics, with the hooks jf (joint forces) and ef (point
+    forces) called as mbs.loop calls them (point forces after the point kinematics,
+    joint forces before M and c). With mbs.hooks' do-nothing hooks (NO_HOOKS): the
+    dynamics alone; with a case's own: the reference of the loop's own cost."""
     for _ in range(n):
         tr(q, trig)  # the table of sin q, cos q, once, as mbs.loop._evaluate
-        pk(q, trig, qd, params, P, R, V, OM)
-        mm(q, trig, params, M)
-        nl(q, trig, qd, frc, trq, params, c)
-        for i in range(q.shape[0]):
-            x[i] = -c[i]
-        ts(M, x)  # the model's tree_solve (LTDL factor + solve), as mbs.loop._solve_tree
-
-
-@njit  # not cached: it is specialised on the hook functions it is given
-def _dynamics_hooks_loop(tr, mm, nl, pk, ts, jf, ef, n, q, trig, qd, params, M, c, frc, trq, P,
-                         R, V, OM, x, ux, user, F, Qq):
-    """:func:`_dynamics_loop` with the case's hooks in each evaluation, called as the
-    loop calls them (contact forces after the point kinematics, joint forces before M
-    and c): the reference of the loop's own cost, whatever its hooks compute."""
-    for _ in range(n):
-        tr(q, trig)
         pk(q, trig, qd, params, P, R, V, OM)
         ef(0.0, P, R, V, OM, ux, user, F)
         jf(0.0, q, qd, ux, user, Qq)
@@ -129,7 +118,11 @@ def _dynamics_hooks_loop(tr, mm, nl, pk, ts, jf, ef, n, q, trig, qd, params, M, 
         nl(q, trig, qd, frc, trq, params, c)
         for i in range(q.shape[0]):
             x[i] = Qq[i] - c[i]
-        ts(M, x)
+        ts(M, x)  # the model's tree_solve (LTDL factor + solve), as mbs.loop._solve_tree
+
+
+#: the hooks of the dynamics alone (joint forces, point forces): mbs.hooks' defaults
+NO_HOOKS = (no_joint_forces, no_ext_forces)
 
 
 #: the clock of the timed runs and of dynamics_cost (--clock)
@@ -137,16 +130,19 @@ CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
 clock = CLOCKS["wall"]
 
 
-def _dynamics_args(eq, points=None, state=None):
-    """The model's functions and the arrays of :func:`_dynamics_loop`; points as
-    :func:`dynamics_cost`; state: (q, qd) to evaluate at (None: eq.q0 at rest)."""
+def _dynamics_args(eq, points=None, state=None, user=None):
+    """The model's functions and the arrays of :func:`_dynamics_loop` (the hooks go
+    between them); points as :func:`dynamics_cost`; state: (q, qd) to evaluate at
+    (None: eq.q0 at rest); user: the hooks' user array."""
     m = eq.compiled
     q, qd = (eq.q0.copy(), np.zeros(eq.nq)) if state is None else (state[0].copy(), state[1].copy())
     functions = (m.joint_trig, m.mass_matrix_trig, m.nonlinear_terms_trig,
                  eq.point_kinematics_for(points), m.tree_solve)
     arrays = (q, np.zeros((2, eq.nq)), qd, eq.params, np.zeros((eq.nq, eq.nq)), np.zeros(eq.nq), np.zeros((eq.nbody, 3)),
               np.zeros((eq.nbody, 3)), np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3, 3)),
-              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq))
+              np.zeros((eq.npt, 3)), np.zeros((eq.npt, 3)), np.zeros(eq.nq),
+              np.zeros(0), np.zeros(0) if user is None else user, np.zeros((eq.npt, 6)),
+              np.zeros(eq.nq))
     return functions, arrays
 
 
@@ -159,11 +155,11 @@ def dynamics_cost(eq, repeat=20000, points=None, state=None):
     are: the CoMan's dynamics took 2.64 us at q0 and 2.71 us at a state of a run
     (2026-12-21), 0.25 us of an RK4 step, which the loop overhead would have counted."""
     functions, arrays = _dynamics_args(eq, points, state)
-    _dynamics_loop(*functions, 10, *arrays)
+    _dynamics_loop(*functions, *NO_HOOKS, 10, *arrays)
     best = np.inf
     for _ in range(5):
         t = clock()
-        _dynamics_loop(*functions, repeat, *arrays)
+        _dynamics_loop(*functions, *NO_HOOKS, repeat, *arrays)
         best = min(best, (clock() - t) / repeat)
     return best
 
@@ -231,7 +227,7 @@ def paired_overhead(name, dt, point_set="contact", pairs=100, steps=400):
     quartile) over `pairs` interleaved triples: `steps` steps of the case's run
     (mbs.dirdyn.Stepper, the compiled loop simulate() runs, nothing recorded), then
     4 x `steps` evaluations of its dynamics alone at the state the steps ended in, then
-    as many of its dynamics and its hooks (:func:`_dynamics_hooks_loop`); every other
+    as many of its dynamics and its hooks (:func:`_dynamics_loop`); every other
     triple times these two before its steps, at the state the triple before ended in,
     so that a steady drift of the machine favours neither side. Returns
     (overhead, own): a step minus its dynamics (the loop and its hooks), and a step minus
@@ -245,21 +241,20 @@ def paired_overhead(name, dt, point_set="contact", pairs=100, steps=400):
     eq = mbs.load(model)
     hooks = _case_hooks(eq, points, False, point_set)
     stepper = Stepper(_initial(eq), hooks, dt=dt)
-    functions, arrays = _dynamics_args(eq, _declared(points, point_set))
+    functions, arrays = _dynamics_args(eq, _declared(points, point_set), user=hooks.user)
     q, qd = arrays[0], arrays[2]
     with_hooks = points is not None
-    if with_hooks:
-        hook_fns = (hooks.joint_forces, hooks.ext_forces)
-        hook_arrays = (np.zeros(0), hooks.user, np.zeros((eq.npt, 3)), np.zeros(eq.nq))
-        _dynamics_hooks_loop(*functions, *hook_fns, 10, *arrays, *hook_arrays)
+    case_hooks = (hooks.joint_forces, hooks.ext_forces) if with_hooks else NO_HOOKS
     stepper.advance(10)
-    _dynamics_loop(*functions, 10, *arrays)
+    _dynamics_loop(*functions, *NO_HOOKS, 10, *arrays)
+    _dynamics_loop(*functions, *case_hooks, 10, *arrays)
+
     def references():
         t = clock()
-        _dynamics_loop(*functions, 4 * steps, *arrays)
+        _dynamics_loop(*functions, *NO_HOOKS, 4 * steps, *arrays)
         t_dyn = clock() - t
         if with_hooks:
-            _dynamics_hooks_loop(*functions, *hook_fns, 4 * steps, *arrays, *hook_arrays)
+            _dynamics_loop(*functions, *case_hooks, 4 * steps, *arrays)
         return t_dyn, (clock() - t - t_dyn) if with_hooks else t_dyn
 
     diffs, own = np.empty(pairs), np.empty(pairs)
@@ -429,8 +424,9 @@ def main(argv=None):
                     help="simulated seconds for the Python-hook runs (scaled to --t-end in the "
                     "table; 0: none)")
     ap.add_argument("--pairs", type=int, default=100,
-                    help="loop overhead: interleaved pairs of 400 steps and their dynamics "
-                    "alone (paired_overhead; the table gives the median and quartiles; "
+                    help="loop overhead and the loop's own cost: interleaved triples of 400 "
+                    "steps, their dynamics alone and their dynamics with the hooks "
+                    "(paired_overhead; the table gives the median and quartiles; "
                     "default 100, 0: none)")
     ap.add_argument("--json", metavar="FILE")
     ap.add_argument("--cold", action="store_true",

@@ -261,18 +261,17 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     for stmt in parsed[len(body):]:
         name, index = _subscript(stmt.targets[0], fn.name)
         final[(name, tuple(index))] = k.value(stmt.value)
+    zero = _constant(0.0)
     if fn.mirror is not None:  # M[j, i] = M[i, j] for j < i, after all stores
         a = fn.mirror
         n = fn.shapes[a][0]
-        zero = _constant(0.0)
         for i in range(n):
             for j in range(i):
                 if (a, (i, j)) in final:
                     final[(a, (j, i))] = final[(a, (i, j))]
                 elif (a, (j, i)) in final:
-                    final[(a, (j, i))] = zero  # the lower element is still zero-filled
+                    final[(a, (j, i))] = zero  # the lower element is still zero
     for name in stored_zeros:  # the elements no store writes: a zero each, no memset
-        zero = _constant(0.0)
         for index in itertools.product(*map(range, fn.shapes[name])):
             final.setdefault((name, index), zero)
     for (name, index), value in final.items():
