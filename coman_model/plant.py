@@ -90,7 +90,9 @@ USER_SIZE = LAYOUT.size
 EXTRA0 = USER_SIZE
 NEVER = -1e9
 
-#: fall threshold [m]: waist below 0.35 m (design ARCHITECTURE.md; hip at home 0.517 m)
+#: fall threshold [m]: waist below 0.35 m, two thirds of the hip's height at home (0.517
+#: m). A choice of this project: the report lists fall detection among the user's models and
+#: gives no threshold.
 FALL_Z = 0.35
 #: tension-only rope [EST: the report gives no rope data]: a stiff rope, 7 mm stretch
 #: per rope under the hung robot, lightly damped (zeta about 0.2)

@@ -26,13 +26,23 @@ compiles of its callees, nested in its type inference, are their own rows):
 * other: the rest of the compile (argument folding, dispatcher bookkeeping, the
   wrappers' small libraries).
 
+A second table is what the loop's machine code is made from: the LLVM instructions of
+the final module of its ``_run_steps`` (the module that "LLVM module" and "machine
+code" of its row are spent on), by origin: the loop itself (mbs.loop's pieces that call
+hooks, inlined), its CPython wrapper, and the callees numba links in and optimises
+again in every loop (mbs.loop's and mbs.linalg's generic pieces, the model's loop
+pieces, the generated kernels, the hooks by package).
+
 Cases: ``readme`` (default) is the README's main command (tools/walk.py, the shipped
 gait coman_model/params/walk.json, seed 0); ``walk`` is coman_model.walking.walk (the
 GroundWalker, Table 5.2, seed 0); ``coman3d`` is the 29-coordinate CoMan falling onto
-its sole contacts (tools/bench_sim.py's 3d case).
+its sole contacts (tools/bench_sim.py's 3d case); ``hang`` is the SkyWalker hung by its
+two rope constraints (coman_model.scenarios.hang: loop closure and the reduced
+equations).
 
     python tools/profile_compile.py                  # README command, cold
     python tools/profile_compile.py --case walk --top 30
+    python tools/profile_compile.py --case hang       # loop closure, the reduced equations
     python tools/profile_compile.py --warm           # then a second process on the same caches
     python tools/profile_compile.py --json out.json
     python tools/profile_compile.py --root ../main     # another checkout, to compare
@@ -179,7 +189,68 @@ def build_case(case: str):
         hooks = Hooks(joint_forces=bench_sim.joint_pd, ext_forces=bench_sim.penalty_contact,
                       user=user)
         return MbsData(eq), hooks, 5e-4
+    if case == "hang":
+        from coman_model import scenarios
+        data, hooks, _ = scenarios.hang()
+        return data, hooks, 5e-4
     raise ValueError(f"unknown case {case!r}")
+
+
+CASES = ("readme", "walk", "coman3d", "hang")
+
+
+def _qualified(symbol: str) -> str:
+    """The dotted name in a numba-mangled symbol (_ZN3mbs4loop6_evalB...: mbs.loop._eval);
+    other symbols (the generated kernels, mbs_<model>_<function>_<digest>) as they are."""
+    if not symbol.startswith("_ZN"):
+        return symbol
+    parts, k = [], 3
+    while k < len(symbol) and symbol[k].isdigit():
+        j = k
+        while symbol[j].isdigit():
+            j += 1
+        n = int(symbol[k:j])
+        parts.append(symbol[j:j + n])
+        k = j + n
+    return ".".join(parts)
+
+
+def module_origin(symbol: str, loop: str) -> str:
+    """Which part of a loop's final module a function is (see the module docstring)."""
+    name = _qualified(symbol)
+    if name.startswith("cpython."):
+        return "CPython wrapper"
+    if name.startswith(loop + "."):
+        return "the loop (_run_steps, what calls hooks inlined)"
+    if name.startswith("mbs_loop_model_"):
+        return "the model's loop pieces (mbs_loop_model_*)"
+    if name.startswith(("mbs.loop.", "mbs.linalg.")):
+        return "generic pieces (mbs.loop, mbs.linalg)"
+    if name.startswith("mbs_") and "." not in name:  # not numba's: mbs_<model>_<function>_<digest>
+        return "generated kernels"
+    return "hooks: " + name.split(".")[0]
+
+
+def loop_module_parts() -> dict:
+    """LLVM instructions of the final module of this process's compiled loop, by origin."""
+    import re
+    for name, module in sys.modules.items():
+        if name.startswith("mbs_loop_") and not name.startswith("mbs_loop_model_"):
+            overloads = getattr(getattr(module, "_run_steps", None), "overloads", {})
+            if not overloads:
+                continue
+            parts, current = defaultdict(lambda: [0, 0]), None
+            text = str(next(iter(overloads.values())).library._final_module)
+            for ln in text.splitlines():
+                if ln.startswith("define"):
+                    current = module_origin(re.search(r'@"?([^"( ]+)', ln).group(1), name)
+                    parts[current][0] += 1
+                elif ln.startswith("}"):
+                    current = None
+                elif current and ln.startswith("  ") and not ln.rstrip().endswith(":"):
+                    parts[current][1] += 1
+            return dict(parts)
+    return {}
 
 
 def worker(case: str) -> dict:
@@ -198,7 +269,7 @@ def worker(case: str) -> dict:
         if category != "python":
             rows[func][category] += s
     return dict(case=case, setup_s=t_built - t_start, simulate_s=t_end - t_built,
-                python_s=timers.acc[("<python>", "python")],
+                python_s=timers.acc[("<python>", "python")], loop_module=loop_module_parts(),
                 rows={f: dict(r, sigs=len(timers.sigs.get(f, ()))) for f, r in rows.items()},
                 passes=dict(timers.passes))
 
@@ -246,13 +317,21 @@ def report(r: dict, top: int, title: str) -> str:
     passes = sorted(r["passes"].items(), key=lambda kv: -kv[1])[:8]
     out += ["", "numba passes, inclusive (nested compiles counted in their caller's pass "
             "too): " + ", ".join(f"{p} {s:.1f} s" for p, s in passes)]
+    parts = r.get("loop_module") or {}
+    if parts:  # compiled here (a warm process loads the loop's machine code instead)
+        n = sum(v[1] for v in parts.values())
+        out += ["", f"the loop's final module (what its LLVM module passes and machine code "
+                f"work on): {n} LLVM instructions", "",
+                "| part | functions | instructions | share |", "|---|---:|---:|---:|"]
+        for part, (funcs, instr) in sorted(parts.items(), key=lambda kv: -kv[1][1]):
+            out.append(f"| {part} | {funcs} | {instr} | {100 * instr / n:.0f} % |")
     return "\n".join(out)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--case", choices=("readme", "walk", "coman3d"), default="readme")
+    ap.add_argument("--case", choices=CASES, default="readme")
     ap.add_argument("--top", type=int, default=20, help="functions listed (default 20)")
     ap.add_argument("--warm", action="store_true",
                     help="then profile a second process on the same caches (what it loads)")
