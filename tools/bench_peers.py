@@ -182,32 +182,8 @@ class MujocoPeer:
 def make_ours(cm):
     """njit loops and an RK4 free fall around the compiled functions of module `cm`."""
     from numba import njit
+    from mbs.linalg import chol_factor, chol_solve
     mm, nl, idy = cm.mass_matrix, cm.nonlinear_terms, cm.inverse_dynamics
-
-    @njit(cache=False)
-    def chol_solve(M, b, L, x):
-        n = M.shape[0]
-        for j in range(n):
-            s = M[j, j]
-            for k in range(j):
-                s -= L[j, k] * L[j, k]
-            d = np.sqrt(s)
-            L[j, j] = d
-            for i in range(j + 1, n):
-                s = M[i, j]
-                for k in range(j):
-                    s -= L[i, k] * L[j, k]
-                L[i, j] = s / d
-        for i in range(n):
-            s = b[i]
-            for k in range(i):
-                s -= L[i, k] * x[k]
-            x[i] = s / L[i, i]
-        for i in range(n - 1, -1, -1):
-            s = x[i]
-            for k in range(i + 1, n):
-                s -= L[k, i] * x[k]
-            x[i] = s / L[i, i]
 
     tree = all(hasattr(cm, f) for f in ("tree_solve", "joint_trig", "mass_matrix_trig",
                                         "nonlinear_terms_trig"))
@@ -236,9 +212,13 @@ def make_ours(cm):
         def fd(q, qd, frc, trq, params, M, c, L, qdd):
             mm(q, params, M)
             nl(q, qd, frc, trq, params, c)
-            for i in range(c.shape[0]):
-                c[i] = -c[i]
-            chol_solve(M, c, L, qdd)
+            n = c.shape[0]
+            for i in range(n):  # M qdd = -c by Cholesky, M's lower triangle copied into L
+                qdd[i] = -c[i]
+                for j in range(i + 1):
+                    L[i, j] = M[i, j]
+            chol_factor(L, n)
+            chol_solve(L, n, qdd)
 
     @njit
     def loop_mm(Q, params, M, n):
