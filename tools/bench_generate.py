@@ -119,7 +119,10 @@ if mode == "cold":  # every other generated function too
     for name, k in meta["kernels"].items():
         if name in ("mass_matrix", "nonlinear_terms"):
             continue
-        args = [arrays[a] if a in arrays else np.zeros(s) for a, s in zip(k["args"], k["shapes"])]
+        # the public form: a kernel reading the table trig fills its own (mbs.kernels),
+        # joint_trig writes it
+        args = [arrays[a] if a in arrays else np.zeros(s) for a, s in zip(k["args"], k["shapes"])
+                if a != "trig" or name == "joint_trig"]
         t = time.perf_counter()
         getattr(pkg, name)(*args)
         out[name + "_first_s"] = time.perf_counter() - t

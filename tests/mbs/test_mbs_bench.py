@@ -26,3 +26,28 @@ def test_bench_help_and_no_compile(tmp_path):
         assert r["ops_mc"]["mul"] > 0 and r["gen_s"] > 0 and r["gen_cpu_s"] > 0
     # a longer chain needs more operations
     assert rows[1]["ops_mc"]["mul"] > rows[0]["ops_mc"]["mul"]
+
+
+def test_cold_worker_calls_every_generated_function(tmp_path):
+    """The cold mode's first call of each generated function in its public form (a kernel
+    reading the sin/cos table fills its own): it failed on point_kinematics once the
+    kernels took the table."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import bench_generate
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    from mbs.kernels import available
+    from mbs.symbolic import generate
+    if not available():
+        import pytest
+        pytest.skip("numba/llvmlite not the pinned series")
+    model = bench_generate.KINDS["tree"](2, 0)
+    pkg = tmp_path / model.name
+    generate(model, pkg)
+    kernels = json.loads((pkg / "metadata.json").read_text())["kernels"]
+    assert any("trig" in k["args"] and name != "joint_trig" for name, k in kernels.items())
+    out = bench_generate.run_worker(pkg, "_bench_cold_test", "cold", "llvm", tmp_path / "numba")
+    named = {"mass_matrix": "M", "nonlinear_terms": "c"}
+    assert {f"{named.get(name, name)}_first_s" for name in kernels} <= set(out)
+    assert out["all_first_s"] >= out["M_first_s"] > 0
