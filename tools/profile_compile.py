@@ -59,6 +59,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -207,7 +208,7 @@ def _qualified(symbol: str) -> str:
     parts, k = [], 3
     while k < len(symbol) and symbol[k].isdigit():
         j = k
-        while symbol[j].isdigit():
+        while j < len(symbol) and symbol[j].isdigit():
             j += 1
         n = int(symbol[k:j])
         parts.append(symbol[j:j + n])
@@ -232,8 +233,8 @@ def module_origin(symbol: str, loop: str) -> str:
 
 
 def loop_module_parts() -> dict:
-    """LLVM instructions of the final module of this process's compiled loop, by origin."""
-    import re
+    """LLVM instructions of the final module of this process's compiled loop, by origin
+    (numba's CodeLibrary._final_module, as text)."""
     for name, module in sys.modules.items():
         if name.startswith("mbs_loop_") and not name.startswith("mbs_loop_model_"):
             overloads = getattr(getattr(module, "_run_steps", None), "overloads", {})
