@@ -4,6 +4,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -40,7 +42,6 @@ def test_cold_worker_calls_every_generated_function(tmp_path):
     from mbs.kernels import available
     from mbs.symbolic import generate
     if not available():
-        import pytest
         pytest.skip("numba/llvmlite not the pinned series")
     model = bench_generate.KINDS["tree"](2, 0)
     pkg = tmp_path / model.name
