@@ -13,8 +13,9 @@ hooks evaluated in the reference too (the hooks' work not counted), each as the
 median (and quartiles) of --pairs interleaved triples of 400 steps and their twice
 1600 evaluations (:func:`paired_overhead`: the machine's speed drifts by up to 2x
 within a day, and by enough within minutes that the difference of two bests, also
-given, moved by +-1 us for the CoMan). The hooks declare their contact points (``--points contact``, the default, as coman_model.plant's do), so the
-loop and the dynamics measured alone compute those points' kinematics alone;
+given, moved by +-1 us for the CoMan). The hooks declare their contact points
+(``--points contact``, the default, as coman_model.plant's do), so the loop and the
+dynamics measured alone compute those points' kinematics alone;
 ``--points all`` declares none (every point, every row of F).
 
     python tools/bench_sim.py                # everything (the 3D model compiles in about 10 s cold)
