@@ -115,14 +115,15 @@ pkg.nonlinear_terms(q, qd, frc, trq, params, c)
 out["c_first_s"] = time.perf_counter() - t
 out["first_call_s"] = time.perf_counter() - t_imp0
 if mode == "cold":  # every other generated function too
+    from mbs.kernels import TABLE, TABLE_KERNEL
     arrays = {"q": q, "qd": qd, "params": params, "frc": frc, "trq": trq}
     for name, k in meta["kernels"].items():
         if name in ("mass_matrix", "nonlinear_terms"):
             continue
-        # the public form: a kernel reading the table trig fills its own (mbs.kernels),
-        # joint_trig writes it
+        # the public form: a function reading the sin/cos table fills its own, the table's
+        # own function writes it (mbs.kernels.TABLE, TABLE_KERNEL)
         args = [arrays[a] if a in arrays else np.zeros(s) for a, s in zip(k["args"], k["shapes"])
-                if a != "trig" or name == "joint_trig"]
+                if a != TABLE or name == TABLE_KERNEL]
         t = time.perf_counter()
         getattr(pkg, name)(*args)
         out[name + "_first_s"] = time.perf_counter() - t
