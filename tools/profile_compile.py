@@ -38,11 +38,14 @@ gait coman_model/params/walk.json, seed 0); ``walk`` is coman_model.walking.walk
 GroundWalker, Table 5.2, seed 0); ``coman3d`` is the 29-coordinate CoMan falling onto
 its sole contacts (tools/bench_sim.py's 3d case); ``hang`` is the SkyWalker hung by its
 two rope constraints (coman_model.scenarios.hang: loop closure and the reduced
-equations).
+equations); ``hfl-ramp`` is report s.7.1.1's experiment on the hung SkyWalker
+(coman_model.experiments.hfl_ramp: the scripted stimulation through the reflex
+controller's muscles, every model point computed for the pushes).
 
     python tools/profile_compile.py                  # README command, cold
     python tools/profile_compile.py --case walk --top 30
     python tools/profile_compile.py --case hang       # loop closure, the reduced equations
+    python tools/profile_compile.py --case hfl-ramp   # the SkyWalker experiment of report s.7.1.1
     python tools/profile_compile.py --warm           # then a second process on the same caches
     python tools/profile_compile.py --json out.json
     python tools/profile_compile.py --root ../main     # another checkout, to compare
@@ -194,10 +197,14 @@ def build_case(case: str):
         from coman_model import scenarios
         data, hooks, _ = scenarios.hang()
         return data, hooks, 5e-4
+    if case == "hfl-ramp":
+        from coman_model import experiments
+        data, hooks, _ = experiments.hfl_ramp()
+        return data, hooks, 5e-4
     raise ValueError(f"unknown case {case!r}")
 
 
-CASES = ("readme", "walk", "coman3d", "hang")
+CASES = ("readme", "walk", "coman3d", "hang", "hfl-ramp")
 
 
 def _qualified(symbol: str) -> str:
