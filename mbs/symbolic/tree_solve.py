@@ -25,6 +25,7 @@ leaves it unchanged, the Python source and the loops partly factorised).
 from __future__ import annotations
 
 import struct
+from functools import lru_cache
 
 from mbs.linalg import PIVOT_TOL
 
@@ -116,10 +117,15 @@ def _temporary(e) -> bool:
     return e[0] in ("r", "a")
 
 
+@lru_cache(maxsize=None)
 def _local(e) -> str:
+    """The name of element or temporary e as a local variable of the Python source and as
+    an SSA label of the kernel (``M_3_1`` for M[3, 1]); cached: a chain's program names
+    each element thousands of times."""
     return "_".join([e[0]] + [str(i) for i in e[1:]])
 
 
+@lru_cache(maxsize=None)
 def _element(e) -> str:
     return f"{e[0]}[{', '.join(str(i) for i in e[1:])}]"
 
@@ -166,21 +172,22 @@ def _chunk_lines(chunk) -> list:
     return lines
 
 
-def _chunks(parent) -> list:
-    """The program's units packed in order into chunks of about CHUNK_OPS operations."""
+def _chunks(parent_units) -> list:
+    """Units (:func:`units`) packed in order into chunks of about CHUNK_OPS operations."""
     chunks, current = [], []
-    for unit in units(parent):
+    for unit in parent_units:
         if current and len(current) + len(unit) > CHUNK_OPS:
             chunks.append(current)
             current = []
-        current = current + unit
+        current.extend(unit)
     return chunks + [current] if current or not chunks else chunks
 
 
 def python_source(parent) -> str:
     """Source text of tree_solve (and its chunk functions) for this parent array."""
-    counts = operation_counts(program(parent))
-    chunks = _chunks(parent)
+    parent_units = units(parent)
+    counts = operation_counts([op for unit in parent_units for op in unit])
+    chunks = _chunks(parent_units)
     args = ", ".join(ARGS)
     lines = []
     for k, chunk in enumerate(chunks):
@@ -216,9 +223,6 @@ def kernel_ir(parent, symbol: str) -> str:
     pointers, values, versions = {}, {}, {}
     count = [0]
 
-    def label(e):
-        return "_".join([e[0]] + [str(i) for i in e[1:]])
-
     def flat(e):
         if e[0] == "M":
             return e[1] * shapes["M"][1] + e[2]
@@ -226,20 +230,20 @@ def kernel_ir(parent, symbol: str) -> str:
 
     def pointer(e):
         if e not in pointers:
-            pointers[e] = f'%"p{label(e)}"'
+            pointers[e] = f'%"p{_local(e)}"'
             body.append(f"  {pointers[e]} = getelementptr inbounds double, double* %\"{e[0]}\", "
                         f"i64 {flat(e)}")
         return pointers[e]
 
     def value(e):
         if e not in values:
-            values[e] = f'%"{label(e)}"'
+            values[e] = f'%"{_local(e)}"'
             body.append(f"  {values[e]} = load double, double* {pointer(e)}")
         return values[e]
 
     def assign(e, text):
         versions[e] = versions.get(e, 0) + 1
-        reg = f'%"{label(e)}.{versions[e]}"'
+        reg = f'%"{_local(e)}.{versions[e]}"'
         body.append(f"  {reg} = {text}")
         values[e] = reg
 
