@@ -1,4 +1,5 @@
-"""Write a recorded function as LLVM IR: one straight-line kernel, no chunks.
+"""Write a recorded function as LLVM IR: one straight-line kernel, no chunks (a very long
+one as parts of bounded length called in order: mbs.symbolic.ir_parts).
 
 numba's front end (type inference and lowering of Python bytecode) is most of the
 compile time of the long generated functions, and it grows faster than linearly with
@@ -31,6 +32,7 @@ import math
 
 from llvmlite import ir
 
+from . import ir_parts
 from .codegen import Function, listing
 
 WRITER_VERSION = 1
@@ -202,14 +204,22 @@ class _Kernel:
         ptr = self.element(name, index)
         self.instruction(f"store double {value.ref}, double* {ptr.ref}", result=False)
 
-    def text(self) -> str:
+    def text(self, part_lines: int | None = None) -> str:
+        """The module's IR text: one function, or, for more than `part_lines`
+        instructions (default ir_parts.PART_LINES), the function calling its parts
+        (:func:`mbs.symbolic.ir_parts.parts`)."""
         args = ", ".join(f"double* noalias {self.pointers[a].ref}" for a in self.fn.args)
         out = [f'; ModuleID = "{self.symbol}"', 'target triple = "unknown-unknown-unknown"',
-               'target datalayout = ""', "",
-               f'define void @"{self.symbol}"({args}) noinline nounwind', "{", "entry:"]
-        out += [f"  {reg.ref} = {text}" if reg is not None else f"  {text}"
+               'target datalayout = ""', ""]
+        body = [f"  {reg.ref} = {text}" if reg is not None else f"  {text}"
                 for reg, text in self.lines]
-        out.append("}")
+        limit = ir_parts.PART_LINES if part_lines is None else part_lines
+        if len(body) <= limit:
+            out += [f'define void @"{self.symbol}"({args}) noinline nounwind', "{", "entry:"]
+            out += body + ["}"]
+        else:  # body[-1] is the ret void
+            out += ir_parts.parts(self.symbol, args, [self.pointers[a].ref for a in self.fn.args],
+                                  body[:-1], ir_parts.PART_SIZE)
         for decl in self.intrinsics.values():
             out += ["", decl]
         return "\n".join(out) + "\n"
@@ -237,10 +247,11 @@ def _constant(value: float) -> _Constant:
 _NEG_ZERO = _Constant(-0.0)
 
 
-def kernel_ir(fn: Function, symbol: str) -> str:
+def kernel_ir(fn: Function, symbol: str, part_lines: int | None = None) -> str:
     """LLVM IR text (no target triple: set when loaded) of the kernel `symbol` for `fn`.
 
-    fn.shapes must give the shape of every argument array.
+    fn.shapes must give the shape of every argument array. part_lines: the most
+    instructions of one function (None: ir_parts.PART_LINES).
     """
     k = _Kernel(fn, symbol)
     stored_zeros = [a for a in fn.zero if math.prod(fn.shapes[a]) <= ZERO_STORES_MAX]
@@ -277,4 +288,4 @@ def kernel_ir(fn: Function, symbol: str) -> str:
     for (name, index), value in final.items():
         k.store(value, name, list(index))
     k.instruction("ret void", result=False)
-    return k.text()
+    return k.text(part_lines)

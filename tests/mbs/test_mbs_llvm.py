@@ -264,3 +264,24 @@ def test_small_zeroed_outputs_are_stored_not_memset():
     coman = mbs.load("coman")
     assert 6 * coman.nq * coman.npt > ZERO_STORES_MAX  # J: (npt, 6, nq)
     assert "llvm.memset" in (coman.folder / "sensors.ll").read_text()
+
+
+@settings(max_examples=3, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(random_trees(max_bodies=6))
+def test_kernels_written_in_parts_are_bit_identical(case):
+    """A kernel longer than ir_parts.PART_LINES instructions is written as parts called
+    in order, the values crossing a cut passed through a scratch array: with the limit
+    lowered to 40 instructions (parts of 20), every function (the memsets and the stores
+    of zeros included) still equals the Python source bit for bit."""
+    from mbs.symbolic import ir_parts
+    model, _ = case
+    with (tempfile.TemporaryDirectory(prefix="mbs_parts_") as tmp,
+          pytest.MonkeyPatch.context() as mp):
+        mp.setattr(ir_parts, "PART_LINES", 40)
+        mp.setattr(ir_parts, "PART_SIZE", 20)
+        kernels = mbs.load(model, folder=tmp)
+        cut = {p.stem for p in kernels.folder.glob("*.ll") if '.part1"' in p.read_text()}
+        assert "sensors" in cut, cut
+        assert "tree_solve" not in cut  # one function always (mbs.symbolic.ir_parts)
+        assert_bit_identical(kernels, mbs.load(model, jit=False, folder=tmp), seeds=2)
