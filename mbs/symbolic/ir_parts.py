@@ -34,8 +34,9 @@ PART_LINES = 16384
 #: machine code of the whole 171 s; cut in parts of 16 k 86 s, of 4 k 44 s, of 2 k 26 s,
 #: of 1 k 14 s (llvmlite alone, 2026-12-21, slow phase; the module passes 5-8 s in each
 #: case; the object 1.0 MB whole, 1.22 MB in parts of 1 k, 1.37-1.45 MB in longer
-#: ones). Its per-call cost in parts was not measured (the whole takes minutes to
-#: compile).
+#: ones). Per call, the CoMan's M cut into 8 parts of 1 k took 0.44 us more than
+#: whole (2.14 against 1.71 us, medians of 15 interleaved runs of 20,000 calls): the
+#: price of a bounded compile, paid only above PART_LINES.
 PART_SIZE = 1024
 
 _REF = re.compile(r'%"([^"]+)"')
