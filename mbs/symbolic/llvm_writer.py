@@ -204,17 +204,15 @@ class _Kernel:
         ptr = self.element(name, index)
         self.instruction(f"store double {value.ref}, double* {ptr.ref}", result=False)
 
-    def text(self, part_lines: int | None = None) -> str:
-        """The module's IR text: one function, or, for more than `part_lines`
-        instructions (default ir_parts.PART_LINES), the function calling its parts
-        (:func:`mbs.symbolic.ir_parts.parts`)."""
+    def text(self) -> str:
+        """The module's IR text: one function, or, for more than ir_parts.PART_LINES
+        instructions, the function calling its parts (:func:`mbs.symbolic.ir_parts.parts`)."""
         args = ", ".join(f"double* noalias {self.pointers[a].ref}" for a in self.fn.args)
         out = [f'; ModuleID = "{self.symbol}"', 'target triple = "unknown-unknown-unknown"',
                'target datalayout = ""', ""]
         body = [f"  {reg.ref} = {text}" if reg is not None else f"  {text}"
                 for reg, text in self.lines]
-        limit = ir_parts.PART_LINES if part_lines is None else part_lines
-        if len(body) <= limit:
+        if len(body) <= ir_parts.PART_LINES:
             out += [f'define void @"{self.symbol}"({args}) noinline nounwind', "{", "entry:"]
             out += body + ["}"]
         else:  # body[-1] is the ret void
@@ -247,11 +245,10 @@ def _constant(value: float) -> _Constant:
 _NEG_ZERO = _Constant(-0.0)
 
 
-def kernel_ir(fn: Function, symbol: str, part_lines: int | None = None) -> str:
+def kernel_ir(fn: Function, symbol: str) -> str:
     """LLVM IR text (no target triple: set when loaded) of the kernel `symbol` for `fn`.
 
-    fn.shapes must give the shape of every argument array. part_lines: the most
-    instructions of one function (None: ir_parts.PART_LINES).
+    fn.shapes must give the shape of every argument array.
     """
     k = _Kernel(fn, symbol)
     stored_zeros = [a for a in fn.zero if math.prod(fn.shapes[a]) <= ZERO_STORES_MAX]
@@ -288,4 +285,4 @@ def kernel_ir(fn: Function, symbol: str, part_lines: int | None = None) -> str:
     for (name, index), value in final.items():
         k.store(value, name, list(index))
     k.instruction("ret void", result=False)
-    return k.text(part_lines)
+    return k.text()
