@@ -53,7 +53,7 @@ def _ancestors(parent, k):
     return out
 
 
-def units(parent) -> list:
+def units(parent) -> tuple:
     """The operations of ltdl_factor followed by ltdl_solve on this parent array, in
     order, in units that stay together in one chunk of the Python source (a pivot's test
     and reciprocal; one ancestor's update, whose scaled entry is a temporary; each
@@ -65,8 +65,16 @@ def units(parent) -> list:
     pivot started from, kept at M[k, k + 1] by the first ``copy`` operations, as in
     ltdl_factor), ``("recip", d, a)`` (d = 1.0 / a), ``("mul", d, a, b)`` (d = a * b),
     ``("fms", d, a, b, c)`` (d = a - b * c), ``("copy", d, a)`` (d = a).
+
+    Tuples of tuples, kept for the last parent array: the generator asks for one
+    model's three times (its Python source, its kernel, its operation counts), and a
+    100-body chain's 187 k operations take 0.3 s to list.
     """
-    parent = [int(p) for p in parent]
+    return _units(tuple(int(p) for p in parent))
+
+
+@lru_cache(maxsize=1)
+def _units(parent: tuple) -> tuple:
     n = len(parent)
     for k, p in enumerate(parent):
         if not -1 <= p < k:
@@ -89,7 +97,7 @@ def units(parent) -> list:
         out.append([("mul", ("x", i), ("x", i), ("r", i))])
         for j in _ancestors(parent, i):
             out.append([("fms", ("x", i), ("x", i), ("M", i, j), ("x", j))])
-    return out
+    return tuple(tuple(unit) for unit in out)
 
 
 def program(parent) -> list:
@@ -185,9 +193,8 @@ def _chunks(parent_units) -> list:
 
 def python_source(parent) -> str:
     """Source text of tree_solve (and its chunk functions) for this parent array."""
-    parent_units = units(parent)
-    counts = operation_counts([op for unit in parent_units for op in unit])
-    chunks = _chunks(parent_units)
+    counts = operation_counts(program(parent))
+    chunks = _chunks(units(parent))
     args = ", ".join(ARGS)
     lines = []
     for k, chunk in enumerate(chunks):
