@@ -10,6 +10,7 @@ import pytest
 import mbs
 from coman_model import ground, plant, scenarios
 from mbs.dirdyn import simulate
+from tests.tools.test_tools_bad_input import tool as tool_module
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -81,10 +82,5 @@ def test_cli_help_and_plot(tmp_path):
         assert name in out.stdout
     data, hooks, meta = scenarios.stand()
     simulate(data, hooks, t_end=0.2, save_every=10, meta=meta, out=tmp_path / "run", progress=False)
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        from plot_run import plot_run
-    finally:
-        sys.path.pop(0)
-    png = plot_run(tmp_path / "run")
+    png = tool_module("plot_run").plot_run(tmp_path / "run")
     assert png.exists() and png.stat().st_size > 10000

@@ -6,24 +6,16 @@ from pathlib import Path
 
 import pytest
 
+from tests.tools.test_tools_bad_input import tool as tool_module
+
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _bench_generate():
-    """tools/bench_generate.py as a module."""
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        import bench_generate
-    finally:
-        sys.path.remove(str(ROOT / "tools"))
-    return bench_generate
 
 
 def test_bench_help_and_no_compile(tmp_path):
     out = subprocess.run([sys.executable, str(ROOT / "tools" / "bench_generate.py"), "--help"],
                          capture_output=True, text=True, check=True, timeout=120)
     assert "--no-compile" in out.stdout and "--sizes" in out.stdout
-    bench_generate = _bench_generate()
+    bench_generate = tool_module("bench_generate")
     assert bench_generate.main(["--sizes", "2", "3", "--no-compile", "--json",
                                 str(tmp_path / "b.json")]) == 0
     rows = json.loads((tmp_path / "b.json").read_text())["rows"]
@@ -40,7 +32,7 @@ def test_cold_worker_calls_every_generated_function(tmp_path):
     """The cold mode's first call of each generated function in its public form (a kernel
     reading the sin/cos table fills its own): it failed on point_kinematics once the
     kernels took the table."""
-    bench_generate = _bench_generate()
+    bench_generate = tool_module("bench_generate")
     from mbs.kernels import available
     from mbs.symbolic import generate
     if not available():

@@ -14,6 +14,7 @@ from controller.runtime import Runtime, RuntimeConfig, RunLog
 from controller.runtime import protocol as pr
 from controller.runtime.loop import CONVERGE, REFLEX, TORQUE
 from mbs.results import load_run
+from tests.tools.test_tools_bad_input import tool as tool_module
 
 from rt_helpers import MemoryRobot, posture
 
@@ -206,11 +207,7 @@ def test_plot_run_reads_runtime_logs_and_compares(tmp_path):
                        env=env(), timeout=300)
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 10000
-    sys.path.insert(0, str(ROOT / "tools"))
-    try:
-        import plot_run
-    finally:
-        sys.path.pop(0)
+    plot_run = tool_module("plot_run")
     s = plot_run.series(load_run(folder))
     assert list(s["q"]) == list(controller.io.ROBOT_JOINTS) == list(s["tau"]) == list(s["ref"])
     np.testing.assert_array_equal(s["ref"]["RKneeSag"], load_run(folder)["torque_ref"][:, 1])

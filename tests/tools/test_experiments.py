@@ -17,6 +17,7 @@ from controller.params import MUSCLE_NAMES
 from coman_model import experiments, interface
 from mbs.dirdyn import simulate
 from mbs.results import load_run
+from tests.tools.test_tools_bad_input import tool as tool_module
 
 ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
@@ -214,11 +215,7 @@ def test_gait_cycle_mean_of_a_periodic_walk(tmp_path):
     each strike at t = 0.5 + k): the mean over strides of a joint angle 10 sin(2 pi
     phase) deg is that very curve, with no spread; the figure is written."""
     from mbs.results import Run
-    sys.path.insert(0, str(TOOLS))
-    try:
-        import run_figures
-    finally:
-        sys.path.remove(str(TOOLS))
+    run_figures = tool_module("run_figures")
     t = np.arange(0.0, 5.2, 1e-3)
     phase = np.mod(t - 0.5, 1.0)
     joints = ["FB_T1", "FB_T3", "FB_R2", "RHipSag", "RKneeSag", "RAnkSag", "LHipSag",
@@ -278,11 +275,7 @@ def test_animation_and_snapshots(ramp_run, tmp_path):
 
 
 def test_animation_names_the_missing_package(monkeypatch):
-    sys.path.insert(0, str(TOOLS))
-    try:
-        import animate
-    finally:
-        sys.path.remove(str(TOOLS))
+    animate = tool_module("animate")
     monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)
     with pytest.raises(animate.AnimationError, match=r"pip install imageio-ffmpeg"):
         animate._writer_module(".mp4")
@@ -303,11 +296,7 @@ def test_stick_figure_knee_is_on_the_leg():
 
 # ---- multi-rate ------------------------------------------------------------------------
 def test_high_frequency_power_of_sines():
-    sys.path.insert(0, str(TOOLS))
-    try:
-        import multirate
-    finally:
-        sys.path.remove(str(TOOLS))
+    multirate = tool_module("multirate")
     t = np.arange(0, 4.0, 1e-3)
     x = np.c_[3.0 * np.sin(2 * np.pi * 50 * t), 2.0 * np.sin(2 * np.pi * 5 * t) + 7.0]
     p = multirate.high_frequency_power(x)
@@ -320,11 +309,7 @@ def test_multirate_walk_start_smooth_only_with_muscle_substeps():
     """Report figs. 3.8-3.10 at the start of the walk: the swing (right) leg's muscle
     forces carry >5x more power above 20 Hz with 1 ms muscle steps than with 0.05 ms
     sub-steps or with 0.5 ms for everything."""
-    sys.path.insert(0, str(TOOLS))
-    try:
-        import multirate
-    finally:
-        sys.path.remove(str(TOOLS))
+    multirate = tool_module("multirate")
     rows, _ = multirate.study(multirate.WALK_T_END, {}, repeat=1, progress=False, scenario="walk")
     hf = {r["case"]: r["hf_power_right"] for r in rows}
     assert hf["1ms_1ms"] > 5 * hf["1ms_0.05ms"] and hf["1ms_1ms"] > 5 * hf["0.5ms_0.5ms"]
